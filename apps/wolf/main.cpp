@@ -1,0 +1,130 @@
+// wolf: command-line front end. Parses arguments, loads and validates the
+// input files, dispatches to the runner; no simulation logic of its own.
+//
+// Exit status: 0 success, 1 the run failed, 2 invalid input (scenario,
+// config or arguments).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include "wolf/core/error.hpp"
+#include "wolf/core/version.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/propagate_run.hpp"
+
+namespace {
+
+constexpr int kExitRunFailed = 1;
+constexpr int kExitInvalidInput = 2;
+
+struct InputOptions {
+  std::string scenario;
+  std::string config;
+  std::vector<std::string> sets;
+};
+
+void add_input_options(CLI::App& cmd, InputOptions& in) {
+  cmd.add_option("SCENARIO", in.scenario, "Scenario YAML file (what is simulated)")->required();
+  cmd.add_option("--config", in.config,
+                 "Config YAML file (how it is computed); defaults are those of "
+                 "configs/default.yaml");
+  cmd.add_option("--set", in.sets,
+                 "Override a value before validation: key.path=value (YAML value). Paths whose "
+                 "first key is a config section (integrator, output) go to the config, others to "
+                 "the scenario; list elements by index (agents[0]) or name (agents.inspector)");
+}
+
+struct LoadedInput {
+  wolf::ScenarioSpec scenario;
+  wolf::ConfigSpec config;
+};
+
+// Loads both files; collects the diagnostics of both before failing.
+LoadedInput load(const InputOptions& in) {
+  std::vector<wolf::Override> overrides;
+  for (std::size_t i = 0; i < in.sets.size(); ++i)
+    overrides.push_back(wolf::parse_override(in.sets[i], static_cast<int>(i) + 1));
+  std::vector<wolf::Diagnostic> errors;
+  LoadedInput loaded;
+  try {
+    loaded.scenario = wolf::load_scenario(in.scenario, overrides);
+  } catch (const wolf::InputError& e) {
+    errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+  }
+  try {
+    loaded.config = wolf::load_config(
+        in.config.empty() ? std::nullopt : std::optional<std::string>(in.config), overrides);
+  } catch (const wolf::InputError& e) {
+    errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
+  }
+  if (!errors.empty()) throw wolf::InputError(std::move(errors));
+  return loaded;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "WOLF: robust game-theoretic motion planning of spacecraft (batch simulation).\n"
+      "Exit status: 0 success, 1 the run failed, 2 invalid input."};
+  app.set_version_flag("--version", std::string("wolf ") + wolf::kVersion);
+  app.require_subcommand(1);
+
+  InputOptions run_in;
+  std::string output;
+  std::uint64_t seed = 0;
+  bool quiet = false;
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario: propagate every agent's scripted controls through the truth "
+             "simulation and write an HDF5 result file");
+  add_input_options(*run, run_in);
+  run->add_option("-o,--output", output, "Result file (HDF5); default: <scenario stem>.h5");
+  run->add_option("--seed", seed,
+                  "Seed of every random draw of the run, recorded in the result file "
+                  "(default 0)");
+  run->add_flag("--quiet", quiet, "Print nothing but errors");
+
+  InputOptions validate_in;
+  CLI::App* validate =
+      app.add_subcommand("validate", "Check a scenario and config; print every located error");
+  add_input_options(*validate, validate_in);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitInvalidInput;
+  }
+
+  try {
+    if (validate->parsed()) {
+      const LoadedInput in = load(validate_in);
+      std::cout << validate_in.scenario << ": valid (" << in.scenario.agents.size()
+                << " agents, " << in.scenario.duration_s << " s)\n";
+      return 0;
+    }
+    const LoadedInput in = load(run_in);
+    if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
+    wolf::check_output_writable(output);
+    const wolf::RunReport report = wolf::run_propagation(in.scenario, in.config, {output, seed});
+    if (!quiet) std::cout << report.summary;
+    return 0;
+  } catch (const wolf::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return kExitInvalidInput;
+  } catch (const wolf::RunError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailed;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitRunFailed;
+  }
+}

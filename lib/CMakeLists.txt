@@ -1,0 +1,7 @@
+# One target per folder; dependencies point one way:
+#   core <- dynamics <- sim, io <- runner
+add_subdirectory(core)
+add_subdirectory(dynamics)
+add_subdirectory(sim)
+add_subdirectory(io)
+add_subdirectory(runner)

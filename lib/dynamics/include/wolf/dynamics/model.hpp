@@ -1,0 +1,43 @@
+#pragma once
+// Continuous-time dynamics xdot = f(t, x, u) of one agent, with exact
+// Jacobians A = df/dx and B = df/du.
+//
+// Models are immutable after construction and allocate nothing in their hot
+// methods, so one instance can serve the planner and the truth simulation.
+// Time enters explicitly: the relative-orbit model is time-varying on an
+// elliptic chief orbit.
+#include <Eigen/Core>
+
+#include "wolf/dynamics/layout.hpp"
+
+namespace wolf {
+
+using VecRef = Eigen::Ref<const Eigen::VectorXd>;
+using VecOut = Eigen::Ref<Eigen::VectorXd>;
+using MatOut = Eigen::Ref<Eigen::MatrixXd>;
+
+class DynamicsModel {
+ public:
+  virtual ~DynamicsModel() = default;
+
+  virtual const VectorLayout& state_layout() const = 0;
+  virtual const VectorLayout& control_layout() const = 0;
+  int state_dim() const { return state_layout().size(); }
+  int control_dim() const { return control_layout().size(); }
+
+  // xdot = f(t, x, u); xdot is assigned, never accumulated.
+  virtual void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const = 0;
+  // A (n x n) and B (n x m) are assigned completely.
+  virtual void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const = 0;
+
+  // Truth propagation keeps some parameterisations in their valid set by
+  // switching at the roots of event functions (MRP shadow sets). Planning does
+  // not switch; it constrains |sigma| <= 1 instead.
+  virtual int event_count() const { return 0; }
+  // Assigns the event functions; an event fires when one crosses zero upward.
+  virtual void event_functions(const VecRef& /*x*/, VecOut /*g*/) const {}
+  // Applies the switch of event `index` to the state in place.
+  virtual void apply_event(int /*index*/, VecOut /*x*/) const {}
+};
+
+}  // namespace wolf

@@ -1,0 +1,27 @@
+#pragma once
+// A spacecraft near a Keplerian chief: nonlinear relative translation in the
+// Hill frame stacked with MRP rigid-body attitude.
+// State (12): [r_DC_H_m, v_DC_H_m_s, sigma_BN, omega_BN_B_rad_s]
+// Control (6): [thrust_H_N, torque_B_N_m]
+// Thrust is expressed in the Hill frame (a gimballed or multi-nozzle
+// thruster set); translation and attitude couple through the games' costs
+// and constraints (pointing, occlusion), not through the plant.
+#include <memory>
+
+#include "wolf/dynamics/chief_orbit.hpp"
+#include "wolf/dynamics/stacked_model.hpp"
+
+namespace wolf {
+
+struct SpacecraftParameters {
+  double mass_kg = 0.0;
+  Eigen::Matrix3d inertia_kg_m2 = Eigen::Matrix3d::Zero();
+};
+
+VectorLayout spacecraft_state_layout();
+VectorLayout spacecraft_control_layout();
+
+std::unique_ptr<StackedModel> make_spacecraft_model(const ChiefOrbit& chief,
+                                                    const SpacecraftParameters& params);
+
+}  // namespace wolf

@@ -1,0 +1,70 @@
+#pragma once
+// Scenario (what is simulated) and config (how it is computed) files.
+//
+// Both are loaded strictly with located diagnostics (see yaml_reader.hpp);
+// the structures below are plain data with SI units. Key names and defaults
+// are documented in scenarios/formation_demo.yaml and configs/default.yaml.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wolf/dynamics/chief_orbit.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/io/yaml_reader.hpp"
+#include "wolf/sim/truth_simulator.hpp"
+
+namespace wolf {
+
+enum class ModelKind { kSpacecraft, kDoubleIntegrator, kLinear };
+
+struct ControlSegmentSpec {
+  double t_start_s = 0.0;
+  double t_end_s = 0.0;
+  Eigen::VectorXd u;  // in the model's control layout
+};
+
+struct AgentSpec {
+  std::string name;
+  ModelKind model = ModelKind::kSpacecraft;
+  // spacecraft
+  SpacecraftParameters spacecraft;
+  double thrust_max_N = 0.0;
+  double torque_max_N_m = 0.0;
+  // double_integrator
+  int dim = 0;
+  // linear
+  Eigen::MatrixXd A, B;
+  Eigen::VectorXd x0;  // initial state in the model's state layout
+  std::vector<ControlSegmentSpec> schedule;
+};
+
+struct ScenarioSpec {
+  std::string file;
+  std::string name;
+  std::string description;
+  double duration_s = 0.0;
+  std::optional<KeplerElements> chief;
+  std::vector<AgentSpec> agents;
+  std::string effective_yaml;  // after defaults and overrides
+};
+
+struct ConfigSpec {
+  std::string file;  // empty when the built-in defaults are used
+  IntegratorSettings integrator;
+  double output_dt_s = 1.0;
+  std::string effective_yaml;
+};
+
+// Top-level keys of a config file; `--set` overrides whose first key is one
+// of these go to the config, all others to the scenario.
+const std::vector<std::string>& config_sections();
+
+// Both throw InputError listing every problem found.
+ScenarioSpec load_scenario(const std::string& path, const std::vector<Override>& overrides);
+ScenarioSpec load_scenario_text(const std::string& text, const std::string& name,
+                                const std::vector<Override>& overrides);
+ConfigSpec load_config(const std::optional<std::string>& path,
+                       const std::vector<Override>& overrides);
+
+}  // namespace wolf

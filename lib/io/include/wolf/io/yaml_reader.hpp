@@ -1,0 +1,131 @@
+#pragma once
+// Strict, located reading of YAML input files.
+//
+// A YamlDocument is a parsed file with the command-line overrides
+// (`--set key.path=value`) already applied. MapReader reads one mapping:
+// every typed getter validates its value and records a Diagnostic
+// (`FILE:LINE:COL: key.path: message`) instead of throwing, so all problems of
+// a file are reported together; finish() reports unknown and duplicate keys.
+// Defaults of absent optional keys are written back into the tree, so the
+// document emitted afterwards is the effective input.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "wolf/core/error.hpp"
+
+namespace wolf {
+
+struct Override {
+  std::string path;   // e.g. "agents[0].mass_kg" or "agents.inspector.mass_kg"
+  std::string value;  // parsed as YAML
+  std::string origin; // how to name it in messages, e.g. "--set[1]"
+  int value_column = 1;  // 1-based column of the value in the argument
+};
+
+// Parses `key.path=value`; throws InputError on a malformed argument.
+Override parse_override(const std::string& argument, int index);
+
+class YamlDocument {
+ public:
+  // Throws InputError on unreadable files, syntax errors and overrides whose
+  // path cannot be applied.
+  static YamlDocument load_file(const std::string& path, const std::vector<Override>& overrides);
+  static YamlDocument load_string(const std::string& text, const std::string& name,
+                                  const std::vector<Override>& overrides);
+
+  YAML::Node& root() { return root_; }
+  const std::string& file() const { return file_; }
+  // Where a diagnostic at `key_path` (with the node's mark) points to.
+  Diagnostic locate(const YAML::Node& node, const std::string& key_path,
+                    const std::string& message) const;
+  std::string emit() const;
+
+ private:
+  struct AppliedOverride {
+    std::string canonical_path;
+    Override spec;
+  };
+  void apply(const Override& o);
+
+  YAML::Node root_;
+  std::string file_;
+  std::vector<AppliedOverride> overrides_;
+};
+
+class Diagnostics {
+ public:
+  explicit Diagnostics(const YamlDocument& doc) : doc_(doc) {}
+  void add(const YAML::Node& node, const std::string& key_path, const std::string& message);
+  bool empty() const { return list_.empty(); }
+  const std::vector<Diagnostic>& list() const { return list_; }
+  void throw_if_any() const;
+
+ private:
+  const YamlDocument& doc_;
+  std::vector<Diagnostic> list_;
+};
+
+// A check on a number: returns an error message, or empty when valid.
+using NumberCheck = std::function<std::string(double)>;
+NumberCheck positive();
+NumberCheck non_negative();
+NumberCheck in_range(double lo, double hi);         // lo <= v <= hi
+NumberCheck in_half_open(double lo, double hi);     // lo <= v < hi
+
+class MapReader {
+ public:
+  // `node` must be a mapping; a missing (null) node reads as an empty mapping
+  // when `optional` is set.
+  MapReader(YAML::Node node, std::string path, Diagnostics& diag, bool optional = false);
+
+  bool has(const std::string& key) const;
+  const std::string& path() const { return path_; }
+  std::string child_path(const std::string& key) const;
+  YAML::Node node() const { return node_; }
+  Diagnostics& diagnostics() const { return diag_; }
+
+  double number(const std::string& key, const NumberCheck& check = {});
+  double number(const std::string& key, double default_value, const NumberCheck& check = {});
+  long integer(const std::string& key, long default_value, long lo, long hi);
+  long integer(const std::string& key, long lo, long hi);
+  std::string string(const std::string& key);
+  std::string choice(const std::string& key, const std::vector<std::string>& allowed,
+                     const std::string& default_value);
+  // Sequence of `size` numbers (any size when size < 0).
+  Eigen::VectorXd vector(const std::string& key, int size, const NumberCheck& check = {});
+  std::optional<Eigen::VectorXd> optional_vector(const std::string& key, int size);
+  // Sequence of `rows` sequences of `cols` numbers (any size when < 0).
+  Eigen::MatrixXd matrix(const std::string& key, int rows, int cols);
+  MapReader map(const std::string& key, bool optional = false);
+  // Elements of a sequence with their key paths ("agents[0]").
+  std::vector<std::pair<YAML::Node, std::string>> sequence(const std::string& key,
+                                                           bool optional = false);
+
+  // Reports keys never asked for and duplicate keys.
+  void finish();
+
+  void error(const std::string& key, const std::string& message);
+  void error_here(const std::string& message);
+
+ private:
+  YAML::Node get(const std::string& key);
+  std::optional<double> to_number(const YAML::Node& value, const std::string& path);
+
+  YAML::Node node_;
+  std::string path_;
+  Diagnostics& diag_;
+  std::set<std::string> known_;
+  bool valid_ = true;
+};
+
+// Reads a scalar node as a double; records a diagnostic on failure.
+std::optional<double> read_number(const YAML::Node& value, const std::string& path,
+                                  Diagnostics& diag);
+
+}  // namespace wolf

@@ -1,0 +1,241 @@
+#include "wolf/io/scenario.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "wolf/dynamics/linear_model.hpp"
+
+namespace wolf {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kEarthEquatorialRadius_m = 6378137.0;
+
+// Overrides addressed to the scenario (first key not a config section) or to the config.
+std::vector<Override> select_overrides(const std::vector<Override>& all, bool for_config) {
+  std::vector<Override> selected;
+  for (const auto& o : all) {
+    const std::string first = o.path.substr(0, o.path.find_first_of(".["));
+    const auto& sections = config_sections();
+    const bool is_config = std::find(sections.begin(), sections.end(), first) != sections.end();
+    if (is_config == for_config) selected.push_back(o);
+  }
+  return selected;
+}
+
+KeplerElements read_chief(MapReader r) {
+  KeplerElements el;
+  el.mu_m3_s2 = r.number("mu_m3_s2", 3.986004418e14, positive());
+  el.semi_major_axis_m = r.number("semi_major_axis_m", positive());
+  el.eccentricity = r.number("eccentricity", 0.0, in_half_open(0.0, 1.0));
+  el.inclination_rad = r.number("inclination_deg", 0.0, in_range(0.0, 180.0)) * kDegToRad;
+  el.raan_rad = r.number("raan_deg", 0.0) * kDegToRad;
+  el.arg_periapsis_rad = r.number("arg_periapsis_deg", 0.0) * kDegToRad;
+  el.true_anomaly_rad = r.number("true_anomaly_deg", 0.0) * kDegToRad;
+  const double periapsis_m = el.semi_major_axis_m * (1.0 - el.eccentricity);
+  if (el.semi_major_axis_m > 0.0 && el.eccentricity >= 0.0 && el.eccentricity < 1.0 &&
+      periapsis_m <= kEarthEquatorialRadius_m) {
+    r.error("semi_major_axis_m", "periapsis radius " + std::to_string(periapsis_m) +
+                                     " m is inside the Earth (6378137 m)");
+  }
+  r.finish();
+  return el;
+}
+
+// Reads a symmetric positive-definite inertia tensor that a rigid body can have.
+Eigen::Matrix3d read_inertia(MapReader& r) {
+  const Eigen::MatrixXd J = r.matrix("inertia_kg_m2", 3, 3);
+  if (J.isZero()) return J;  // already reported (or all zeros, caught below)
+  if (!J.isApprox(J.transpose(), 1e-12)) {
+    r.error("inertia_kg_m2", "inertia tensor must be symmetric");
+    return J;
+  }
+  const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();
+  if (!(p.minCoeff() > 0.0)) {
+    r.error("inertia_kg_m2", "inertia tensor must be positive definite");
+  } else if (p(0) + p(1) < p(2) * (1.0 - 1e-12)) {
+    r.error("inertia_kg_m2", "principal moments violate the triangle inequality J1 + J2 >= J3");
+  }
+  return J;
+}
+
+// Reads a state from named blocks ({r_DC_H_m: [...], ...}).
+Eigen::VectorXd read_blocks(MapReader r, const VectorLayout& layout) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(layout.size());
+  int offset = 0;
+  for (const auto& b : layout.blocks()) {
+    x.segment(offset, b.size) = r.vector(b.name, b.size);
+    offset += b.size;
+  }
+  r.finish();
+  return x;
+}
+
+// Control norms are bounded like the planner's second-order cones.
+void check_segment_bounds(MapReader& s, const AgentSpec& a, const Eigen::VectorXd& u) {
+  if (a.model != ModelKind::kSpacecraft) return;
+  const double thrust = u.segment<3>(0).norm(), torque = u.segment<3>(3).norm();
+  if (thrust > a.thrust_max_N * (1.0 + 1e-12))
+    s.error("thrust_H_N", "norm " + std::to_string(thrust) + " N exceeds thrust_max_N = " +
+                              std::to_string(a.thrust_max_N) + " N");
+  if (torque > a.torque_max_N_m * (1.0 + 1e-12))
+    s.error("torque_B_N_m", "norm " + std::to_string(torque) + " N m exceeds torque_max_N_m = " +
+                                std::to_string(a.torque_max_N_m) + " N m");
+}
+
+std::vector<ControlSegmentSpec> read_schedule(MapReader& agent, const AgentSpec& a,
+                                              const VectorLayout& controls, double duration_s) {
+  std::vector<ControlSegmentSpec> schedule;
+  for (const auto& [node, path] : agent.sequence("schedule", /*optional=*/true)) {
+    MapReader s(node, path, agent.diagnostics());
+    ControlSegmentSpec seg;
+    seg.t_start_s = s.number("t_start_s", non_negative());
+    seg.t_end_s = s.number("t_end_s", positive());
+    if (seg.t_end_s <= seg.t_start_s)
+      s.error("t_end_s", "must be greater than t_start_s (" + std::to_string(seg.t_start_s) + ")");
+    if (seg.t_end_s > duration_s && duration_s > 0.0)
+      s.error("t_end_s", "segment ends after the scenario duration (" +
+                             std::to_string(duration_s) + " s)");
+    seg.u = Eigen::VectorXd::Zero(controls.size());
+    int offset = 0;
+    for (const auto& b : controls.blocks()) {
+      if (auto v = s.optional_vector(b.name, b.size)) seg.u.segment(offset, b.size) = *v;
+      offset += b.size;
+    }
+    check_segment_bounds(s, a, seg.u);
+    if (!schedule.empty() && seg.t_start_s < schedule.back().t_end_s)
+      s.error("t_start_s", "segment starts before the previous one ends (" +
+                               std::to_string(schedule.back().t_end_s) + " s)");
+    s.finish();
+    schedule.push_back(std::move(seg));
+  }
+  return schedule;
+}
+
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+AgentSpec read_agent(MapReader r, double duration_s) {
+  AgentSpec a;
+  a.name = r.string("name");
+  if (!a.name.empty() && !valid_name(a.name))
+    r.error("name", "must use only letters, digits, '_' and '-', got '" + a.name + "'");
+  const std::string model =
+      r.choice("model", {"spacecraft", "double_integrator", "linear"}, /*default=*/"");
+  VectorLayout controls;
+  if (model == "spacecraft") {
+    a.model = ModelKind::kSpacecraft;
+    a.spacecraft.mass_kg = r.number("mass_kg", positive());
+    a.spacecraft.inertia_kg_m2 = read_inertia(r);
+    a.thrust_max_N = r.number("thrust_max_N", positive());
+    a.torque_max_N_m = r.number("torque_max_N_m", positive());
+    a.x0 = read_blocks(r.map("initial_state"), spacecraft_state_layout());
+    if (a.x0.segment<3>(6).norm() > 1.0)
+      r.error("initial_state", "|sigma_BN| must be <= 1 (use the shadow set -sigma/|sigma|^2)");
+    controls = spacecraft_control_layout();
+  } else if (model == "double_integrator") {
+    a.model = ModelKind::kDoubleIntegrator;
+    a.dim = static_cast<int>(r.integer("dim", 3, 1, 3));
+    a.x0 = read_blocks(r.map("initial_state"), double_integrator_state_layout(a.dim));
+    controls = double_integrator_control_layout(a.dim);
+  } else if (model == "linear") {
+    a.model = ModelKind::kLinear;
+    a.A = r.matrix("A", -1, -1);
+    const int n = static_cast<int>(a.A.rows());
+    if (a.A.rows() != a.A.cols()) r.error("A", "must be square");
+    a.B = r.matrix("B", n, -1);
+    a.x0 = r.vector("x0", n);
+    controls = VectorLayout({{"u", static_cast<int>(a.B.cols()), "1"}});
+  }
+  a.schedule = read_schedule(r, a, controls, duration_s);
+  r.finish();
+  return a;
+}
+
+ScenarioSpec read_scenario(YamlDocument doc) {
+  Diagnostics diag(doc);
+  MapReader root(doc.root(), "", diag);
+  ScenarioSpec spec;
+  spec.file = doc.file();
+  spec.name = root.string("name");
+  if (!spec.name.empty() && !valid_name(spec.name))
+    root.error("name", "must use only letters, digits, '_' and '-', got '" + spec.name + "'");
+  if (root.has("description")) spec.description = root.string("description");
+  spec.duration_s = root.number("duration_s", positive());
+  if (root.has("chief")) spec.chief = read_chief(root.map("chief"));
+  const auto agents = root.sequence("agents");
+  if (agents.empty() && root.has("agents")) root.error("agents", "at least one agent is required");
+  std::set<std::string> names;
+  for (const auto& [node, path] : agents) {
+    AgentSpec a = read_agent(MapReader(node, path, diag), spec.duration_s);
+    if (!a.name.empty() && !names.insert(a.name).second)
+      diag.add(node["name"], path + ".name", "duplicate agent name '" + a.name + "'");
+    if (a.model == ModelKind::kSpacecraft && !spec.chief)
+      diag.add(node, path, "spacecraft agents need a 'chief' orbit");
+    spec.agents.push_back(std::move(a));
+  }
+  root.finish();
+  diag.throw_if_any();
+  spec.effective_yaml = doc.emit();
+  return spec;
+}
+
+}  // namespace
+
+const std::vector<std::string>& config_sections() {
+  static const std::vector<std::string> sections = {"integrator", "output"};
+  return sections;
+}
+
+ScenarioSpec load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  return read_scenario(YamlDocument::load_file(path, select_overrides(overrides, false)));
+}
+
+ScenarioSpec load_scenario_text(const std::string& text, const std::string& name,
+                                const std::vector<Override>& overrides) {
+  return read_scenario(YamlDocument::load_string(text, name, select_overrides(overrides, false)));
+}
+
+ConfigSpec load_config(const std::optional<std::string>& path,
+                       const std::vector<Override>& overrides) {
+  const auto selected = select_overrides(overrides, true);
+  YamlDocument doc = path ? YamlDocument::load_file(*path, selected)
+                          : YamlDocument::load_string("", "<defaults>", selected);
+  // Absent sections are created so that their defaults appear in the effective file.
+  if (doc.root().IsMap()) {
+    for (const auto& section : config_sections())
+      if (!doc.root()[section] || doc.root()[section].IsNull())
+        doc.root()[section] = YAML::Node(YAML::NodeType::Map);
+  }
+  Diagnostics diag(doc);
+  MapReader root(doc.root(), "", diag);
+  ConfigSpec spec;
+  spec.file = path.value_or("");
+  {
+    MapReader r = root.map("integrator", /*optional=*/true);
+    const std::string method = r.choice("method", {"adams", "bdf"}, "adams");
+    spec.integrator.method = method == "bdf" ? IntegratorSettings::Method::kBdf
+                                             : IntegratorSettings::Method::kAdams;
+    spec.integrator.rtol = r.number("rtol", 1e-9, in_range(1e-14, 1e-2));
+    spec.integrator.atol = r.number("atol", 1e-9, positive());
+    spec.integrator.max_steps = r.integer("max_steps", 100000, 1, 1000000000);
+    r.finish();
+  }
+  {
+    MapReader r = root.map("output", /*optional=*/true);
+    spec.output_dt_s = r.number("dt_s", 1.0, positive());
+    r.finish();
+  }
+  root.finish();
+  diag.throw_if_any();
+  spec.effective_yaml = doc.emit();
+  return spec;
+}
+
+}  // namespace wolf

@@ -1,0 +1,490 @@
+#include "wolf/io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace wolf {
+namespace {
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Sequence: return "a sequence";
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Null: return "nothing";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    default: return "an undefined value";
+  }
+}
+
+// Splits "agents[0].initial_state.r_DC_H_m" into {"agents", "[0]", "initial_state", ...}.
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> tokens;
+  std::string current;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const char c = path[i];
+    if (c == '.') {
+      if (!current.empty()) tokens.push_back(current);
+      current.clear();
+    } else if (c == '[') {
+      if (!current.empty()) tokens.push_back(current);
+      const auto close = path.find(']', i);
+      if (close == std::string::npos) return {};
+      tokens.push_back(path.substr(i, close - i + 1));
+      current.clear();
+      i = close;
+    } else {
+      current += c;
+    }
+  }
+  if (!current.empty()) tokens.push_back(current);
+  return tokens;
+}
+
+std::optional<long> parse_index(const std::string& token) {
+  std::string digits = token;
+  if (digits.size() >= 2 && digits.front() == '[' && digits.back() == ']')
+    digits = digits.substr(1, digits.size() - 2);
+  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return std::nullopt;
+  return std::stol(digits);
+}
+
+bool path_within(const std::string& path, const std::string& prefix) {
+  if (path.rfind(prefix, 0) != 0) return false;
+  return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
+}
+
+}  // namespace
+
+Override parse_override(const std::string& argument, int index) {
+  const std::string origin = "--set[" + std::to_string(index) + "]";
+  const auto eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError({{origin, 1, 1, "", "expected key.path=value, got '" + argument + "'"}});
+  return {argument.substr(0, eq), argument.substr(eq + 1), origin, static_cast<int>(eq) + 2};
+}
+
+YamlDocument YamlDocument::load_file(const std::string& path,
+                                     const std::vector<Override>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError({{path, 0, 0, "", "cannot open file"}});
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_string(text.str(), path, overrides);
+}
+
+YamlDocument YamlDocument::load_string(const std::string& text, const std::string& name,
+                                       const std::vector<Override>& overrides) {
+  YamlDocument doc;
+  doc.file_ = name;
+  try {
+    doc.root_ = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(
+        {{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
+  }
+  if (doc.root_.IsNull()) doc.root_ = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) doc.apply(o);
+  return doc;
+}
+
+void YamlDocument::apply(const Override& o) {
+  auto fail = [&](const std::string& message) {
+    throw InputError({{o.origin, 1, 1, o.path, message}});
+  };
+  const std::vector<std::string> tokens = split_path(o.path);
+  if (tokens.empty()) fail("malformed key path");
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::ParserException& e) {
+    throw InputError({{o.origin, 1, o.value_column + e.mark.column, o.path,
+                       "YAML syntax error in value: " + e.msg}});
+  }
+  YAML::Node current;
+  current.reset(root_);
+  std::string canonical;
+  for (std::size_t k = 0; k < tokens.size(); ++k) {
+    const std::string& token = tokens[k];
+    const bool last = k + 1 == tokens.size();
+    if (current.IsSequence()) {
+      std::optional<long> index = parse_index(token);
+      if (!index) {  // select an element by its `name`
+        for (std::size_t i = 0; i < current.size(); ++i) {
+          const YAML::Node element = current[i];
+          if (element.IsMap() && element["name"] && element["name"].IsScalar() &&
+              element["name"].Scalar() == token)
+            index = static_cast<long>(i);
+        }
+      }
+      if (!index || *index >= static_cast<long>(current.size()))
+        fail("no element '" + token + "' in '" + (canonical.empty() ? "<root>" : canonical) + "'");
+      canonical += "[" + std::to_string(*index) + "]";
+      if (last) {
+        current[static_cast<std::size_t>(*index)] = value;
+      } else {
+        YAML::Node next = current[static_cast<std::size_t>(*index)];
+        current.reset(next);
+      }
+      continue;
+    }
+    if (token.front() == '[') fail("'" + canonical + "' is not a sequence");
+    if (!current.IsMap() && !current.IsNull())
+      fail("'" + canonical + "' is a scalar and has no key '" + token + "'");
+    canonical += (canonical.empty() ? "" : ".") + token;
+    if (last) {
+      current[token] = value;
+    } else {
+      if (!current[token]) current[token] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = current[token];
+      current.reset(next);
+    }
+  }
+  overrides_.push_back({canonical, o});
+}
+
+Diagnostic YamlDocument::locate(const YAML::Node& node, const std::string& key_path,
+                                const std::string& message) const {
+  const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
+  for (auto it = overrides_.rbegin(); it != overrides_.rend(); ++it) {
+    if (!path_within(key_path, it->canonical_path)) continue;
+    const int column = it->spec.value_column + (mark.is_null() ? 0 : mark.column);
+    return {it->spec.origin, 1, column, key_path, message};
+  }
+  if (mark.is_null()) return {file_, 0, 0, key_path, message};
+  return {file_, mark.line + 1, mark.column + 1, key_path, message};
+}
+
+std::string YamlDocument::emit() const {
+  YAML::Emitter out;
+  out << root_;
+  return std::string(out.c_str()) + "\n";
+}
+
+void Diagnostics::add(const YAML::Node& node, const std::string& key_path,
+                      const std::string& message) {
+  list_.push_back(doc_.locate(node, key_path, message));
+}
+
+void Diagnostics::throw_if_any() const {
+  if (list_.empty()) return;
+  std::vector<Diagnostic> sorted = list_;
+  std::stable_sort(sorted.begin(), sorted.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    if (a.file != b.file) return a.file < b.file;
+    if (a.line != b.line) return a.line < b.line;
+    return a.column < b.column;
+  });
+  throw InputError(std::move(sorted));
+}
+
+NumberCheck positive() {
+  return [](double v) { return v > 0.0 ? "" : "must be positive, got " + format_number(v); };
+}
+
+NumberCheck non_negative() {
+  return [](double v) { return v >= 0.0 ? "" : "must be non-negative, got " + format_number(v); };
+}
+
+NumberCheck in_range(double lo, double hi) {
+  return [lo, hi](double v) {
+    return (v >= lo && v <= hi) ? std::string() : "must be in [" + format_number(lo) + ", " +
+                                                      format_number(hi) + "], got " +
+                                                      format_number(v);
+  };
+}
+
+NumberCheck in_half_open(double lo, double hi) {
+  return [lo, hi](double v) {
+    return (v >= lo && v < hi) ? std::string() : "must be in [" + format_number(lo) + ", " +
+                                                     format_number(hi) + "), got " +
+                                                     format_number(v);
+  };
+}
+
+std::optional<double> read_number(const YAML::Node& value, const std::string& path,
+                                  Diagnostics& diag) {
+  if (!value.IsScalar()) {
+    diag.add(value, path, "expected a number, got " + describe(value));
+    return std::nullopt;
+  }
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(value, v)) {
+    diag.add(value, path, "expected a number, got " + describe(value));
+    return std::nullopt;
+  }
+  if (!std::isfinite(v)) {
+    diag.add(value, path, "must be finite, got " + describe(value));
+    return std::nullopt;
+  }
+  return v;
+}
+
+MapReader::MapReader(YAML::Node node, std::string path, Diagnostics& diag, bool optional)
+    : path_(std::move(path)), diag_(diag) {
+  node_.reset(node);
+  if ((!node_.IsDefined() || node_.IsNull()) && optional) {
+    valid_ = false;
+    return;
+  }
+  if (!node_.IsMap()) {
+    diag_.add(node_, path_, "expected a mapping, got " + describe(node_));
+    valid_ = false;
+  }
+}
+
+std::string MapReader::child_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool MapReader::has(const std::string& key) const {
+  if (!valid_) return false;
+  const YAML::Node& n = node_;
+  return static_cast<bool>(n[key]);
+}
+
+YAML::Node MapReader::get(const std::string& key) {
+  known_.insert(key);
+  if (!valid_) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& n = node_;
+  return n[key];
+}
+
+void MapReader::error(const std::string& key, const std::string& message) {
+  const YAML::Node value = get(key);
+  diag_.add(value.IsDefined() ? value : node_, child_path(key), message);
+}
+
+void MapReader::error_here(const std::string& message) { diag_.add(node_, path_, message); }
+
+std::optional<double> MapReader::to_number(const YAML::Node& value, const std::string& path) {
+  return read_number(value, path, diag_);
+}
+
+double MapReader::number(const std::string& key, const NumberCheck& check) {
+  const YAML::Node value = get(key);
+  if (!valid_) return 0.0;
+  if (!value) {
+    diag_.add(node_, child_path(key), "missing required key");
+    return 0.0;
+  }
+  const auto v = to_number(value, child_path(key));
+  if (!v) return 0.0;
+  if (check) {
+    const std::string message = check(*v);
+    if (!message.empty()) diag_.add(value, child_path(key), message);
+  }
+  return *v;
+}
+
+double MapReader::number(const std::string& key, double default_value, const NumberCheck& check) {
+  if (valid_ && !has(key)) {
+    known_.insert(key);
+    node_[key] = default_value;
+    return default_value;
+  }
+  if (!valid_) {
+    known_.insert(key);
+    return default_value;
+  }
+  return number(key, check);
+}
+
+long MapReader::integer(const std::string& key, long lo, long hi) {
+  const YAML::Node value = get(key);
+  if (!valid_) return lo;
+  if (!value) {
+    diag_.add(node_, child_path(key), "missing required key");
+    return lo;
+  }
+  long v = 0;
+  if (!value.IsScalar() || !YAML::convert<long>::decode(value, v)) {
+    diag_.add(value, child_path(key), "expected an integer, got " + describe(value));
+    return lo;
+  }
+  if (v < lo || v > hi) {
+    diag_.add(value, child_path(key),
+              "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                  std::to_string(v));
+  }
+  return v;
+}
+
+long MapReader::integer(const std::string& key, long default_value, long lo, long hi) {
+  if (valid_ && !has(key)) {
+    known_.insert(key);
+    node_[key] = default_value;
+    return default_value;
+  }
+  if (!valid_) {
+    known_.insert(key);
+    return default_value;
+  }
+  return integer(key, lo, hi);
+}
+
+std::string MapReader::string(const std::string& key) {
+  const YAML::Node value = get(key);
+  if (!valid_) return {};
+  if (!value) {
+    diag_.add(node_, child_path(key), "missing required key");
+    return {};
+  }
+  if (!value.IsScalar()) {
+    diag_.add(value, child_path(key), "expected a string, got " + describe(value));
+    return {};
+  }
+  return value.Scalar();
+}
+
+std::string MapReader::choice(const std::string& key, const std::vector<std::string>& allowed,
+                              const std::string& default_value) {
+  if (valid_ && !has(key)) {
+    known_.insert(key);
+    if (default_value.empty()) {
+      diag_.add(node_, child_path(key), "missing required key");
+      return {};
+    }
+    node_[key] = default_value;
+    return default_value;
+  }
+  const std::string v = string(key);
+  if (!valid_ || v.empty()) return v;
+  if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    diag_.add(get(key), child_path(key), "must be one of " + list + "; got '" + v + "'");
+  }
+  return v;
+}
+
+Eigen::VectorXd MapReader::vector(const std::string& key, int size, const NumberCheck& check) {
+  const YAML::Node value = get(key);
+  const Eigen::VectorXd fallback = Eigen::VectorXd::Zero(std::max(size, 0));
+  if (!valid_) return fallback;
+  if (!value) {
+    diag_.add(node_, child_path(key), "missing required key");
+    return fallback;
+  }
+  if (!value.IsSequence()) {
+    diag_.add(value, child_path(key),
+              "expected a sequence of " + (size >= 0 ? std::to_string(size) + " " : "") +
+                  "numbers, got " + describe(value));
+    return fallback;
+  }
+  const int n = static_cast<int>(value.size());
+  if (size >= 0 && n != size) {
+    diag_.add(value, child_path(key),
+              "expected " + std::to_string(size) + " values, got " + std::to_string(n));
+    return fallback;
+  }
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) {
+    const std::string element_path = child_path(key) + "[" + std::to_string(i) + "]";
+    const auto x = to_number(value[static_cast<std::size_t>(i)], element_path);
+    v(i) = x.value_or(0.0);
+    if (x && check) {
+      const std::string message = check(*x);
+      if (!message.empty()) diag_.add(value[static_cast<std::size_t>(i)], element_path, message);
+    }
+  }
+  return v;
+}
+
+std::optional<Eigen::VectorXd> MapReader::optional_vector(const std::string& key, int size) {
+  known_.insert(key);
+  if (!has(key)) return std::nullopt;
+  return vector(key, size);
+}
+
+Eigen::MatrixXd MapReader::matrix(const std::string& key, int rows, int cols) {
+  const YAML::Node value = get(key);
+  const Eigen::MatrixXd fallback = Eigen::MatrixXd::Zero(std::max(rows, 0), std::max(cols, 0));
+  if (!valid_) return fallback;
+  if (!value) {
+    diag_.add(node_, child_path(key), "missing required key");
+    return fallback;
+  }
+  if (!value.IsSequence() || value.size() == 0) {
+    diag_.add(value, child_path(key),
+              "expected a matrix (a sequence of rows), got " + describe(value));
+    return fallback;
+  }
+  const int r = static_cast<int>(value.size());
+  if (rows >= 0 && r != rows) {
+    diag_.add(value, child_path(key),
+              "expected " + std::to_string(rows) + " rows, got " + std::to_string(r));
+    return fallback;
+  }
+  const YAML::Node first = value[0];
+  const int c = cols >= 0 ? cols : (first.IsSequence() ? static_cast<int>(first.size()) : 0);
+  Eigen::MatrixXd m = Eigen::MatrixXd::Zero(r, c);
+  bool ok = true;
+  for (int i = 0; i < r; ++i) {
+    const YAML::Node row = value[static_cast<std::size_t>(i)];
+    const std::string row_path = child_path(key) + "[" + std::to_string(i) + "]";
+    if (!row.IsSequence() || static_cast<int>(row.size()) != c) {
+      diag_.add(row, row_path,
+                "expected a row of " + std::to_string(c) + " numbers, got " +
+                    (row.IsSequence() ? std::to_string(row.size()) + " values" : describe(row)));
+      ok = false;
+      continue;
+    }
+    for (int j = 0; j < c; ++j) {
+      const auto x = to_number(row[static_cast<std::size_t>(j)],
+                               row_path + "[" + std::to_string(j) + "]");
+      if (!x) ok = false;
+      m(i, j) = x.value_or(0.0);
+    }
+  }
+  return ok ? m : fallback;
+}
+
+MapReader MapReader::map(const std::string& key, bool optional) {
+  const YAML::Node value = get(key);
+  if (valid_ && !value && !optional) diag_.add(node_, child_path(key), "missing required key");
+  return MapReader(value, child_path(key), diag_, /*optional=*/true);
+}
+
+std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::string& key,
+                                                                    bool optional) {
+  const YAML::Node value = get(key);
+  std::vector<std::pair<YAML::Node, std::string>> elements;
+  if (!valid_) return elements;
+  if (!value || value.IsNull()) {
+    if (!optional) diag_.add(node_, child_path(key), "missing required key");
+    return elements;
+  }
+  if (!value.IsSequence()) {
+    diag_.add(value, child_path(key), "expected a sequence, got " + describe(value));
+    return elements;
+  }
+  for (std::size_t i = 0; i < value.size(); ++i)
+    elements.emplace_back(value[i], child_path(key) + "[" + std::to_string(i) + "]");
+  return elements;
+}
+
+void MapReader::finish() {
+  if (!valid_) return;
+  std::set<std::string> seen;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.Scalar();
+    if (!seen.insert(key).second) {
+      diag_.add(kv.first, child_path(key), "duplicate key");
+      continue;
+    }
+    if (known_.count(key)) continue;
+    std::string allowed;
+    for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
+    diag_.add(kv.first, child_path(key), "unknown key (allowed: " + allowed + ")");
+  }
+}
+
+}  // namespace wolf

@@ -1,0 +1,3 @@
+add_library(wolf_runner src/build_agents.cpp src/run_file.cpp src/propagate_run.cpp)
+target_include_directories(wolf_runner PUBLIC include)
+target_link_libraries(wolf_runner PUBLIC wolf_io wolf_sim wolf_dynamics)

@@ -1,0 +1,31 @@
+#pragma once
+// Turns a validated scenario into models, control laws and initial states.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wolf/dynamics/chief_orbit.hpp"
+#include "wolf/dynamics/model.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/sim/control_law.hpp"
+
+namespace wolf {
+
+struct BuiltAgent {
+  std::string name;
+  std::string model_kind;  // "spacecraft", "double_integrator", "linear"
+  std::unique_ptr<DynamicsModel> model;
+  std::unique_ptr<ControlLaw> schedule;  // the scripted open-loop controls
+  Eigen::VectorXd x0;
+};
+
+struct BuiltScenario {
+  std::optional<ChiefOrbit> chief;
+  std::vector<BuiltAgent> agents;
+};
+
+BuiltScenario build_scenario(const ScenarioSpec& spec);
+const char* to_string(ModelKind kind);
+
+}  // namespace wolf

@@ -1,0 +1,26 @@
+#pragma once
+// Writes a run's result file (HDF5 schema v1, documented in README.md,
+// "Output format"). The file is written under a temporary name and renamed
+// onto `path` only after every dataset and the `complete` flag are written.
+#include <cstdint>
+#include <string>
+
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+#include "wolf/sim/truth_simulator.hpp"
+
+namespace wolf {
+
+struct RunRecord {
+  const ScenarioSpec* scenario = nullptr;
+  const ConfigSpec* config = nullptr;
+  const BuiltScenario* built = nullptr;
+  const TruthResult* truth = nullptr;
+  std::uint64_t seed = 0;
+  std::string mode;
+  double wall_time_s = 0.0;
+};
+
+void write_run_file(const std::string& path, const RunRecord& record);
+
+}  // namespace wolf

@@ -1,0 +1,45 @@
+#include "wolf/runner/build_agents.hpp"
+
+#include "wolf/dynamics/linear_model.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
+
+namespace wolf {
+
+const char* to_string(ModelKind kind) {
+  switch (kind) {
+    case ModelKind::kSpacecraft: return "spacecraft";
+    case ModelKind::kDoubleIntegrator: return "double_integrator";
+    case ModelKind::kLinear: return "linear";
+  }
+  return "unknown";
+}
+
+BuiltScenario build_scenario(const ScenarioSpec& spec) {
+  BuiltScenario built;
+  if (spec.chief) built.chief.emplace(*spec.chief);
+  for (const AgentSpec& a : spec.agents) {
+    BuiltAgent agent;
+    agent.name = a.name;
+    agent.model_kind = to_string(a.model);
+    switch (a.model) {
+      case ModelKind::kSpacecraft:
+        agent.model = make_spacecraft_model(*built.chief, a.spacecraft);
+        break;
+      case ModelKind::kDoubleIntegrator:
+        agent.model = std::make_unique<LinearModel>(make_double_integrator(a.dim));
+        break;
+      case ModelKind::kLinear:
+        agent.model = std::make_unique<LinearModel>(a.A, a.B);
+        break;
+    }
+    std::vector<PiecewiseConstantControl::Segment> segments;
+    for (const auto& s : a.schedule) segments.push_back({s.t_start_s, s.t_end_s, s.u});
+    agent.schedule =
+        std::make_unique<PiecewiseConstantControl>(agent.model->control_dim(), std::move(segments));
+    agent.x0 = a.x0;
+    built.agents.push_back(std::move(agent));
+  }
+  return built;
+}
+
+}  // namespace wolf

@@ -1,0 +1,72 @@
+#pragma once
+// Truth propagation of all agents with SUNDIALS CVODE.
+//
+// The agents' states are integrated together (feedback laws and coupled
+// augmented states may read any part of the joint state later). Each agent's
+// plant sees u + d, where u comes from its control law and d from its
+// disturbance, both evaluated inside the right-hand side. The integration
+// restarts (CVodeReInit) at every breakpoint of a law, so each interval sees
+// one zero-order-hold segment, and at every event (MRP shadow-set switch).
+//
+// Numerical outcomes are returned as a typed status; exceptions thrown inside
+// callbacks are captured, never propagated through CVODE's C frames, and
+// rethrown after CVODE returns.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "wolf/dynamics/model.hpp"
+#include "wolf/sim/control_law.hpp"
+
+namespace wolf {
+
+struct IntegratorSettings {
+  enum class Method { kAdams, kBdf };
+  Method method = Method::kAdams;
+  double rtol = 1e-9;
+  double atol = 1e-9;
+  long max_steps = 100000;  // per output interval
+};
+
+enum class SimStatus {
+  kSuccess,
+  kTooMuchWork,
+  kTooMuchAccuracy,
+  kErrorTestFailure,
+  kConvergenceFailure,
+  kRhsFailure,
+  kEventFailure,
+  kNonFiniteState,
+  kSolverFailure,
+};
+const char* to_string(SimStatus status);
+
+struct TruthAgent {
+  const DynamicsModel* model = nullptr;
+  const ControlLaw* control = nullptr;          // required
+  const Disturbance* disturbance = nullptr;     // optional: none means d = 0
+  Eigen::VectorXd x0;
+};
+
+struct AgentTrajectory {
+  Eigen::MatrixXd x;  // K x n, one row per output time
+  Eigen::MatrixXd u;  // K x m, control applied (law output)
+  Eigen::MatrixXd d;  // K x m, disturbance applied
+};
+
+struct TruthResult {
+  SimStatus status = SimStatus::kSuccess;
+  std::string message;  // empty on success
+  double t_reached_s = 0.0;
+  Eigen::VectorXd t_s;  // K output times (only those reached)
+  std::vector<AgentTrajectory> agents;
+  long steps = 0;
+  int events = 0;  // shadow-set switches and other state events
+};
+
+// Propagates from t0 to tf, recording at t0 + j dt_out and at tf.
+// Throws std::invalid_argument on inconsistent agents or times.
+TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0_s, double tf_s,
+                           double dt_out_s, const IntegratorSettings& settings);
+
+}  // namespace wolf
