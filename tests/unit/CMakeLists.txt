@@ -1,1 +1,10 @@
+function(wolf_unit_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
 
+wolf_unit_test(test_relative_orbit wolf_sim wolf_dynamics)
+wolf_unit_test(test_attitude wolf_sim wolf_dynamics)
+wolf_unit_test(test_jacobians wolf_dynamics)
+wolf_unit_test(test_truth_simulator wolf_sim wolf_dynamics)
