@@ -77,8 +77,9 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 0;
   bool quiet = false;
   CLI::App* run = app.add_subcommand(
-      "run", "Run a scenario: propagate every agent's scripted controls through the truth "
-             "simulation and write an HDF5 result file");
+      "run",
+      "Run a scenario: propagate every agent's scripted controls through the truth "
+      "simulation and write an HDF5 result file");
   add_input_options(*run, run_in);
   run->add_option("-o,--output", output, "Result file (HDF5); default: <scenario stem>.h5");
   run->add_option("--seed", seed,
@@ -107,8 +108,8 @@ int main(int argc, char** argv) {
   try {
     if (validate->parsed()) {
       const LoadedInput in = load(validate_in);
-      std::cout << validate_in.scenario << ": valid (" << in.scenario.agents.size()
-                << " agents, " << in.scenario.duration_s << " s)\n";
+      std::cout << validate_in.scenario << ": valid (" << in.scenario.agents.size() << " agents, "
+                << in.scenario.duration_s << " s)\n";
       return 0;
     }
     const LoadedInput in = load(run_in);

@@ -1,1 +1,8 @@
+add_executable(test_run_file test_run_file.cpp)
+target_link_libraries(test_run_file PRIVATE wolf_runner GTest::gtest_main)
+gtest_discover_tests(test_run_file DISCOVERY_TIMEOUT 60)
 
+# Command-line behaviour: exit codes 0 / 1 / 2, located errors, a file h5py reads.
+add_test(NAME cli_exit_codes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:wolf>
+                 ${PROJECT_SOURCE_DIR})

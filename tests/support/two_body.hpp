@@ -21,16 +21,16 @@ inline InertialState kepler_propagate(double mu, const InertialState& s0, double
   // n dt = dE - (1 - r0/a) sin dE + sigma0 / sqrt(a) (1 - cos dE)
   double dE = n * dt;
   for (int i = 0; i < 100; ++i) {
-    const double F = dE - (1.0 - r0 / a) * std::sin(dE) +
-                     sigma0 / std::sqrt(a) * (1.0 - std::cos(dE)) - n * dt;
+    const double F =
+        dE - (1.0 - r0 / a) * std::sin(dE) + sigma0 / std::sqrt(a) * (1.0 - std::cos(dE)) - n * dt;
     const double dF = 1.0 - (1.0 - r0 / a) * std::cos(dE) + sigma0 / std::sqrt(a) * std::sin(dE);
     dE -= F / dF;
     if (std::abs(F) < 1e-15) break;
   }
   const double r = a + (r0 - a) * std::cos(dE) + sigma0 * std::sqrt(a) * std::sin(dE);
   const double f = 1.0 - a / r0 * (1.0 - std::cos(dE));
-  const double g = a * sigma0 / std::sqrt(mu) * (1.0 - std::cos(dE)) +
-                   r0 * std::sqrt(a / mu) * std::sin(dE);
+  const double g =
+      a * sigma0 / std::sqrt(mu) * (1.0 - std::cos(dE)) + r0 * std::sqrt(a / mu) * std::sin(dE);
   const double fdot = -std::sqrt(mu * a) / (r * r0) * std::sin(dE);
   const double gdot = 1.0 - a / r * (1.0 - std::cos(dE));
   return {f * s0.r + g * s0.v, fdot * s0.r + gdot * s0.v};

@@ -41,7 +41,8 @@ TEST(Mrp, KinematicsMatchDcmRate) {
   const Eigen::Vector3d sigma(0.2, -0.3, 0.1), omega(0.05, 0.02, -0.04);
   const Eigen::Vector3d sigma_dot = 0.25 * mrp::kinematics_matrix(sigma) * omega;
   const double h = 1e-6;
-  const Eigen::Matrix3d dC = (mrp::dcm_BN(sigma + h * sigma_dot) - mrp::dcm_BN(sigma - h * sigma_dot)) / (2 * h);
+  const Eigen::Matrix3d dC =
+      (mrp::dcm_BN(sigma + h * sigma_dot) - mrp::dcm_BN(sigma - h * sigma_dot)) / (2 * h);
   EXPECT_LT((dC + mrp::skew(omega) * mrp::dcm_BN(sigma)).norm(), 1e-9);
 }
 
@@ -55,8 +56,8 @@ TEST(Attitude, TorqueFreeMotionConservesEnergyAndInertialMomentumAcrossSwitches)
   IntegratorSettings settings;
   settings.rtol = 1e-12;
   settings.atol = 1e-12;
-  const TruthResult truth = simulate_truth({{&model, &no_torque, nullptr, x0}}, 0.0, 300.0, 0.5,
-                                           settings);
+  const TruthResult truth =
+      simulate_truth({{&model, &no_torque, nullptr, x0}}, 0.0, 300.0, 0.5, settings);
   ASSERT_EQ(truth.status, SimStatus::kSuccess) << truth.message;
   EXPECT_GE(truth.events, 3);  // |sigma| crossed 1 several times
 

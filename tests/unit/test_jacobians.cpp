@@ -45,16 +45,17 @@ std::vector<Case> cases() {
   Eigen::VectorXd x6(6), u3(3), x12(12), u6(6);
   x6 << 150.0, -320.0, 45.0, 0.12, -0.3, 0.05;
   u3 << 0.3, -0.5, 0.2;
-  c.push_back({"relative_orbit_elliptic", std::make_shared<RelativeOrbitModel>(elliptic_chief(), 80.0),
-               x6, u3, 1234.5});
+  c.push_back({"relative_orbit_elliptic",
+               std::make_shared<RelativeOrbitModel>(elliptic_chief(), 80.0), x6, u3, 1234.5});
   Eigen::VectorXd xa(6);
   xa << 0.3, -0.5, 0.2, 0.05, -0.02, 0.03;
   c.push_back({"attitude", std::make_shared<AttitudeModel>(inertia()), xa, u3, 0.0});
   x12 << x6, xa;
   u6 << u3, 0.01, -0.02, 0.03;
-  c.push_back({"spacecraft", std::shared_ptr<DynamicsModel>(make_spacecraft_model(
-                                 elliptic_chief(), {100.0, inertia()})),
-               x12, u6, 400.0});
+  c.push_back(
+      {"spacecraft",
+       std::shared_ptr<DynamicsModel>(make_spacecraft_model(elliptic_chief(), {100.0, inertia()})),
+       x12, u6, 400.0});
   Eigen::MatrixXd A(3, 3), B(3, 2);
   A << 0.0, 1.0, 0.0, -2.0, -0.1, 0.5, 0.3, 0.0, -1.0;
   B << 0.0, 1.0, 1.0, 0.0, 0.5, -0.5;
@@ -65,8 +66,8 @@ std::vector<Case> cases() {
   Eigen::VectorXd xd(4), ud(2);
   xd << 1.0, 2.0, -0.3, 0.4;
   ud << 0.2, -0.1;
-  c.push_back({"double_integrator", std::make_shared<LinearModel>(make_double_integrator(2)), xd,
-               ud, 0.0});
+  c.push_back(
+      {"double_integrator", std::make_shared<LinearModel>(make_double_integrator(2)), xd, ud, 0.0});
   std::vector<std::unique_ptr<AugmentedState>> aug;
   aug.push_back(std::make_unique<ThrustImpulseState>(0, 1e-3));
   Eigen::VectorXd x13(13);
@@ -78,7 +79,9 @@ std::vector<Case> cases() {
   return c;
 }
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class ModelJacobians : public ::testing::TestWithParam<Case> {};
 
@@ -101,9 +104,13 @@ TEST_P(ModelJacobians, MatchCentralDifferences) {
     return xd;
   };
   EXPECT_LE(test::worst_excess(A, test::central_difference(f_of_x, c.x), 1e-10, 1e-6), 0.0)
-      << "A =\n" << A << "\nFD =\n" << test::central_difference(f_of_x, c.x);
+      << "A =\n"
+      << A << "\nFD =\n"
+      << test::central_difference(f_of_x, c.x);
   EXPECT_LE(test::worst_excess(B, test::central_difference(f_of_u, c.u), 1e-10, 1e-6), 0.0)
-      << "B =\n" << B << "\nFD =\n" << test::central_difference(f_of_u, c.u);
+      << "B =\n"
+      << B << "\nFD =\n"
+      << test::central_difference(f_of_u, c.u);
 }
 
 TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
@@ -133,10 +140,12 @@ TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
     };
     const Eigen::MatrixXd Ad_fd = test::central_difference4(F_of_x, c.x, fd_step);
     const Eigen::MatrixXd Bd_fd = test::central_difference4(F_of_u, c.u, fd_step);
-    EXPECT_LE(test::worst_excess(Ad, Ad_fd, 1e-8, 1e-6), 0.0)
-        << "h=" << h << "\nAd =\n" << Ad << "\nFD =\n" << Ad_fd;
-    EXPECT_LE(test::worst_excess(Bd, Bd_fd, 1e-8, 1e-6), 0.0)
-        << "h=" << h << "\nBd =\n" << Bd << "\nFD =\n" << Bd_fd;
+    EXPECT_LE(test::worst_excess(Ad, Ad_fd, 1e-8, 1e-6), 0.0) << "h=" << h << "\nAd =\n"
+                                                              << Ad << "\nFD =\n"
+                                                              << Ad_fd;
+    EXPECT_LE(test::worst_excess(Bd, Bd_fd, 1e-8, 1e-6), 0.0) << "h=" << h << "\nBd =\n"
+                                                              << Bd << "\nFD =\n"
+                                                              << Bd_fd;
   }
 }
 

@@ -51,8 +51,7 @@ TEST_P(RelativeVsTwoBody, MatchesTwoInertialOrbitsWithinOneMillimetreOverAnOrbit
 
   const ChiefState c0 = chief.at(0.0);
   const test::InertialState chief0{c0.r_CN_N, c0.v_CN_N};
-  const test::InertialState deputy0 =
-      test::from_hill(chief0, {x0.head<3>(), x0.tail<3>()});
+  const test::InertialState deputy0 = test::from_hill(chief0, {x0.head<3>(), x0.tail<3>()});
   double worst_m = 0.0;
   for (Eigen::Index k = 0; k < truth.t_s.size(); ++k) {
     const double t = truth.t_s(k);

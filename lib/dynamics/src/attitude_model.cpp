@@ -41,12 +41,12 @@ void AttitudeModel::jacobians(double /*t*/, const VecRef& x, const VecRef& /*u*/
   const Eigen::Vector3d omega = x.segment<3>(3);
   const Eigen::Matrix3d I3 = Eigen::Matrix3d::Identity();
   A.setZero();
-  // d/dsigma of B(sigma) omega = -2 omega sigma' - 2 [omega x] + 2 (sigma'omega) I + 2 sigma omega'.
+  // d/dsigma of B(sigma) omega = -2 omega sigma' - 2 [omega x] + 2 (sigma'omega) I + 2 sigma
+  // omega'.
   A.block<3, 3>(0, 0) = 0.25 * (-2.0 * omega * sigma.transpose() - 2.0 * mrp::skew(omega) +
                                 2.0 * sigma.dot(omega) * I3 + 2.0 * sigma * omega.transpose());
   A.block<3, 3>(0, 3) = 0.25 * mrp::kinematics_matrix(sigma);
-  A.block<3, 3>(3, 3) =
-      inertia_inv_ * (-mrp::skew(omega) * inertia_ + mrp::skew(inertia_ * omega));
+  A.block<3, 3>(3, 3) = inertia_inv_ * (-mrp::skew(omega) * inertia_ + mrp::skew(inertia_ * omega));
   B.setZero();
   B.block<3, 3>(3, 0) = inertia_inv_;
 }

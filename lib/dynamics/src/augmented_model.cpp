@@ -46,9 +46,7 @@ void AugmentedModel::apply_event(int index, VecOut x) const {
 }
 
 ThrustImpulseState::ThrustImpulseState(int thrust_offset, double epsilon_N)
-    : thrust_offset_(thrust_offset),
-      epsilon_N_(epsilon_N),
-      layout_({{"impulse_N_s", 1, "N s"}}) {
+    : thrust_offset_(thrust_offset), epsilon_N_(epsilon_N), layout_({{"impulse_N_s", 1, "N s"}}) {
   if (!(epsilon_N > 0.0)) throw std::invalid_argument("smoothing epsilon must be positive");
 }
 

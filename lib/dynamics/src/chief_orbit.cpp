@@ -1,7 +1,6 @@
 #include "wolf/dynamics/chief_orbit.hpp"
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -38,7 +37,8 @@ double eccentric_anomaly(double mean_anomaly, double e) {
 
 ChiefOrbit::ChiefOrbit(const KeplerElements& el) : elements_(el) {
   if (!(el.mu_m3_s2 > 0.0)) throw std::invalid_argument("mu must be positive");
-  if (!(el.semi_major_axis_m > 0.0)) throw std::invalid_argument("semi-major axis must be positive");
+  if (!(el.semi_major_axis_m > 0.0))
+    throw std::invalid_argument("semi-major axis must be positive");
   if (!(el.eccentricity >= 0.0 && el.eccentricity < 1.0))
     throw std::invalid_argument("eccentricity must be in [0, 1)");
   const double e = el.eccentricity;
@@ -50,7 +50,9 @@ ChiefOrbit::ChiefOrbit(const KeplerElements& el) : elements_(el) {
   dcm_NP_ = rot3(el.raan_rad) * rot1(el.inclination_rad) * rot3(el.arg_periapsis_rad);
 }
 
-double ChiefOrbit::period_s() const { return 2.0 * std::numbers::pi / mean_motion_; }
+double ChiefOrbit::period_s() const {
+  return 2.0 * std::numbers::pi / mean_motion_;
+}
 
 ChiefState ChiefOrbit::at(double t_s) const {
   const double e = elements_.eccentricity;
@@ -68,8 +70,8 @@ ChiefState ChiefOrbit::at(double t_s) const {
   s.theta_ddot_rad_s2 = -2.0 * s.radius_rate_m_s * s.theta_dot_rad_s / s.radius_m;
 
   const Eigen::Vector3d r_P(s.radius_m * std::cos(nu), s.radius_m * std::sin(nu), 0.0);
-  const Eigen::Vector3d v_P(-std::sqrt(mu / p) * std::sin(nu), std::sqrt(mu / p) * (e + std::cos(nu)),
-                            0.0);
+  const Eigen::Vector3d v_P(-std::sqrt(mu / p) * std::sin(nu),
+                            std::sqrt(mu / p) * (e + std::cos(nu)), 0.0);
   s.r_CN_N = dcm_NP_ * r_P;
   s.v_CN_N = dcm_NP_ * v_P;
   const Eigen::Vector3d o_r = s.r_CN_N.normalized();

@@ -1,7 +1,6 @@
 #include "wolf/dynamics/mrp.hpp"
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 
 namespace wolf::mrp {
@@ -24,7 +23,9 @@ Eigen::Matrix3d kinematics_matrix(const Eigen::Vector3d& sigma) {
          2.0 * sigma * sigma.transpose();
 }
 
-Eigen::Vector3d shadow(const Eigen::Vector3d& sigma) { return -sigma / sigma.squaredNorm(); }
+Eigen::Vector3d shadow(const Eigen::Vector3d& sigma) {
+  return -sigma / sigma.squaredNorm();
+}
 
 Eigen::Vector3d from_axis_angle(const Eigen::Vector3d& axis, double angle_rad) {
   return axis.normalized() * std::tan(angle_rad / 4.0);

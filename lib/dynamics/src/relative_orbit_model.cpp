@@ -49,8 +49,8 @@ void RelativeOrbitModel::jacobians(double t, const VecRef& x, const VecRef& /*u*
   A.setZero();
   A.block<3, 3>(0, 3).setIdentity();
   // Gravity gradient: d/dr of -mu R / |R|^3.
-  A.block<3, 3>(3, 0) = -mu / rd3 *
-                        (Eigen::Matrix3d::Identity() - 3.0 * r_DN * r_DN.transpose() / (rd * rd));
+  A.block<3, 3>(3, 0) =
+      -mu / rd3 * (Eigen::Matrix3d::Identity() - 3.0 * r_DN * r_DN.transpose() / (rd * rd));
   A(3, 0) += w * w;
   A(3, 1) += wd;
   A(4, 0) -= wd;

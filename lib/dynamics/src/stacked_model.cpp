@@ -25,8 +25,7 @@ void StackedModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut x
   }
 }
 
-void StackedModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A,
-                             MatOut B) const {
+void StackedModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const {
   A.setZero();
   B.setZero();
   for (std::size_t i = 0; i < parts_.size(); ++i) {

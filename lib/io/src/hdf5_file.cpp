@@ -33,7 +33,9 @@ class Handle {
   herr_t (*close_)(hid_t);
 };
 
-void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_hdf5_errors() {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 void check(herr_t status, const std::string& what) {
   if (status < 0) throw RunError("HDF5: " + what);
@@ -76,8 +78,7 @@ void write_attribute(hid_t file, const std::string& object, const std::string& n
                      hid_t space, const void* data) {
   const Handle obj = open_attribute_target(file, object);
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
-  Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT),
-              H5Aclose);
+  Handle attr(H5Acreate2(obj.get(), name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   if (!attr.valid()) throw RunError("HDF5: cannot create attribute " + object + "@" + name);
   check(H5Awrite(attr.get(), type, data), "cannot write attribute " + object + "@" + name);
 }
@@ -181,8 +182,7 @@ Eigen::MatrixXd Hdf5Reader::read_matrix(const std::string& path) const {
   return m;
 }
 
-std::string Hdf5Reader::string_attribute(const std::string& object,
-                                         const std::string& name) const {
+std::string Hdf5Reader::string_attribute(const std::string& object, const std::string& name) const {
   const auto values = string_list_attribute(object, name);
   if (values.size() != 1) throw RunError("HDF5: attribute " + object + "@" + name + " not scalar");
   return values.front();
@@ -231,7 +231,8 @@ void AtomicOutputPath::commit() {
 void check_output_writable(const std::string& path) {
   namespace fs = std::filesystem;
   const fs::path target(path);
-  if (target.filename().empty()) throw InputError({{path, 0, 0, "", "output path names a directory"}});
+  if (target.filename().empty())
+    throw InputError({{path, 0, 0, "", "output path names a directory"}});
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
   if (!fs::is_directory(dir, ec))

@@ -79,8 +79,8 @@ void check_segment_bounds(MapReader& s, const AgentSpec& a, const Eigen::VectorX
   if (a.model != ModelKind::kSpacecraft) return;
   const double thrust = u.segment<3>(0).norm(), torque = u.segment<3>(3).norm();
   if (thrust > a.thrust_max_N * (1.0 + 1e-12))
-    s.error("thrust_H_N", "norm " + std::to_string(thrust) + " N exceeds thrust_max_N = " +
-                              std::to_string(a.thrust_max_N) + " N");
+    s.error("thrust_H_N", "norm " + std::to_string(thrust) +
+                              " N exceeds thrust_max_N = " + std::to_string(a.thrust_max_N) + " N");
   if (torque > a.torque_max_N_m * (1.0 + 1e-12))
     s.error("torque_B_N_m", "norm " + std::to_string(torque) + " N m exceeds torque_max_N_m = " +
                                 std::to_string(a.torque_max_N_m) + " N m");
@@ -97,8 +97,8 @@ std::vector<ControlSegmentSpec> read_schedule(MapReader& agent, const AgentSpec&
     if (seg.t_end_s <= seg.t_start_s)
       s.error("t_end_s", "must be greater than t_start_s (" + std::to_string(seg.t_start_s) + ")");
     if (seg.t_end_s > duration_s && duration_s > 0.0)
-      s.error("t_end_s", "segment ends after the scenario duration (" +
-                             std::to_string(duration_s) + " s)");
+      s.error("t_end_s",
+              "segment ends after the scenario duration (" + std::to_string(duration_s) + " s)");
     seg.u = Eigen::VectorXd::Zero(controls.size());
     int offset = 0;
     for (const auto& b : controls.blocks()) {
@@ -152,6 +152,10 @@ AgentSpec read_agent(MapReader r, double duration_s) {
     a.B = r.matrix("B", n, -1);
     a.x0 = r.vector("x0", n);
     controls = VectorLayout({{"u", static_cast<int>(a.B.cols()), "1"}});
+  } else {
+    // Without a known model the other keys cannot be interpreted; the model
+    // error has been reported.
+    return a;
   }
   a.schedule = read_schedule(r, a, controls, duration_s);
   r.finish();
@@ -220,8 +224,8 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   {
     MapReader r = root.map("integrator", /*optional=*/true);
     const std::string method = r.choice("method", {"adams", "bdf"}, "adams");
-    spec.integrator.method = method == "bdf" ? IntegratorSettings::Method::kBdf
-                                             : IntegratorSettings::Method::kAdams;
+    spec.integrator.method =
+        method == "bdf" ? IntegratorSettings::Method::kBdf : IntegratorSettings::Method::kAdams;
     spec.integrator.rtol = r.number("rtol", 1e-9, in_range(1e-14, 1e-2));
     spec.integrator.atol = r.number("atol", 1e-9, positive());
     spec.integrator.max_steps = r.integer("max_steps", 100000, 1, 1000000000);

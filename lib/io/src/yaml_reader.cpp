@@ -17,11 +17,16 @@ std::string format_number(double v) {
 
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Sequence: return "a sequence";
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Null: return "nothing";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    default: return "an undefined value";
+    case YAML::NodeType::Sequence:
+      return "a sequence";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Null:
+      return "nothing";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "an undefined value";
   }
 }
 
@@ -159,7 +164,8 @@ Diagnostic YamlDocument::locate(const YAML::Node& node, const std::string& key_p
     const int column = it->spec.value_column + (mark.is_null() ? 0 : mark.column);
     return {it->spec.origin, 1, column, key_path, message};
   }
-  if (mark.is_null()) return {file_, 0, 0, key_path, message};
+  // Nodes without a mark (an empty file's root) point at the start of the file.
+  if (mark.is_null()) return {file_, 1, 1, key_path, message};
   return {file_, mark.line + 1, mark.column + 1, key_path, message};
 }
 
@@ -195,17 +201,17 @@ NumberCheck non_negative() {
 
 NumberCheck in_range(double lo, double hi) {
   return [lo, hi](double v) {
-    return (v >= lo && v <= hi) ? std::string() : "must be in [" + format_number(lo) + ", " +
-                                                      format_number(hi) + "], got " +
-                                                      format_number(v);
+    return (v >= lo && v <= hi) ? std::string()
+                                : "must be in [" + format_number(lo) + ", " + format_number(hi) +
+                                      "], got " + format_number(v);
   };
 }
 
 NumberCheck in_half_open(double lo, double hi) {
   return [lo, hi](double v) {
-    return (v >= lo && v < hi) ? std::string() : "must be in [" + format_number(lo) + ", " +
-                                                     format_number(hi) + "), got " +
-                                                     format_number(v);
+    return (v >= lo && v < hi) ? std::string()
+                               : "must be in [" + format_number(lo) + ", " + format_number(hi) +
+                                     "), got " + format_number(v);
   };
 }
 
@@ -262,7 +268,9 @@ void MapReader::error(const std::string& key, const std::string& message) {
   diag_.add(value.IsDefined() ? value : node_, child_path(key), message);
 }
 
-void MapReader::error_here(const std::string& message) { diag_.add(node_, path_, message); }
+void MapReader::error_here(const std::string& message) {
+  diag_.add(node_, path_, message);
+}
 
 std::optional<double> MapReader::to_number(const YAML::Node& value, const std::string& path) {
   return read_number(value, path, diag_);
@@ -438,8 +446,8 @@ Eigen::MatrixXd MapReader::matrix(const std::string& key, int rows, int cols) {
       continue;
     }
     for (int j = 0; j < c; ++j) {
-      const auto x = to_number(row[static_cast<std::size_t>(j)],
-                               row_path + "[" + std::to_string(j) + "]");
+      const auto x =
+          to_number(row[static_cast<std::size_t>(j)], row_path + "[" + std::to_string(j) + "]");
       if (!x) ok = false;
       m(i, j) = x.value_or(0.0);
     }

@@ -7,9 +7,12 @@ namespace wolf {
 
 const char* to_string(ModelKind kind) {
   switch (kind) {
-    case ModelKind::kSpacecraft: return "spacecraft";
-    case ModelKind::kDoubleIntegrator: return "double_integrator";
-    case ModelKind::kLinear: return "linear";
+    case ModelKind::kSpacecraft:
+      return "spacecraft";
+    case ModelKind::kDoubleIntegrator:
+      return "double_integrator";
+    case ModelKind::kLinear:
+      return "linear";
   }
   return "unknown";
 }

@@ -44,12 +44,13 @@ RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config
   const auto start = std::chrono::steady_clock::now();
   const BuiltScenario built = build_scenario(scenario);
   std::vector<TruthAgent> agents;
-  for (const auto& a : built.agents) agents.push_back({a.model.get(), a.schedule.get(), nullptr, a.x0});
+  for (const auto& a : built.agents)
+    agents.push_back({a.model.get(), a.schedule.get(), nullptr, a.x0});
   const TruthResult truth =
       simulate_truth(agents, 0.0, scenario.duration_s, config.output_dt_s, config.integrator);
   if (truth.status != SimStatus::kSuccess) {
-    throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) +
-                   " s (" + to_string(truth.status) + "): " + truth.message);
+    throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
+                   to_string(truth.status) + "): " + truth.message);
   }
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

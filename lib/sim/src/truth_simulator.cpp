@@ -17,15 +17,24 @@ namespace wolf {
 
 const char* to_string(SimStatus status) {
   switch (status) {
-    case SimStatus::kSuccess: return "success";
-    case SimStatus::kTooMuchWork: return "too_much_work";
-    case SimStatus::kTooMuchAccuracy: return "too_much_accuracy";
-    case SimStatus::kErrorTestFailure: return "error_test_failure";
-    case SimStatus::kConvergenceFailure: return "convergence_failure";
-    case SimStatus::kRhsFailure: return "rhs_failure";
-    case SimStatus::kEventFailure: return "event_failure";
-    case SimStatus::kNonFiniteState: return "non_finite_state";
-    case SimStatus::kSolverFailure: return "solver_failure";
+    case SimStatus::kSuccess:
+      return "success";
+    case SimStatus::kTooMuchWork:
+      return "too_much_work";
+    case SimStatus::kTooMuchAccuracy:
+      return "too_much_accuracy";
+    case SimStatus::kErrorTestFailure:
+      return "error_test_failure";
+    case SimStatus::kConvergenceFailure:
+      return "convergence_failure";
+    case SimStatus::kRhsFailure:
+      return "rhs_failure";
+    case SimStatus::kEventFailure:
+      return "event_failure";
+    case SimStatus::kNonFiniteState:
+      return "non_finite_state";
+    case SimStatus::kSolverFailure:
+      return "solver_failure";
   }
   return "unknown";
 }
@@ -184,16 +193,23 @@ void cvode_error_handler(int, const char*, const char* function, char* msg, void
 
 SimStatus status_from_flag(int flag) {
   switch (flag) {
-    case CV_TOO_MUCH_WORK: return SimStatus::kTooMuchWork;
-    case CV_TOO_MUCH_ACC: return SimStatus::kTooMuchAccuracy;
-    case CV_ERR_FAILURE: return SimStatus::kErrorTestFailure;
-    case CV_CONV_FAILURE: return SimStatus::kConvergenceFailure;
+    case CV_TOO_MUCH_WORK:
+      return SimStatus::kTooMuchWork;
+    case CV_TOO_MUCH_ACC:
+      return SimStatus::kTooMuchAccuracy;
+    case CV_ERR_FAILURE:
+      return SimStatus::kErrorTestFailure;
+    case CV_CONV_FAILURE:
+      return SimStatus::kConvergenceFailure;
     case CV_RHSFUNC_FAIL:
     case CV_FIRST_RHSFUNC_ERR:
     case CV_REPTD_RHSFUNC_ERR:
-    case CV_UNREC_RHSFUNC_ERR: return SimStatus::kRhsFailure;
-    case CV_RTFUNC_FAIL: return SimStatus::kEventFailure;
-    default: return SimStatus::kSolverFailure;
+    case CV_UNREC_RHSFUNC_ERR:
+      return SimStatus::kRhsFailure;
+    case CV_RTFUNC_FAIL:
+      return SimStatus::kEventFailure;
+    default:
+      return SimStatus::kSolverFailure;
   }
 }
 
@@ -340,7 +356,8 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
     std::vector<int> direction(static_cast<std::size_t>(sys.event_count()), 1);
     flag |= CVodeSetRootDirection(mem.get(), direction.data());
   }
-  if (flag != CV_SUCCESS) return fail(SimStatus::kSolverFailure, "CVODE setup failed: " + cvode_message, t0);
+  if (flag != CV_SUCCESS)
+    return fail(SimStatus::kSolverFailure, "CVODE setup failed: " + cvode_message, t0);
 
   std::vector<int> root_info(static_cast<std::size_t>(sys.event_count()));
   double t = t0;

@@ -21,12 +21,12 @@ struct KeplerElements {
 };
 
 struct ChiefState {
-  double radius_m = 0.0;           // r_C
-  double radius_rate_m_s = 0.0;    // dr_C/dt
-  double theta_dot_rad_s = 0.0;    // true-latitude rate (orbit rate)
-  double theta_ddot_rad_s2 = 0.0;  // -2 rdot thetadot / r
-  Eigen::Vector3d r_CN_N = Eigen::Vector3d::Zero();  // inertial position
-  Eigen::Vector3d v_CN_N = Eigen::Vector3d::Zero();  // inertial velocity
+  double radius_m = 0.0;                                 // r_C
+  double radius_rate_m_s = 0.0;                          // dr_C/dt
+  double theta_dot_rad_s = 0.0;                          // true-latitude rate (orbit rate)
+  double theta_ddot_rad_s2 = 0.0;                        // -2 rdot thetadot / r
+  Eigen::Vector3d r_CN_N = Eigen::Vector3d::Zero();      // inertial position
+  Eigen::Vector3d v_CN_N = Eigen::Vector3d::Zero();      // inertial velocity
   Eigen::Matrix3d dcm_HN = Eigen::Matrix3d::Identity();  // N components -> H components
 };
 

@@ -22,9 +22,9 @@
 namespace wolf {
 
 struct Override {
-  std::string path;   // e.g. "agents[0].mass_kg" or "agents.inspector.mass_kg"
-  std::string value;  // parsed as YAML
-  std::string origin; // how to name it in messages, e.g. "--set[1]"
+  std::string path;      // e.g. "agents[0].mass_kg" or "agents.inspector.mass_kg"
+  std::string value;     // parsed as YAML
+  std::string origin;    // how to name it in messages, e.g. "--set[1]"
   int value_column = 1;  // 1-based column of the value in the argument
 };
 
@@ -75,8 +75,8 @@ class Diagnostics {
 using NumberCheck = std::function<std::string(double)>;
 NumberCheck positive();
 NumberCheck non_negative();
-NumberCheck in_range(double lo, double hi);         // lo <= v <= hi
-NumberCheck in_half_open(double lo, double hi);     // lo <= v < hi
+NumberCheck in_range(double lo, double hi);      // lo <= v <= hi
+NumberCheck in_half_open(double lo, double hi);  // lo <= v < hi
 
 class MapReader {
  public:

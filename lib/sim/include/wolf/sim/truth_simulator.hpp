@@ -43,8 +43,8 @@ const char* to_string(SimStatus status);
 
 struct TruthAgent {
   const DynamicsModel* model = nullptr;
-  const ControlLaw* control = nullptr;          // required
-  const Disturbance* disturbance = nullptr;     // optional: none means d = 0
+  const ControlLaw* control = nullptr;       // required
+  const Disturbance* disturbance = nullptr;  // optional: none means d = 0
   Eigen::VectorXd x0;
 };
 

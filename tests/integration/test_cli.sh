@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# CLI contract of `wolf`: exit status 0 success, 1 run failure, 2 invalid
+# input; every located error printed; a complete file readable by h5py.
+# Usage: test_cli.sh WOLF_BINARY PROJECT_DIR
+set -uo pipefail
+wolf=$1
+project=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+expect_status() {  # expected-status description command...
+  local expected=$1 what=$2
+  shift 2
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local status=$?
+  if [[ $status -ne $expected ]]; then
+    echo "FAIL: $what: exit $status, expected $expected"
+    sed 's/^/  stderr: /' "$work/stderr"
+    failures=$((failures + 1))
+  else
+    echo "ok: $what (exit $status)"
+  fi
+}
+
+expect_in() {  # file pattern description
+  if ! grep -qF -- "$2" "$1"; then
+    echo "FAIL: $3: '$2' not found in"
+    sed 's/^/  /' "$1"
+    failures=$((failures + 1))
+  fi
+}
+
+demo=$project/scenarios/formation_demo.yaml
+
+expect_status 0 "--version" "$wolf" --version
+expect_in "$work/stdout" "wolf " "--version output"
+
+expect_status 0 "validate the default scenario" "$wolf" validate "$demo" --config "$project/configs/default.yaml"
+
+cat >"$work/broken.yaml" <<'YAML'
+name: broken
+duration_s: -1
+agents:
+  - name: a
+    model: double_integrator
+    dim: 5
+    speed: 3
+    initial_state: {position_m: [0, 0, 0], velocity_m_s: [0, 0, 0]}
+YAML
+expect_status 2 "validate a broken file" "$wolf" validate "$work/broken.yaml"
+expect_in "$work/stderr" "broken.yaml:2:13: duration_s: must be positive, got -1" "located error 1"
+expect_in "$work/stderr" "broken.yaml:6:10: agents[0].dim: must be in [1, 3], got 5" "located error 2"
+expect_in "$work/stderr" "broken.yaml:7:5: agents[0].speed: unknown key" "located error 3"
+
+expect_status 2 "bad --set value" "$wolf" validate "$demo" --set agents.inspector.mass_kg=-1
+expect_in "$work/stderr" "--set[1]:1:" "override location"
+
+expect_status 2 "unknown option" "$wolf" run "$demo" --frobnicate
+expect_status 2 "missing scenario file" "$wolf" run "$work/none.yaml" -o "$work/x.h5"
+expect_status 2 "unwritable output directory" "$wolf" run "$demo" -o "$work/no/such/dir/out.h5"
+
+expect_status 0 "run the default scenario" "$wolf" run "$demo" -o "$work/demo.h5" --seed 7
+expect_in "$work/stdout" "wrote $work/demo.h5" "run summary"
+/usr/bin/python3 - "$work/demo.h5" <<'PY' || failures=$((failures + 1))
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    assert f.attrs["complete"] == 1, "complete flag"
+    assert f.attrs["seed"] == 7, "seed"
+    x = f["agents/inspector/truth/x"]
+    assert x.shape[1] == 12 and x.shape[0] == f["agents/inspector/truth/t_s"].shape[0]
+    assert list(x.attrs["columns"])[0] == "r_DC_H_m[0]"
+print("ok: h5py reads a complete file")
+PY
+
+expect_status 0 "quiet run" "$wolf" run "$demo" -o "$work/quiet.h5" --quiet
+[[ -s "$work/stdout" ]] && { echo "FAIL: --quiet printed output"; failures=$((failures + 1)); }
+
+expect_status 1 "integrator failure" "$wolf" run "$demo" -o "$work/fail.h5" --set integrator.max_steps=5
+expect_in "$work/stderr" "too_much_work" "failure status named"
+if compgen -G "$work/fail.h5*" >/dev/null; then
+  echo "FAIL: a failed run left a file"
+  failures=$((failures + 1))
+fi
+
+if [[ $failures -ne 0 ]]; then
+  echo "$failures CLI check(s) failed"
+  exit 1
+fi
+echo "all CLI checks passed"

@@ -1,0 +1,195 @@
+// Strict YAML loading: exact located messages for unknown keys, wrong types,
+// wrong sizes, non-physical values, several errors at once, and overrides.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "wolf/io/scenario.hpp"
+
+namespace wolf {
+namespace {
+
+// A valid scenario; tests break one line at a time.
+const char* kValid = R"(name: t
+duration_s: 100.0
+chief:
+  semi_major_axis_m: 6878137.0
+agents:
+  - name: a
+    model: spacecraft
+    mass_kg: 100.0
+    inertia_kg_m2: [[10, 0, 0], [0, 12, 0], [0, 0, 8]]
+    thrust_max_N: 1.0
+    torque_max_N_m: 0.1
+    initial_state:
+      r_DC_H_m: [1.0, 2.0, 3.0]
+      v_DC_H_m_s: [0.0, 0.0, 0.0]
+      sigma_BN: [0.0, 0.0, 0.0]
+      omega_BN_B_rad_s: [0.0, 0.0, 0.0]
+    schedule:
+      - {t_start_s: 0.0, t_end_s: 10.0, thrust_H_N: [0.5, 0.0, 0.0]}
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+// All diagnostics of loading `text`, one per line.
+std::vector<std::string> errors_of(const std::string& text,
+                                   const std::vector<Override>& overrides = {}) {
+  try {
+    load_scenario_text(text, "s.yaml", overrides);
+  } catch (const InputError& e) {
+    std::vector<std::string> lines;
+    for (const auto& d : e.diagnostics()) lines.push_back(d.to_string());
+    return lines;
+  }
+  return {};
+}
+
+using ::testing::ElementsAre;
+
+TEST(ScenarioLoading, ValidFileLoadsWithDefaultsFilledIn) {
+  const ScenarioSpec s = load_scenario_text(kValid, "s.yaml", {});
+  ASSERT_EQ(s.agents.size(), 1u);
+  EXPECT_EQ(s.agents[0].x0.size(), 12);
+  EXPECT_EQ(s.agents[0].x0(2), 3.0);
+  ASSERT_EQ(s.agents[0].schedule.size(), 1u);
+  EXPECT_EQ(s.agents[0].schedule[0].u(0), 0.5);
+  EXPECT_EQ(s.agents[0].schedule[0].u(3), 0.0);  // absent torque block is zero
+  EXPECT_DOUBLE_EQ(s.chief->mu_m3_s2, 3.986004418e14);
+  EXPECT_NE(s.effective_yaml.find("mu_m3_s2"), std::string::npos);
+  EXPECT_NE(s.effective_yaml.find("eccentricity"), std::string::npos);
+}
+
+TEST(ScenarioLoading, UnknownKey) {
+  EXPECT_THAT(errors_of(replace(kValid, "    thrust_max_N: 1.0\n",
+                                "    thrust_max_N: 1.0\n    colour: red\n")),
+              ElementsAre("s.yaml:11:5: agents[0].colour: unknown key (allowed: inertia_kg_m2, "
+                          "initial_state, mass_kg, model, name, schedule, thrust_max_N, "
+                          "torque_max_N_m)"));
+}
+
+TEST(ScenarioLoading, WrongType) {
+  EXPECT_THAT(errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: heavy")),
+              ElementsAre("s.yaml:8:14: agents[0].mass_kg: expected a number, got 'heavy'"));
+  EXPECT_THAT(
+      errors_of(replace(kValid, "chief:\n  semi_major_axis_m: 6878137.0\n", "chief: 6878137.0\n")),
+      ElementsAre("s.yaml:3:8: chief: expected a mapping, got '6878137.0'"));
+}
+
+TEST(ScenarioLoading, WrongSize) {
+  EXPECT_THAT(errors_of(replace(kValid, "r_DC_H_m: [1.0, 2.0, 3.0]", "r_DC_H_m: [1.0, 2.0]")),
+              ElementsAre("s.yaml:13:17: agents[0].initial_state.r_DC_H_m: expected 3 values, "
+                          "got 2"));
+  EXPECT_THAT(errors_of(replace(kValid, "[0, 0, 8]]", "[0, 8]]")),
+              ElementsAre("s.yaml:9:45: agents[0].inertia_kg_m2[2]: expected a row of 3 numbers, "
+                          "got 2 values"));
+}
+
+TEST(ScenarioLoading, NonPhysicalValues) {
+  EXPECT_THAT(errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: -5")),
+              ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be positive, got -5"));
+  EXPECT_THAT(errors_of(replace(kValid, "[[10, 0, 0], [0, 12, 0], [0, 0, 8]]",
+                                "[[1, 0, 0], [0, 1, 0], [0, 0, 3]]")),
+              ElementsAre("s.yaml:9:20: agents[0].inertia_kg_m2: principal moments violate the "
+                          "triangle inequality J1 + J2 >= J3"));
+  EXPECT_THAT(
+      errors_of(replace(kValid, "semi_major_axis_m: 6878137.0", "semi_major_axis_m: 6000000.0")),
+      ElementsAre("s.yaml:4:22: chief.semi_major_axis_m: periapsis radius 6000000.000000 "
+                  "m is inside the Earth (6378137 m)"));
+  EXPECT_THAT(
+      errors_of(replace(kValid, "thrust_H_N: [0.5, 0.0, 0.0]", "thrust_H_N: [3.0, 0.0, 4.0]")),
+      ElementsAre("s.yaml:18:53: agents[0].schedule[0].thrust_H_N: norm 5.000000 N "
+                  "exceeds thrust_max_N = 1.000000 N"));
+  EXPECT_THAT(errors_of(replace(kValid, "t_end_s: 10.0", "t_end_s: 200.0")),
+              ElementsAre("s.yaml:18:35: agents[0].schedule[0].t_end_s: segment ends after the "
+                          "scenario duration (100.000000 s)"));
+}
+
+TEST(ScenarioLoading, UnknownModelReportsOnlyTheModel) {
+  std::string text = replace(kValid, "duration_s: 100.0\n", "");
+  text = replace(text, "model: spacecraft", "model: rocket");
+  EXPECT_THAT(errors_of(text),
+              ElementsAre("s.yaml:1:1: duration_s: missing required key",
+                          "s.yaml:6:12: agents[0].model: must be one of spacecraft, "
+                          "double_integrator, linear; got 'rocket'"));
+}
+
+TEST(ScenarioLoading, SeveralIndependentErrors) {
+  std::string text = replace(kValid, "mass_kg: 100.0", "mass_kg: 0");
+  text = replace(text, "sigma_BN: [0.0, 0.0, 0.0]", "sigma_BN: [0.0, x, 0.0]");
+  text = replace(text, "torque_max_N_m: 0.1", "torque_max_N_m: [0.1]");
+  EXPECT_THAT(errors_of(text),
+              ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be positive, got 0",
+                          "s.yaml:11:21: agents[0].torque_max_N_m: expected a number, got a "
+                          "sequence",
+                          "s.yaml:15:23: agents[0].initial_state.sigma_BN[1]: expected a number, "
+                          "got 'x'"));
+}
+
+TEST(ScenarioLoading, SyntaxErrorIsLocated) {
+  const auto errors = errors_of("name: t\nagents: [\n  {a: 1\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rfind("s.yaml:4:1: YAML syntax error: ", 0), 0u) << errors[0];
+}
+
+TEST(ScenarioLoading, DuplicateKeysAndAgentNames) {
+  std::string text =
+      replace(kValid, "    mass_kg: 100.0\n", "    mass_kg: 100.0\n    mass_kg: 90.0\n");
+  EXPECT_THAT(errors_of(text), ElementsAre("s.yaml:9:5: agents[0].mass_kg: duplicate key"));
+}
+
+TEST(ScenarioLoading, OverridesApplyBeforeValidationAndAreLocated) {
+  const ScenarioSpec s = load_scenario_text(
+      kValid, "s.yaml",
+      {parse_override("agents.a.mass_kg=42", 1), parse_override("duration_s=50", 2),
+       parse_override("agents[0].initial_state.r_DC_H_m=[7, 8, 9]", 3)});
+  EXPECT_EQ(s.agents[0].spacecraft.mass_kg, 42.0);
+  EXPECT_EQ(s.duration_s, 50.0);
+  EXPECT_EQ(s.agents[0].x0(1), 8.0);
+  EXPECT_NE(s.effective_yaml.find("42"), std::string::npos);
+
+  EXPECT_THAT(errors_of(kValid, {parse_override("agents[0].mass_kg=-5", 1)}),
+              ElementsAre("--set[1]:1:19: agents[0].mass_kg: must be positive, got -5"));
+  EXPECT_THAT(errors_of(kValid, {parse_override("agents.a.r_DC_H_m=[1, 2, 3]", 1)}),
+              ElementsAre("--set[1]:1:19: agents[0].r_DC_H_m: unknown key (allowed: "
+                          "inertia_kg_m2, initial_state, mass_kg, model, name, schedule, "
+                          "thrust_max_N, torque_max_N_m)"));
+  EXPECT_THAT(errors_of(kValid, {parse_override("agents[0].initial_state.sigma_BN=[0, 0, y]", 2)}),
+              ElementsAre("--set[2]:1:41: agents[0].initial_state.sigma_BN[2]: expected a number, "
+                          "got 'y'"));
+  try {
+    load_scenario_text(kValid, "s.yaml", {parse_override("agents[3].mass_kg=1", 1)});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--set[1]:1:1: agents[3].mass_kg: no element '[3]' in 'agents'");
+  }
+  EXPECT_THROW(parse_override("no_equals_sign", 1), InputError);
+}
+
+TEST(ConfigLoading, DefaultsAndErrors) {
+  const ConfigSpec c = load_config(std::nullopt, {});
+  EXPECT_EQ(c.integrator.rtol, 1e-9);
+  EXPECT_EQ(c.output_dt_s, 1.0);
+  EXPECT_NE(c.effective_yaml.find("max_steps: 100000"), std::string::npos) << c.effective_yaml;
+
+  const ConfigSpec o = load_config(std::nullopt, {parse_override("integrator.rtol=1e-11", 1),
+                                                  parse_override("agents[0].mass_kg=1", 2)});
+  EXPECT_EQ(o.integrator.rtol, 1e-11);
+  try {
+    load_config(std::nullopt,
+                {parse_override("integrator.method=rk45", 1), parse_override("output.dt_s=0", 2),
+                 parse_override("output.every_s=2", 3)});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--set[1]:1:19: integrator.method: must be one of adams, bdf; got 'rk45'\n"
+                 "--set[2]:1:13: output.dt_s: must be positive, got 0\n"
+                 "--set[3]:1:16: output.every_s: unknown key (allowed: dt_s)");
+  }
+}
+
+}  // namespace
+}  // namespace wolf
