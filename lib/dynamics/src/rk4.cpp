@@ -10,12 +10,12 @@ Rk4Discretization::Rk4Discretization(const DynamicsModel& model) : model_(model)
     ku_[s].resize(n, m);
   }
   stage_x_.resize(n);
+  x_.resize(n);
   A_stage_.resize(n, n);
   B_stage_.resize(n, m);
 }
 
 void Rk4Discretization::step(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next) {
-  static constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
   for (int s = 0; s < 4; ++s) {
     stage_x_ = x;
     if (s > 0) stage_x_.noalias() += kStageTime[s] * h * k_[s - 1];
@@ -26,7 +26,8 @@ void Rk4Discretization::step(double t, double h, const VecRef& x, const VecRef& 
 
 void Rk4Discretization::step_with_jacobians(double t, double h, const VecRef& x, const VecRef& u,
                                             VecOut x_next, MatOut A_d, MatOut B_d) {
-  static constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
+  x_ = x;
+  h_ = h;
   for (int s = 0; s < 4; ++s) {
     const double c = kStageTime[s];
     stage_x_ = x;
@@ -48,6 +49,20 @@ void Rk4Discretization::step_with_jacobians(double t, double h, const VecRef& x,
   A_d.setIdentity();
   A_d += h / 6.0 * (kx_[0] + 2.0 * kx_[1] + 2.0 * kx_[2] + kx_[3]);
   B_d = h / 6.0 * (ku_[0] + 2.0 * ku_[1] + 2.0 * ku_[2] + ku_[3]);
+}
+
+void Rk4Discretization::stage(int s, VecOut X_s, MatOut dX_dx, MatOut dX_du) const {
+  if (s == 0) {
+    X_s = x_;
+    dX_dx.setIdentity();
+    dX_du.setZero();
+    return;
+  }
+  const double ch = kStageTime[s] * h_;
+  X_s = x_ + ch * k_[s - 1];
+  dX_dx.setIdentity();
+  dX_dx += ch * kx_[s - 1];
+  dX_du = ch * ku_[s - 1];
 }
 
 }  // namespace wolf

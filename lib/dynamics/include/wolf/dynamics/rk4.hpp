@@ -20,8 +20,17 @@ class Rk4Discretization {
   void step_with_jacobians(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next,
                            MatOut A_d, MatOut B_d);
 
+  // After step_with_jacobians (and before the next step): stage s (0..3) state X_s = x + c_s h
+  // k_{s-1}, its time t + c_s h, and its sensitivities to x and u. Quadratures over the interval
+  // (continuous-time constraint accumulators) use the weights b = (1, 2, 2, 1) / 6 at these stages.
+  static constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
+  static constexpr double kStageWeight[4] = {1.0 / 6.0, 2.0 / 6.0, 2.0 / 6.0, 1.0 / 6.0};
+  void stage(int s, VecOut X_s, MatOut dX_dx, MatOut dX_du) const;
+
  private:
   const DynamicsModel& model_;
+  Eigen::VectorXd x_;
+  double h_ = 0.0;
   Eigen::VectorXd k_[4];
   Eigen::VectorXd stage_x_;
   Eigen::MatrixXd A_stage_, B_stage_;

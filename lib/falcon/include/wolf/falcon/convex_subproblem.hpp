@@ -1,0 +1,112 @@
+#pragma once
+// One FALCON iteration's joint convex program (an SOCP-like QCQP) over all
+// players, posed as a SparseNlp with a fixed sparsity pattern:
+//
+//   min  sum_i Jhat_i(own variables)                       (potential)
+//        + lambda' xi + (w/2)|xi|^2 + mu' zeta + (w/2)|zeta|^2  (AL penalty)
+//   s.t. x_{k+1} = F + A (x_k - xbar_k) + B (u_k - ubar_k) + xi_k   (dynamics)
+//        cbar + J (w_k - wbar_k) <= zeta, zeta >= 0       (nonconvex rows)
+//        |u_block| <= max, |x_block| <= max                (kept hard)
+//        box bounds, |x - xbar|_j <= r scale_j (trust region on states)
+//
+// Jhat_i is player i's cost expanded to second order in its own variables
+// with the others held at the reference; its own-block Hessian at each knot
+// is made PSD by adding max(-lambda_min, 0) I. The unique minimiser is the
+// variational equilibrium of the convexified sub-game (one multiplier per
+// shared row for all players).
+//
+// Variables: per player i and knot k < K the block [x_ik, u_ik, xi_ik], then
+// x_iK; after all players, one slack zeta per inequality row.
+#include <Eigen/Core>
+#include <vector>
+
+#include "wolf/falcon/game_evaluator.hpp"
+#include "wolf/nlp/sparse_nlp.hpp"
+
+namespace wolf {
+
+// Values of the augmented-Lagrangian weights of one iteration.
+struct PenaltyState {
+  std::vector<Eigen::MatrixXd> lambda;  // per player: n_i x K, dynamics multipliers
+  Eigen::VectorXd mu;                   // per inequality row, >= 0
+  double weight = 100.0;                // w
+};
+
+class ConvexSubproblem final : public SparseNlp {
+ public:
+  explicit ConvexSubproblem(GameEvaluator& evaluator);
+
+  // Linearises the game at `reference` (dynamics, own-block cost models,
+  // inequality rows). Returns false when a value or derivative is not finite.
+  bool linearize(const GameTrajectory& reference);
+  void set_penalty(const PenaltyState& penalty) { penalty_ = &penalty; }
+  void set_trust_radius(double r) { radius_ = r; }
+
+  // Pieces of the SCvx* merit at the reference (available after linearize).
+  double reference_cost_sum() const { return cost_sum_; }
+  const std::vector<Eigen::MatrixXd>& reference_defects() const { return defects_; }
+  const Eigen::VectorXd& reference_inequalities() const { return cbar_; }
+
+  // Reading a solution vector.
+  GameTrajectory trajectory(const Eigen::VectorXd& z) const;
+  std::vector<Eigen::MatrixXd> virtual_controls(const Eigen::VectorXd& z) const;  // xi
+  Eigen::VectorXd slacks(const Eigen::VectorXd& z) const;                         // zeta
+  // Model value L(z) = sum_i Jhat_i + P(xi, zeta).
+  double model_value(const Eigen::VectorXd& z) const;
+  // Multipliers of the inequality rows in a solver's multiplier vector.
+  Eigen::VectorXd inequality_multipliers(const Eigen::VectorXd& lambda) const;
+
+  // SparseNlp
+  int variable_count() const override { return variables_; }
+  int constraint_count() const override { return constraints_; }
+  void bounds(VecOut x_lower, VecOut x_upper, VecOut g_lower, VecOut g_upper) const override;
+  void initial_point(VecOut x) const override;
+  double objective(const Vec& x) override;
+  void gradient(const Vec& x, VecOut grad) override;
+  void constraints(const Vec& x, VecOut g) override;
+  const SparsityPattern& jacobian_pattern() const override { return jacobian_pattern_; }
+  void jacobian_values(const Vec& x, double* values) override;
+  const SparsityPattern& hessian_pattern() const override { return hessian_pattern_; }
+  void hessian_values(const Vec& x, double obj_factor, const Vec& lambda, double* values) override;
+
+ private:
+  struct ConvexRow {
+    int player, knot, offset, size;  // offset within the knot's [x, u] block
+    double max;
+  };
+  int x_var(int i, int k) const { return player_offset_[i] + k * stride_[i]; }
+  int u_var(int i, int k) const { return x_var(i, k) + layout_.n(i); }
+  int xi_var(int i, int k) const { return u_var(i, k) + layout_.m(i); }
+  int zeta_var(int row) const { return zeta_offset_ + row; }
+  double model_increment(const Vec& z) const;  // L(z) - sum_i J_i(reference)
+  int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
+  // Emits every Jacobian entry (row, col, value) in the pattern's order.
+  template <class Emit>
+  void walk_jacobian(const Vec* x, Emit&& emit) const;
+  template <class Emit>
+  void walk_hessian(double obj_factor, const Vec* lambda, Emit&& emit) const;
+
+  GameEvaluator& evaluator_;
+  const Game& game_;
+  const JointLayout& layout_;
+  int K_;
+  std::vector<int> player_offset_, stride_, dyn_row_offset_;
+  int zeta_offset_ = 0, ineq_row_offset_ = 0, convex_row_offset_ = 0;
+  int variables_ = 0, constraints_ = 0;
+  std::vector<ConvexRow> convex_rows_;
+  std::vector<std::vector<std::vector<int>>> convex_rows_at_;  // [player][knot] -> rows
+  SparsityPattern jacobian_pattern_, hessian_pattern_;
+
+  // Linearisation at the reference.
+  GameTrajectory reference_;
+  std::vector<std::vector<Eigen::MatrixXd>> A_, B_, H_;  // [player][k]
+  std::vector<std::vector<Eigen::VectorXd>> rhs_, grad_;
+  std::vector<Eigen::MatrixXd> defects_;
+  std::vector<Eigen::MatrixXd> Jc_;  // per inequality block: dim x nw
+  Eigen::VectorXd cbar_;
+  double cost_sum_ = 0.0;
+  const PenaltyState* penalty_ = nullptr;
+  double radius_ = 0.1;
+};
+
+}  // namespace wolf

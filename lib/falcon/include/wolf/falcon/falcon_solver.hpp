@@ -1,0 +1,82 @@
+#pragma once
+// FALCON: open-loop generalized Nash equilibria by sequential convexification
+// (the paper's Algorithm 1) with SCvx*-style trust region and augmented
+// Lagrangian. Each iteration solves one joint convex program over all players
+// (ConvexSubproblem) with Ipopt.
+//
+// Merit (SCvx* J, adapted to a game): sum_i J_i(z_i, zbar_-i) + P(g(z), h(z)),
+// i.e. each player's cost when only that player moves, plus the penalty of the
+// nonlinear dynamics defects g and inequality rows h. The model L is the same
+// with the convexified costs and the linearised defects (xi, zeta).
+//
+// Failures (an Ipopt failure, a non-finite linearisation) never abort: the
+// step is rejected, the trust region shrinks, the event is logged.
+#include <string>
+#include <vector>
+
+#include "wolf/falcon/convex_subproblem.hpp"
+#include "wolf/falcon/scvx.hpp"
+#include "wolf/game/game.hpp"
+#include "wolf/nlp/ipopt_solver.hpp"
+
+namespace wolf {
+
+struct FalconSettings {
+  ScvxSettings scvx;
+  IpoptOptions ipopt;
+};
+
+struct IterationRecord {
+  int iteration = 0;
+  double merit = 0.0;                // J at the reference
+  double actual_reduction = 0.0;     // dJ
+  double predicted_reduction = 0.0;  // dL
+  double ratio = 0.0;                // rho
+  double trust_radius = 0.0;         // r used in this iteration
+  double infeasibility = 0.0;        // chi of the candidate
+  bool accepted = false;
+  double penalty_weight = 0.0;  // w used in this iteration
+  int ipopt_iterations = 0;
+  NlpStatus ipopt_status = NlpStatus::kInternalError;
+  double wall_time_s = 0.0;
+  std::string event;  // why a step was rejected, if not by the ratio
+};
+
+enum class FalconStatus { kConverged, kMaxIterations, kFailed };
+const char* to_string(FalconStatus status);
+
+struct FalconResult {
+  FalconStatus status = FalconStatus::kFailed;
+  std::string message;
+  GameTrajectory trajectory;
+  int iterations = 0;
+  int ipopt_iterations = 0;
+  double total_time_s = 0.0;
+  double final_infeasibility = 0.0;
+  std::vector<IterationRecord> log;
+  // Multipliers of the inequality rows from the last accepted subproblem
+  // (>= 0), in GameEvaluator::blocks() row order: one vector for all players.
+  Eigen::VectorXd inequality_multipliers;
+  PenaltyState penalty;
+};
+
+class FalconSolver {
+ public:
+  // Throws std::invalid_argument on invalid Ipopt options.
+  FalconSolver(const Game& game, const FalconSettings& settings);
+
+  FalconResult solve(const GameTrajectory& initial_guess);
+  const GameEvaluator& evaluator() const { return evaluator_; }
+
+ private:
+  double merit(const GameTrajectory& candidate, const GameTrajectory& reference,
+               const PenaltyState& penalty);
+
+  const Game& game_;
+  FalconSettings settings_;
+  GameEvaluator evaluator_;
+  ConvexSubproblem subproblem_;
+  IpoptSolver ipopt_;
+};
+
+}  // namespace wolf

@@ -1,0 +1,70 @@
+#pragma once
+// Nonlinear evaluation of a game on a trajectory: each player's cost,
+// dynamics defects of the RK4 map, and the values and Jacobians of every
+// nonconvex inequality row (constraints at knots and continuous-time
+// accumulator increments). Shared by the SCP linearisation, the merit
+// function and the Nash certificate, so all three see the same numbers.
+#include <Eigen/Core>
+#include <vector>
+
+#include "wolf/dynamics/rk4.hpp"
+#include "wolf/game/game.hpp"
+
+namespace wolf {
+
+// One block of inequality rows handed to the augmented Lagrangian.
+struct InequalityBlock {
+  enum class Kind { kNode, kAccumulator };
+  int constraint = 0;  // index into Game::constraints
+  int knot = 0;        // node: knot k; accumulator: interval [k, k+1]
+  Kind kind = Kind::kNode;
+  int first_row = 0;
+  int dim = 0;
+};
+
+// Cubic penalty q(c) = max(0, c)^3 integrated with the RK4 stage weights.
+std::vector<InequalityBlock> inequality_blocks(const Game& game);
+
+class GameEvaluator {
+ public:
+  explicit GameEvaluator(const Game& game);
+
+  const Game& game() const { return game_; }
+  const std::vector<InequalityBlock>& blocks() const { return blocks_; }
+  int inequality_rows() const { return rows_; }
+
+  // J_i on the trajectory.
+  double player_cost(int i, const GameTrajectory& z);
+  // J_i with player i's own trajectory from `own` and the others' from `others`.
+  double unilateral_cost(int i, const GameTrajectory& own, const GameTrajectory& others);
+
+  // Own-block derivatives of J_i at knot k (stage, times dt; k = K: terminal):
+  // gradient (n_i + m_i, or n_i at K) and Hessian.
+  void player_cost_derivatives(int i, const GameTrajectory& z, int k, VecOut g, MatOut H);
+
+  // Dynamics defect x_{k+1} - F(x_k, u_k) of player i; with Jacobians A, B of F.
+  void defect(int i, const GameTrajectory& z, int k, VecOut g);
+  void defect_with_jacobians(int i, const GameTrajectory& z, int k, VecOut g, MatOut A, MatOut B);
+
+  // Value (and Jacobian with respect to the joint stage vector w_k) of block b.
+  void block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c);
+  void block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut J);
+
+  // |[g; h+]|_2 over all defects and inequality rows (SCvx* chi).
+  double infeasibility(const GameTrajectory& z);
+
+ private:
+  void accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
+
+  const Game& game_;
+  std::vector<InequalityBlock> blocks_;
+  int rows_ = 0;
+  std::vector<Rk4Discretization> rk4_;
+  // scratch
+  Eigen::VectorXd w_, g_, c_, next_;
+  Eigen::MatrixXd H_, Jc_;
+  std::vector<Eigen::VectorXd> stage_x_;
+  std::vector<Eigen::MatrixXd> stage_dx_, stage_du_, A_, B_;
+};
+
+}  // namespace wolf

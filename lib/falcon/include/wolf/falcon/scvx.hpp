@@ -1,0 +1,61 @@
+#pragma once
+// SCvx* (Oguri 2023) step logic used by FALCON: acceptance ratio, trust-region
+// update, and the augmented-Lagrangian multiplier and weight schedule.
+#include <Eigen/Core>
+#include <limits>
+#include <vector>
+
+namespace wolf {
+
+struct ScvxSettings {
+  double rho0 = 0.0;    // accept when rho >= rho0
+  double rho1 = 0.25;   // shrink when rho < rho1
+  double rho2 = 0.7;    // grow when rho >= rho2
+  double alpha1 = 2.0;  // shrink factor
+  double alpha2 = 3.0;  // growth factor
+  double beta = 2.0;    // weight growth factor
+  double gamma = 0.9;   // decrease of the multiplier-update threshold delta
+  double w_init = 100.0;
+  double w_max = 1e8;
+  double r_init = 0.1;
+  double r_min = 1e-8;
+  double r_max = 10.0;
+  double eps_opt = 1e-5;   // stop when |dJ| <= eps_opt ...
+  double eps_feas = 1e-5;  // ... and chi <= eps_feas
+  int max_iterations = 100;
+};
+
+// rho = dJ / dL; 1 when the predicted reduction vanishes (nothing left to gain).
+double acceptance_ratio(double actual_reduction, double predicted_reduction, double scale);
+
+// r / alpha1 (not below r_min) when rho < rho1; alpha2 r (not above r_max) when rho >= rho2.
+double updated_trust_radius(double radius, double rho, const ScvxSettings& s);
+
+// The multiplier-update threshold delta: multipliers and weight are updated on
+// an accepted step with |dJ| < delta; delta is then set to |dJ| the first time
+// and multiplied by gamma afterwards.
+class DualUpdateSchedule {
+ public:
+  bool due(double actual_reduction) const { return std::abs(actual_reduction) < delta_; }
+  void advance(double actual_reduction, const ScvxSettings& s) {
+    delta_ = first_ ? std::abs(actual_reduction) : s.gamma * delta_;
+    first_ = false;
+  }
+  double delta() const { return delta_; }
+
+ private:
+  double delta_ = std::numeric_limits<double>::infinity();
+  bool first_ = true;
+};
+
+// lambda += w g; mu = max(0, mu + w h); w = min(beta w, w_max).
+void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu, double& w,
+                        const std::vector<Eigen::MatrixXd>& defects,
+                        const Eigen::VectorXd& inequalities, const ScvxSettings& s);
+
+// P(g, h) = lambda'g + (w/2)|g|^2 + mu'h+ + (w/2)|h+|^2.
+double penalty_value(const std::vector<Eigen::MatrixXd>& lambda, const Eigen::VectorXd& mu,
+                     double w, const std::vector<Eigen::MatrixXd>& defects,
+                     const Eigen::VectorXd& inequalities);
+
+}  // namespace wolf

@@ -1,0 +1,354 @@
+#include "wolf/falcon/convex_subproblem.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace wolf {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Adds max(-lambda_min, 0) I so the block is positive semidefinite.
+void make_psd(Eigen::MatrixXd& H) {
+  H = 0.5 * (H + H.transpose());
+  const double lambda_min =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  if (lambda_min < 0.0) H.diagonal().array() -= lambda_min;
+}
+
+}  // namespace
+
+ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
+    : evaluator_(evaluator),
+      game_(evaluator.game()),
+      layout_(evaluator.game().layout),
+      K_(evaluator.game().intervals) {
+  const int N = layout_.players();
+  int var = 0, row = 0;
+  for (int i = 0; i < N; ++i) {
+    player_offset_.push_back(var);
+    stride_.push_back(2 * layout_.n(i) + layout_.m(i));
+    var += K_ * stride_[i] + layout_.n(i);
+  }
+  zeta_offset_ = var;
+  variables_ = var + evaluator.inequality_rows();
+  for (int i = 0; i < N; ++i) {
+    dyn_row_offset_.push_back(row);
+    row += K_ * layout_.n(i);
+  }
+  ineq_row_offset_ = row;
+  row += evaluator.inequality_rows();
+  convex_row_offset_ = row;
+  convex_rows_at_.assign(N, std::vector<std::vector<int>>(K_ + 1));
+  for (int i = 0; i < N; ++i) {
+    const Player& p = game_.players[i];
+    for (int k = 0; k <= K_; ++k) {
+      auto add = [&](int offset, const NormBound& b) {
+        convex_rows_at_[i][k].push_back(static_cast<int>(convex_rows_.size()));
+        convex_rows_.push_back({i, k, offset + b.offset, b.size, b.max});
+      };
+      if (k < K_)
+        for (const auto& b : p.control_norm_bounds) add(layout_.n(i), b);
+      if (k > 0)
+        for (const auto& b : p.state_norm_bounds) add(0, b);
+    }
+  }
+  constraints_ = row + static_cast<int>(convex_rows_.size());
+
+  walk_jacobian(nullptr, [&](int r, int c, double) { jacobian_pattern_.add(r, c); });
+  walk_hessian(0.0, nullptr, [&](int r, int c, double) { hessian_pattern_.add(r, c); });
+
+  A_.resize(N);
+  B_.resize(N);
+  H_.resize(N);
+  rhs_.resize(N);
+  grad_.resize(N);
+  defects_.resize(N);
+  for (int i = 0; i < N; ++i) {
+    const int n = layout_.n(i), m = layout_.m(i);
+    A_[i].assign(K_, Eigen::MatrixXd(n, n));
+    B_[i].assign(K_, Eigen::MatrixXd(n, m));
+    rhs_[i].assign(K_, Eigen::VectorXd(n));
+    for (int k = 0; k <= K_; ++k) {
+      H_[i].emplace_back(block_size(i, k), block_size(i, k));
+      grad_[i].emplace_back(block_size(i, k));
+    }
+    defects_[i].resize(n, K_);
+  }
+  for (const auto& b : evaluator.blocks()) Jc_.emplace_back(b.dim, layout_.nw());
+  cbar_.resize(evaluator.inequality_rows());
+}
+
+bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
+  reference_ = reference;
+  cost_sum_ = 0.0;
+  bool finite = true;
+  for (int i = 0; i < layout_.players(); ++i) {
+    cost_sum_ += evaluator_.player_cost(i, reference);
+    Eigen::VectorXd g(layout_.n(i));
+    for (int k = 0; k < K_; ++k) {
+      evaluator_.defect_with_jacobians(i, reference, k, g, A_[i][k], B_[i][k]);
+      defects_[i].col(k) = g;
+      // F(xbar, ubar) = xbar_{k+1} - g
+      rhs_[i][k] = reference.X[i].col(k + 1) - g - A_[i][k] * reference.X[i].col(k) -
+                   B_[i][k] * reference.U[i].col(k);
+      finite = finite && A_[i][k].allFinite() && B_[i][k].allFinite() && rhs_[i][k].allFinite();
+    }
+    for (int k = 0; k <= K_; ++k) {
+      evaluator_.player_cost_derivatives(i, reference, k, grad_[i][k], H_[i][k]);
+      finite = finite && grad_[i][k].allFinite() && H_[i][k].allFinite();
+      if (finite) make_psd(H_[i][k]);
+    }
+  }
+  const auto& blocks = evaluator_.blocks();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    evaluator_.block_jacobian(blocks[b], reference,
+                              cbar_.segment(blocks[b].first_row, blocks[b].dim), Jc_[b]);
+    finite = finite && Jc_[b].allFinite();
+  }
+  return finite && cbar_.allFinite() && std::isfinite(cost_sum_);
+}
+
+template <class Emit>
+void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
+  const bool values = x != nullptr;
+  for (int i = 0; i < layout_.players(); ++i) {
+    const int n = layout_.n(i), m = layout_.m(i);
+    for (int k = 0; k < K_; ++k) {
+      for (int r = 0; r < n; ++r) {
+        const int row = dyn_row_offset_[i] + k * n + r;
+        emit(row, x_var(i, k + 1) + r, 1.0);
+        for (int c = 0; c < n; ++c) emit(row, x_var(i, k) + c, values ? -A_[i][k](r, c) : 0.0);
+        for (int c = 0; c < m; ++c) emit(row, u_var(i, k) + c, values ? -B_[i][k](r, c) : 0.0);
+        emit(row, xi_var(i, k) + r, -1.0);
+      }
+    }
+  }
+  const auto& blocks = evaluator_.blocks();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const int k = blocks[b].knot;
+    for (int j = 0; j < blocks[b].dim; ++j) {
+      const int row = ineq_row_offset_ + blocks[b].first_row + j;
+      for (int p = 0; p < layout_.players(); ++p) {
+        for (int c = 0; c < layout_.n(p); ++c)
+          emit(row, x_var(p, k) + c, values ? Jc_[b](j, layout_.x_offset(p) + c) : 0.0);
+        if (k < K_)
+          for (int c = 0; c < layout_.m(p); ++c)
+            emit(row, u_var(p, k) + c, values ? Jc_[b](j, layout_.w_u_offset(p) + c) : 0.0);
+      }
+      emit(row, zeta_var(blocks[b].first_row + j), -1.0);
+    }
+  }
+  for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
+    const ConvexRow& cr = convex_rows_[r];
+    const int first = x_var(cr.player, cr.knot) + cr.offset;
+    for (int c = 0; c < cr.size; ++c)
+      emit(convex_row_offset_ + static_cast<int>(r), first + c,
+           values ? 2.0 * (*x)(first + c) : 0.0);
+  }
+}
+
+template <class Emit>
+void ConvexSubproblem::walk_hessian(double obj_factor, const Vec* lambda, Emit&& emit) const {
+  const bool values = lambda != nullptr;
+  const double w = penalty_ ? penalty_->weight : 0.0;
+  Eigen::MatrixXd M;
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int k = 0; k <= K_; ++k) {
+      const int size = block_size(i, k), first = x_var(i, k);
+      if (values) {
+        M = obj_factor * H_[i][k];
+        for (int r : convex_rows_at_[i][k]) {
+          const ConvexRow& cr = convex_rows_[r];
+          M.diagonal().segment(cr.offset, cr.size).array() +=
+              2.0 * (*lambda)(convex_row_offset_ + r);
+        }
+      }
+      for (int a = 0; a < size; ++a)
+        for (int b = 0; b <= a; ++b) emit(first + a, first + b, values ? M(a, b) : 0.0);
+      if (k < K_)
+        for (int r = 0; r < layout_.n(i); ++r)
+          emit(xi_var(i, k) + r, xi_var(i, k) + r, obj_factor * w);
+    }
+  }
+  for (int r = 0; r < evaluator_.inequality_rows(); ++r)
+    emit(zeta_var(r), zeta_var(r), obj_factor * w);
+}
+
+void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const {
+  xl.setConstant(-kInf);
+  xu.setConstant(kInf);
+  for (int i = 0; i < layout_.players(); ++i) {
+    const Player& p = game_.players[i];
+    const int n = layout_.n(i), m = layout_.m(i);
+    xl.segment(x_var(i, 0), n) = p.x0;
+    xu.segment(x_var(i, 0), n) = p.x0;
+    for (int k = 1; k <= K_; ++k) {
+      const Eigen::VectorXd& xbar = reference_.X[i].col(k);
+      Eigen::VectorXd lo = p.x_lower.cwiseMax(xbar - radius_ * p.state_scale);
+      Eigen::VectorXd hi = p.x_upper.cwiseMin(xbar + radius_ * p.state_scale);
+      for (int j = 0; j < n; ++j)
+        if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(xbar(j), p.x_lower(j), p.x_upper(j));
+      xl.segment(x_var(i, k), n) = lo;
+      xu.segment(x_var(i, k), n) = hi;
+    }
+    for (int k = 0; k < K_; ++k) {
+      xl.segment(u_var(i, k), m) = p.u_lower;
+      xu.segment(u_var(i, k), m) = p.u_upper;
+    }
+  }
+  xl.tail(evaluator_.inequality_rows()).setZero();
+
+  for (int i = 0; i < layout_.players(); ++i)
+    for (int k = 0; k < K_; ++k) {
+      gl.segment(dyn_row_offset_[i] + k * layout_.n(i), layout_.n(i)) = rhs_[i][k];
+      gu.segment(dyn_row_offset_[i] + k * layout_.n(i), layout_.n(i)) = rhs_[i][k];
+    }
+  const auto& blocks = evaluator_.blocks();
+  Eigen::VectorXd wbar(layout_.nw());
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    reference_.stage_vector(layout_, blocks[b].knot, wbar);
+    const int row = ineq_row_offset_ + blocks[b].first_row, d = blocks[b].dim;
+    gl.segment(row, d).setConstant(-kInf);
+    gu.segment(row, d) = Jc_[b] * wbar - cbar_.segment(blocks[b].first_row, d);
+  }
+  for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
+    gl(convex_row_offset_ + static_cast<int>(r)) = -kInf;
+    gu(convex_row_offset_ + static_cast<int>(r)) = convex_rows_[r].max * convex_rows_[r].max;
+  }
+}
+
+void ConvexSubproblem::initial_point(VecOut z) const {
+  z.setZero();
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int k = 0; k <= K_; ++k) z.segment(x_var(i, k), layout_.n(i)) = reference_.X[i].col(k);
+    for (int k = 0; k < K_; ++k) {
+      z.segment(u_var(i, k), layout_.m(i)) = reference_.U[i].col(k);
+      z.segment(xi_var(i, k), layout_.n(i)) = defects_[i].col(k);
+    }
+  }
+  z.tail(evaluator_.inequality_rows()) = cbar_.cwiseMax(0.0);
+}
+
+double ConvexSubproblem::model_value(const Eigen::VectorXd& z) const {
+  return model_increment(z) + cost_sum_;
+}
+
+double ConvexSubproblem::objective(const Vec& z) {
+  return model_increment(z);
+}
+
+double ConvexSubproblem::model_increment(const Vec& z) const {
+  const double w = penalty_->weight;
+  double f = 0.0;
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int k = 0; k <= K_; ++k) {
+      const int size = block_size(i, k), first = x_var(i, k);
+      Eigen::VectorXd d(size);
+      d.head(layout_.n(i)) = z.segment(first, layout_.n(i)) - reference_.X[i].col(k);
+      if (k < K_)
+        d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
+      f += grad_[i][k].dot(d) + 0.5 * d.dot(H_[i][k] * d);
+      if (k < K_) {
+        const auto xi = z.segment(xi_var(i, k), layout_.n(i));
+        f += penalty_->lambda[i].col(k).dot(xi) + 0.5 * w * xi.squaredNorm();
+      }
+    }
+  }
+  const auto zeta = z.tail(evaluator_.inequality_rows());
+  return f + penalty_->mu.dot(zeta) + 0.5 * w * zeta.squaredNorm();
+}
+
+void ConvexSubproblem::gradient(const Vec& z, VecOut grad) {
+  grad.setZero();
+  const double w = penalty_->weight;
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int k = 0; k <= K_; ++k) {
+      const int size = block_size(i, k), first = x_var(i, k);
+      Eigen::VectorXd d(size);
+      d.head(layout_.n(i)) = z.segment(first, layout_.n(i)) - reference_.X[i].col(k);
+      if (k < K_)
+        d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
+      grad.segment(first, size) = grad_[i][k] + H_[i][k] * d;
+      if (k < K_)
+        grad.segment(xi_var(i, k), layout_.n(i)) =
+            penalty_->lambda[i].col(k) + w * z.segment(xi_var(i, k), layout_.n(i));
+    }
+  }
+  grad.tail(evaluator_.inequality_rows()) = penalty_->mu + w * z.tail(evaluator_.inequality_rows());
+}
+
+void ConvexSubproblem::constraints(const Vec& z, VecOut g) {
+  for (int i = 0; i < layout_.players(); ++i) {
+    const int n = layout_.n(i), m = layout_.m(i);
+    for (int k = 0; k < K_; ++k)
+      g.segment(dyn_row_offset_[i] + k * n, n) =
+          z.segment(x_var(i, k + 1), n) - A_[i][k] * z.segment(x_var(i, k), n) -
+          B_[i][k] * z.segment(u_var(i, k), m) - z.segment(xi_var(i, k), n);
+  }
+  const auto& blocks = evaluator_.blocks();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const int k = blocks[b].knot;
+    for (int j = 0; j < blocks[b].dim; ++j) {
+      double v = -z(zeta_var(blocks[b].first_row + j));
+      for (int p = 0; p < layout_.players(); ++p) {
+        v += Jc_[b]
+                 .row(j)
+                 .segment(layout_.x_offset(p), layout_.n(p))
+                 .dot(z.segment(x_var(p, k), layout_.n(p)));
+        if (k < K_)
+          v += Jc_[b]
+                   .row(j)
+                   .segment(layout_.w_u_offset(p), layout_.m(p))
+                   .dot(z.segment(u_var(p, k), layout_.m(p)));
+      }
+      g(ineq_row_offset_ + blocks[b].first_row + j) = v;
+    }
+  }
+  for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
+    const ConvexRow& cr = convex_rows_[r];
+    g(convex_row_offset_ + static_cast<int>(r)) =
+        z.segment(x_var(cr.player, cr.knot) + cr.offset, cr.size).squaredNorm();
+  }
+}
+
+void ConvexSubproblem::jacobian_values(const Vec& z, double* values) {
+  int e = 0;
+  walk_jacobian(&z, [&](int, int, double v) { values[e++] = v; });
+}
+
+void ConvexSubproblem::hessian_values(const Vec&, double obj_factor, const Vec& lambda,
+                                      double* values) {
+  int e = 0;
+  walk_hessian(obj_factor, &lambda, [&](int, int, double v) { values[e++] = v; });
+}
+
+GameTrajectory ConvexSubproblem::trajectory(const Eigen::VectorXd& z) const {
+  GameTrajectory t = reference_;
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int k = 0; k <= K_; ++k) t.X[i].col(k) = z.segment(x_var(i, k), layout_.n(i));
+    for (int k = 0; k < K_; ++k) t.U[i].col(k) = z.segment(u_var(i, k), layout_.m(i));
+  }
+  return t;
+}
+
+std::vector<Eigen::MatrixXd> ConvexSubproblem::virtual_controls(const Eigen::VectorXd& z) const {
+  std::vector<Eigen::MatrixXd> xi;
+  for (int i = 0; i < layout_.players(); ++i) {
+    Eigen::MatrixXd v(layout_.n(i), K_);
+    for (int k = 0; k < K_; ++k) v.col(k) = z.segment(xi_var(i, k), layout_.n(i));
+    xi.push_back(std::move(v));
+  }
+  return xi;
+}
+
+Eigen::VectorXd ConvexSubproblem::slacks(const Eigen::VectorXd& z) const {
+  return z.tail(evaluator_.inequality_rows());
+}
+
+Eigen::VectorXd ConvexSubproblem::inequality_multipliers(const Eigen::VectorXd& lambda) const {
+  return lambda.segment(ineq_row_offset_, evaluator_.inequality_rows());
+}
+
+}  // namespace wolf

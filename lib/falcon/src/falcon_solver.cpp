@@ -1,0 +1,175 @@
+#include "wolf/falcon/falcon_solver.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace wolf {
+
+const char* to_string(FalconStatus status) {
+  switch (status) {
+    case FalconStatus::kConverged:
+      return "converged";
+    case FalconStatus::kMaxIterations:
+      return "max_iterations";
+    case FalconStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Defects and inequality values of a trajectory (nonlinear).
+void nonlinear_residuals(GameEvaluator& ev, const GameTrajectory& z,
+                         std::vector<Eigen::MatrixXd>& defects, Eigen::VectorXd& h) {
+  const Game& game = ev.game();
+  defects.resize(game.players.size());
+  for (int i = 0; i < game.layout.players(); ++i) {
+    defects[i].resize(game.layout.n(i), game.intervals);
+    Eigen::VectorXd g(game.layout.n(i));
+    for (int k = 0; k < game.intervals; ++k) {
+      ev.defect(i, z, k, g);
+      defects[i].col(k) = g;
+    }
+  }
+  h.resize(ev.inequality_rows());
+  for (const auto& b : ev.blocks()) ev.block_value(b, z, h.segment(b.first_row, b.dim));
+}
+
+bool all_finite(const GameTrajectory& z) {
+  for (const auto& X : z.X)
+    if (!X.allFinite()) return false;
+  for (const auto& U : z.U)
+    if (!U.allFinite()) return false;
+  return true;
+}
+
+}  // namespace
+
+FalconSolver::FalconSolver(const Game& game, const FalconSettings& settings)
+    : game_(game),
+      settings_(settings),
+      evaluator_(game),
+      subproblem_(evaluator_),
+      ipopt_(settings.ipopt) {}
+
+double FalconSolver::merit(const GameTrajectory& candidate, const GameTrajectory& reference,
+                           const PenaltyState& penalty) {
+  double J = 0.0;
+  for (int i = 0; i < game_.layout.players(); ++i)
+    J += evaluator_.unilateral_cost(i, candidate, reference);
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  nonlinear_residuals(evaluator_, candidate, defects, h);
+  return J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h);
+}
+
+FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
+  const auto start = Clock::now();
+  const ScvxSettings& s = settings_.scvx;
+  FalconResult result;
+  PenaltyState& penalty = result.penalty;
+  for (int i = 0; i < game_.layout.players(); ++i)
+    penalty.lambda.push_back(Eigen::MatrixXd::Zero(game_.layout.n(i), game_.intervals));
+  penalty.mu = Eigen::VectorXd::Zero(evaluator_.inequality_rows());
+  penalty.weight = s.w_init;
+  subproblem_.set_penalty(penalty);
+  result.inequality_multipliers = Eigen::VectorXd::Zero(evaluator_.inequality_rows());
+
+  GameTrajectory reference = initial_guess;
+  if (!subproblem_.linearize(reference)) {
+    result.status = FalconStatus::kFailed;
+    result.message = "the initial guess has a non-finite linearisation";
+    result.trajectory = reference;
+    return result;
+  }
+  auto reference_merit = [&] {
+    return subproblem_.reference_cost_sum() +
+           penalty_value(penalty.lambda, penalty.mu, penalty.weight,
+                         subproblem_.reference_defects(), subproblem_.reference_inequalities());
+  };
+  double J_ref = reference_merit();
+  double radius = s.r_init;
+  DualUpdateSchedule duals;
+  result.status = FalconStatus::kMaxIterations;
+
+  for (int it = 1; it <= s.max_iterations; ++it) {
+    const auto iteration_start = Clock::now();
+    IterationRecord rec;
+    rec.iteration = it;
+    rec.merit = J_ref;
+    rec.trust_radius = radius;
+    rec.penalty_weight = penalty.weight;
+    subproblem_.set_trust_radius(radius);
+    const NlpResult sol = ipopt_.solve(subproblem_);
+    rec.ipopt_iterations = sol.iterations;
+    rec.ipopt_status = sol.status;
+    result.ipopt_iterations += sol.iterations;
+
+    bool accept = false;
+    GameTrajectory candidate;
+    if (!succeeded(sol.status)) {
+      rec.event = std::string("subproblem ") + to_string(sol.status) +
+                  (sol.message.empty() ? "" : ": " + sol.message);
+    } else {
+      candidate = subproblem_.trajectory(sol.x);
+      const double L = subproblem_.model_value(sol.x);
+      const double J_new = all_finite(candidate) ? merit(candidate, reference, penalty) : NAN;
+      rec.actual_reduction = J_ref - J_new;
+      rec.predicted_reduction = J_ref - L;
+      if (!std::isfinite(J_new)) {
+        rec.event = "non-finite merit at the candidate";
+      } else {
+        rec.ratio = acceptance_ratio(rec.actual_reduction, rec.predicted_reduction, J_ref);
+        accept = rec.ratio >= s.rho0;
+      }
+    }
+
+    if (accept) {
+      if (!subproblem_.linearize(candidate)) {
+        accept = false;
+        rec.event = "non-finite linearisation at the candidate";
+        subproblem_.linearize(reference);
+      }
+    }
+    if (accept) {
+      reference = candidate;
+      result.inequality_multipliers = subproblem_.inequality_multipliers(sol.lambda);
+      rec.infeasibility = evaluator_.infeasibility(reference);
+      if (duals.due(rec.actual_reduction)) {
+        update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
+                           subproblem_.reference_defects(), subproblem_.reference_inequalities(),
+                           s);
+        duals.advance(rec.actual_reduction, s);
+      }
+      J_ref = reference_merit();
+      radius = updated_trust_radius(radius, rec.ratio, s);
+    } else {
+      // A rejected step (by the ratio or by a failure) shrinks the trust region.
+      radius = std::max(radius / s.alpha1, s.r_min);
+      rec.infeasibility = NAN;
+    }
+    rec.accepted = accept;
+    rec.wall_time_s = seconds_since(iteration_start);
+    result.log.push_back(rec);
+    result.iterations = it;
+    if (accept && std::abs(rec.actual_reduction) <= s.eps_opt && rec.infeasibility <= s.eps_feas) {
+      result.status = FalconStatus::kConverged;
+      break;
+    }
+  }
+  result.trajectory = reference;
+  result.final_infeasibility = evaluator_.infeasibility(reference);
+  result.total_time_s = seconds_since(start);
+  if (result.status == FalconStatus::kMaxIterations)
+    result.message = "iteration limit reached (infeasibility " +
+                     std::to_string(result.final_infeasibility) + ")";
+  return result;
+}
+
+}  // namespace wolf

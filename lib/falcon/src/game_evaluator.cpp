@@ -1,0 +1,192 @@
+#include "wolf/falcon/game_evaluator.hpp"
+
+#include <cmath>
+
+namespace wolf {
+
+std::vector<InequalityBlock> inequality_blocks(const Game& game) {
+  std::vector<InequalityBlock> blocks;
+  int row = 0;
+  auto add = [&](int constraint, int knot, InequalityBlock::Kind kind) {
+    const int dim = game.constraints[constraint].function->dim();
+    blocks.push_back({constraint, knot, kind, row, dim});
+    row += dim;
+  };
+  for (int c = 0; c < static_cast<int>(game.constraints.size()); ++c) {
+    const Constraint& con = game.constraints[c];
+    if (con.timing == Constraint::Timing::kTerminal) {
+      add(c, game.intervals, InequalityBlock::Kind::kNode);
+      continue;
+    }
+    for (int k = 1; k <= game.intervals; ++k) add(c, k, InequalityBlock::Kind::kNode);
+    if (con.continuous_time)
+      for (int k = 0; k < game.intervals; ++k) add(c, k, InequalityBlock::Kind::kAccumulator);
+  }
+  return blocks;
+}
+
+GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality_blocks(game)) {
+  for (const auto& b : blocks_) rows_ += b.dim;
+  const JointLayout& L = game.layout;
+  for (const auto& p : game.players) {
+    rk4_.emplace_back(*p.model);
+    const int n = p.model->state_dim(), m = p.model->control_dim();
+    stage_x_.emplace_back(n);
+    stage_dx_.emplace_back(n, n);
+    stage_du_.emplace_back(n, m);
+    A_.emplace_back(n, n);
+    B_.emplace_back(n, m);
+  }
+  w_.resize(L.nw());
+  g_.resize(L.nw());
+  H_.resize(L.nw(), L.nw());
+  int max_dim = 1;
+  for (const auto& c : game.constraints) max_dim = std::max(max_dim, c.function->dim());
+  c_.resize(max_dim);
+  Jc_.resize(max_dim, L.nw());
+}
+
+double GameEvaluator::player_cost(int i, const GameTrajectory& z) {
+  const Player& p = game_.players[i];
+  double J = 0.0;
+  for (int k = 0; k < game_.intervals; ++k) {
+    z.stage_vector(game_.layout, k, w_);
+    for (const auto& term : p.costs) J += game_.dt_s * term->stage_value(game_.time(k), w_);
+  }
+  z.stage_vector(game_.layout, game_.intervals, w_);
+  for (const auto& term : p.costs) J += term->terminal_value(w_.head(game_.layout.nx()));
+  return J;
+}
+
+double GameEvaluator::unilateral_cost(int i, const GameTrajectory& own,
+                                      const GameTrajectory& others) {
+  GameTrajectory mixed = others;
+  mixed.X[i] = own.X[i];
+  mixed.U[i] = own.U[i];
+  return player_cost(i, mixed);
+}
+
+void GameEvaluator::player_cost_derivatives(int i, const GameTrajectory& z, int k, VecOut g,
+                                            MatOut H) {
+  const JointLayout& L = game_.layout;
+  const Player& p = game_.players[i];
+  const int n = L.n(i), m = L.m(i), xo = L.x_offset(i), uo = L.w_u_offset(i);
+  z.stage_vector(L, k, w_);
+  g.setZero();
+  H.setZero();
+  if (k == game_.intervals) {
+    const int nx = L.nx();
+    for (const auto& term : p.costs) {
+      term->terminal_gradient(w_.head(nx), g_.head(nx));
+      term->terminal_hessian(w_.head(nx), H_.topLeftCorner(nx, nx));
+      g.head(n) += g_.segment(xo, n);
+      H.topLeftCorner(n, n) += H_.block(xo, xo, n, n);
+    }
+    return;
+  }
+  const double t = game_.time(k), dt = game_.dt_s;
+  for (const auto& term : p.costs) {
+    term->stage_gradient(t, w_, g_);
+    term->stage_hessian(t, w_, H_);
+    g.head(n) += dt * g_.segment(xo, n);
+    g.tail(m) += dt * g_.segment(uo, m);
+    H.topLeftCorner(n, n) += dt * H_.block(xo, xo, n, n);
+    H.topRightCorner(n, m) += dt * H_.block(xo, uo, n, m);
+    H.bottomLeftCorner(m, n) += dt * H_.block(uo, xo, m, n);
+    H.bottomRightCorner(m, m) += dt * H_.block(uo, uo, m, m);
+  }
+}
+
+void GameEvaluator::defect(int i, const GameTrajectory& z, int k, VecOut g) {
+  rk4_[i].step(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), g);
+  g = z.X[i].col(k + 1) - g;
+}
+
+void GameEvaluator::defect_with_jacobians(int i, const GameTrajectory& z, int k, VecOut g, MatOut A,
+                                          MatOut B) {
+  rk4_[i].step_with_jacobians(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), g, A, B);
+  g = z.X[i].col(k + 1) - g;
+}
+
+void GameEvaluator::block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c) {
+  if (b.kind == InequalityBlock::Kind::kAccumulator) {
+    accumulator(b, z, c, nullptr);
+    return;
+  }
+  z.stage_vector(game_.layout, b.knot, w_);
+  game_.constraints[b.constraint].function->value(game_.time(b.knot), w_, c);
+}
+
+void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c,
+                                   MatOut J) {
+  if (b.kind == InequalityBlock::Kind::kAccumulator) {
+    accumulator(b, z, c, &J);
+    return;
+  }
+  z.stage_vector(game_.layout, b.knot, w_);
+  const auto& f = *game_.constraints[b.constraint].function;
+  f.value(game_.time(b.knot), w_, c);
+  f.jacobian(game_.time(b.knot), w_, J);
+}
+
+// Increment of y' = max(0, c)^3 over [t_k, t_k+1] by the RK4 quadrature on the
+// players' stage states, minus eps (so the row reads "<= 0").
+void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
+                                MatOut* J) {
+  const JointLayout& L = game_.layout;
+  const auto& f = *game_.constraints[b.constraint].function;
+  const int k = b.knot, d = b.dim, np = L.players();
+  const double h = game_.dt_s;
+  for (int p = 0; p < np; ++p) {
+    next_.resize(L.n(p));
+    rk4_[p].step_with_jacobians(game_.time(k), h, z.X[p].col(k), z.U[p].col(k), next_, A_[p],
+                                B_[p]);
+  }
+  out.setConstant(-game_.continuous_time_eps);
+  if (J) J->setZero();
+  z.stage_vector(L, k, w_);  // controls are held over the interval
+  for (int s = 0; s < 4; ++s) {
+    for (int p = 0; p < np; ++p) {
+      rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
+      w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
+    }
+    const double ts = game_.time(k) + Rk4Discretization::kStageTime[s] * h;
+    const double weight = h * Rk4Discretization::kStageWeight[s];
+    f.value(ts, w_, c_.head(d));
+    for (int j = 0; j < d; ++j) {
+      const double pos = std::max(0.0, c_(j));
+      out(j) += weight * pos * pos * pos;
+    }
+    if (!J) continue;
+    f.jacobian(ts, w_, Jc_.topRows(d));
+    for (int j = 0; j < d; ++j) {
+      const double pos = std::max(0.0, c_(j));
+      const double dq = 3.0 * pos * pos * weight;
+      if (dq == 0.0) continue;
+      for (int p = 0; p < np; ++p) {
+        const int xo = L.x_offset(p), uo = L.w_u_offset(p), n = L.n(p), m = L.m(p);
+        const auto Jx = Jc_.row(j).segment(xo, n);
+        J->row(j).segment(xo, n) += dq * Jx * stage_dx_[p];
+        J->row(j).segment(uo, m) += dq * (Jx * stage_du_[p] + Jc_.row(j).segment(uo, m));
+      }
+    }
+  }
+}
+
+double GameEvaluator::infeasibility(const GameTrajectory& z) {
+  double sum = 0.0;
+  for (int i = 0; i < game_.layout.players(); ++i) {
+    Eigen::VectorXd g(game_.layout.n(i));
+    for (int k = 0; k < game_.intervals; ++k) {
+      defect(i, z, k, g);
+      sum += g.squaredNorm();
+    }
+  }
+  for (const auto& b : blocks_) {
+    block_value(b, z, c_.head(b.dim));
+    sum += c_.head(b.dim).cwiseMax(0.0).squaredNorm();
+  }
+  return std::sqrt(sum);
+}
+
+}  // namespace wolf

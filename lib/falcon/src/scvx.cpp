@@ -1,0 +1,38 @@
+#include "wolf/falcon/scvx.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wolf {
+
+double acceptance_ratio(double actual_reduction, double predicted_reduction, double scale) {
+  // Below roundoff of the merit the ratio carries no information.
+  if (std::abs(predicted_reduction) <= 1e-13 * std::max(1.0, std::abs(scale))) return 1.0;
+  return actual_reduction / predicted_reduction;
+}
+
+double updated_trust_radius(double radius, double rho, const ScvxSettings& s) {
+  if (rho < s.rho1) return std::max(radius / s.alpha1, s.r_min);
+  if (rho >= s.rho2) return std::min(s.alpha2 * radius, s.r_max);
+  return radius;
+}
+
+void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu, double& w,
+                        const std::vector<Eigen::MatrixXd>& defects,
+                        const Eigen::VectorXd& inequalities, const ScvxSettings& s) {
+  for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] += w * defects[i];
+  mu = (mu + w * inequalities).cwiseMax(0.0);
+  w = std::min(s.beta * w, s.w_max);
+}
+
+double penalty_value(const std::vector<Eigen::MatrixXd>& lambda, const Eigen::VectorXd& mu,
+                     double w, const std::vector<Eigen::MatrixXd>& defects,
+                     const Eigen::VectorXd& inequalities) {
+  double P = 0.0;
+  for (std::size_t i = 0; i < lambda.size(); ++i)
+    P += (lambda[i].array() * defects[i].array()).sum() + 0.5 * w * defects[i].squaredNorm();
+  const Eigen::VectorXd h_plus = inequalities.cwiseMax(0.0);
+  return P + mu.dot(h_plus) + 0.5 * w * h_plus.squaredNorm();
+}
+
+}  // namespace wolf

@@ -1,0 +1,121 @@
+#pragma once
+// Definition of a partially-decoupled generalized Nash game (the paper's
+// Problem 1 without disturbance): N players with separable dynamics
+// x_i' = f_i(x_i, u_i), costs J_i that may read every player's states, and
+// constraints that are either private to one player or shared by all.
+//
+// Discretisation: K intervals of length dt, zero-order-hold controls, knots
+// t_k = t0 + k dt. Each player's cost is
+//   J_i = sum_{k=0}^{K-1} dt * l_i(t_k, w_k) + phi_i(x_K),
+// where w_k = [x_k; u_k] stacks every player's state and then every player's
+// control at knot k, in player order (the joint stage vector).
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wolf/dynamics/model.hpp"
+
+namespace wolf {
+
+// |v[offset .. offset+size)| <= max: a second-order cone, kept hard.
+struct NormBound {
+  int offset = 0;
+  int size = 0;
+  double max = 0.0;
+};
+
+// One term of a player's cost; value, gradient and Hessian on the joint
+// stage vector w (stage part) or the joint state x (terminal part).
+class CostTerm {
+ public:
+  virtual ~CostTerm() = default;
+  virtual double stage_value(double t, const VecRef& w) const = 0;
+  virtual void stage_gradient(double t, const VecRef& w, VecOut g) const = 0;
+  virtual void stage_hessian(double t, const VecRef& w, MatOut H) const = 0;
+  virtual double terminal_value(const VecRef& x) const = 0;
+  virtual void terminal_gradient(const VecRef& x, VecOut g) const = 0;
+  virtual void terminal_hessian(const VecRef& x, MatOut H) const = 0;
+};
+
+// Vector constraint c(t, w) <= 0 on the joint stage vector.
+class ConstraintFunction {
+ public:
+  virtual ~ConstraintFunction() = default;
+  virtual int dim() const = 0;
+  virtual void value(double t, const VecRef& w, VecOut c) const = 0;
+  virtual void jacobian(double t, const VecRef& w, MatOut J) const = 0;  // dim x nw
+};
+
+struct Constraint {
+  enum class Timing { kPath, kTerminal };
+  std::string name;
+  std::shared_ptr<const ConstraintFunction> function;
+  std::optional<int> owner;  // player index for a private constraint; none: shared
+  Timing timing = Timing::kPath;
+  // Path constraints only: also bound the violation between knots with the
+  // cubic-penalty accumulator, integral over [t_k, t_k+1] of max(0, c)^3 <= eps.
+  bool continuous_time = false;
+};
+
+struct Player {
+  std::string name;
+  std::shared_ptr<const DynamicsModel> model;
+  Eigen::VectorXd x0;
+  std::vector<NormBound> control_norm_bounds;
+  std::vector<NormBound> state_norm_bounds;  // e.g. |sigma_BN| <= 1
+  Eigen::VectorXd x_lower, x_upper;          // boxes; +-inf where unbounded
+  Eigen::VectorXd u_lower, u_upper;
+  Eigen::VectorXd state_scale;  // trust-region scale per state component (> 0)
+  std::vector<std::shared_ptr<const CostTerm>> costs;
+};
+
+// Offsets of each player's blocks in the joint state, control and stage vectors.
+class JointLayout {
+ public:
+  JointLayout() = default;
+  explicit JointLayout(const std::vector<Player>& players);
+  int players() const { return static_cast<int>(x_offset_.size()); }
+  int nx() const { return nx_; }
+  int nu() const { return nu_; }
+  int nw() const { return nx_ + nu_; }
+  int x_offset(int i) const { return x_offset_[i]; }          // in x (and in w)
+  int u_offset(int i) const { return u_offset_[i]; }          // in u
+  int w_u_offset(int i) const { return nx_ + u_offset_[i]; }  // in w
+  int n(int i) const { return n_[i]; }
+  int m(int i) const { return m_[i]; }
+
+ private:
+  std::vector<int> x_offset_, u_offset_, n_, m_;
+  int nx_ = 0, nu_ = 0;
+};
+
+struct Game {
+  std::vector<Player> players;
+  std::vector<Constraint> constraints;
+  int intervals = 0;  // K
+  double dt_s = 0.0;
+  double t0_s = 0.0;
+  double continuous_time_eps = 1e-3;  // bound on each interval's accumulator increment
+  JointLayout layout;
+
+  // Fills in defaults (boxes, scales), builds the layout and checks sizes;
+  // throws std::invalid_argument on an inconsistent game.
+  void finalize();
+  double time(int k) const { return t0_s + k * dt_s; }
+};
+
+// Open-loop trajectories of all players: X_i is n_i x (K+1), U_i is m_i x K.
+struct GameTrajectory {
+  std::vector<Eigen::MatrixXd> X;
+  std::vector<Eigen::MatrixXd> U;
+
+  // Joint stage vector at knot k (controls are zero at k = K).
+  void stage_vector(const JointLayout& layout, int k, VecOut w) const;
+};
+
+// Rolls out every player from x0 under zero controls (a dynamically feasible start).
+GameTrajectory zero_control_rollout(const Game& game);
+
+}  // namespace wolf

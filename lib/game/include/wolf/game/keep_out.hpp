@@ -1,0 +1,25 @@
+#pragma once
+// Shared collision-avoidance (keep-out) constraint between two players:
+//   c = r_min - |p_a - p_b| <= 0,
+// with p_a, p_b 3-D (or lower-dimensional) position blocks of their states.
+// Smooth wherever the players do not coincide.
+#include "wolf/game/game.hpp"
+
+namespace wolf {
+
+class KeepOutConstraint final : public ConstraintFunction {
+ public:
+  // position_offset_*: offset of the position block inside each player's state.
+  KeepOutConstraint(const JointLayout& layout, int player_a, int position_offset_a, int player_b,
+                    int position_offset_b, int position_dim, double radius_m);
+  int dim() const override { return 1; }
+  void value(double t, const VecRef& w, VecOut c) const override;
+  void jacobian(double t, const VecRef& w, MatOut J) const override;
+  double radius_m() const { return radius_m_; }
+
+ private:
+  int index_a_, index_b_, dim_;
+  double radius_m_;
+};
+
+}  // namespace wolf

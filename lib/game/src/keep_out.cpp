@@ -1,0 +1,30 @@
+#include "wolf/game/keep_out.hpp"
+
+#include <stdexcept>
+
+namespace wolf {
+
+KeepOutConstraint::KeepOutConstraint(const JointLayout& layout, int player_a, int position_offset_a,
+                                     int player_b, int position_offset_b, int position_dim,
+                                     double radius_m)
+    : index_a_(layout.x_offset(player_a) + position_offset_a),
+      index_b_(layout.x_offset(player_b) + position_offset_b),
+      dim_(position_dim),
+      radius_m_(radius_m) {
+  if (player_a == player_b) throw std::invalid_argument("keep-out needs two distinct players");
+  if (!(radius_m > 0.0)) throw std::invalid_argument("keep-out radius must be positive");
+}
+
+void KeepOutConstraint::value(double, const VecRef& w, VecOut c) const {
+  c(0) = radius_m_ - (w.segment(index_a_, dim_) - w.segment(index_b_, dim_)).norm();
+}
+
+void KeepOutConstraint::jacobian(double, const VecRef& w, MatOut J) const {
+  const Eigen::VectorXd d = w.segment(index_a_, dim_) - w.segment(index_b_, dim_);
+  const double r = std::max(d.norm(), 1e-12);
+  J.setZero();
+  J.block(0, index_a_, 1, dim_) = -d.transpose() / r;
+  J.block(0, index_b_, 1, dim_) = d.transpose() / r;
+}
+
+}  // namespace wolf

@@ -1,0 +1,52 @@
+#include "wolf/game/quadratic_cost.hpp"
+
+#include <stdexcept>
+
+namespace wolf {
+
+QuadraticCost::QuadraticCost(const JointLayout& layout, int player, Eigen::MatrixXd Q,
+                             Eigen::MatrixXd R, Eigen::MatrixXd Qf, Eigen::VectorXd x_ref)
+    : nx_(layout.nx()),
+      u_offset_(layout.w_u_offset(player)),
+      m_(layout.m(player)),
+      Q_(std::move(Q)),
+      R_(std::move(R)),
+      Qf_(std::move(Qf)),
+      x_ref_(std::move(x_ref)) {
+  if (Q_.rows() != nx_ || Q_.cols() != nx_ || Qf_.rows() != nx_ || Qf_.cols() != nx_ ||
+      R_.rows() != m_ || R_.cols() != m_ || x_ref_.size() != nx_)
+    throw std::invalid_argument("quadratic cost matrices have wrong sizes");
+}
+
+double QuadraticCost::stage_value(double, const VecRef& w) const {
+  const Eigen::VectorXd dx = w.head(nx_) - x_ref_;
+  const auto u = w.segment(u_offset_, m_);
+  return 0.5 * dx.dot(Q_ * dx) + 0.5 * u.dot(R_ * u);
+}
+
+void QuadraticCost::stage_gradient(double, const VecRef& w, VecOut g) const {
+  g.setZero();
+  g.head(nx_) = Q_ * (w.head(nx_) - x_ref_);
+  g.segment(u_offset_, m_) = R_ * w.segment(u_offset_, m_);
+}
+
+void QuadraticCost::stage_hessian(double, const VecRef&, MatOut H) const {
+  H.setZero();
+  H.topLeftCorner(nx_, nx_) = Q_;
+  H.block(u_offset_, u_offset_, m_, m_) = R_;
+}
+
+double QuadraticCost::terminal_value(const VecRef& x) const {
+  const Eigen::VectorXd dx = x - x_ref_;
+  return 0.5 * dx.dot(Qf_ * dx);
+}
+
+void QuadraticCost::terminal_gradient(const VecRef& x, VecOut g) const {
+  g = Qf_ * (x - x_ref_);
+}
+
+void QuadraticCost::terminal_hessian(const VecRef&, MatOut H) const {
+  H = Qf_;
+}
+
+}  // namespace wolf

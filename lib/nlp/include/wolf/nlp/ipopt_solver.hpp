@@ -1,0 +1,78 @@
+#pragma once
+// Thin Ipopt adapter: copies numbers between a SparseNlp and Ipopt's TNLP.
+//
+// Every option set is checked (an unknown option or invalid value throws
+// std::invalid_argument); every Ipopt return status maps to NlpStatus;
+// exceptions thrown by the problem inside a callback are caught there and
+// reported as kEvaluationError, never propagated through Ipopt.
+//
+// Multiplier convention (Ipopt's): the Lagrangian is f + lambda' g, so the
+// multiplier of an active upper bound g_j <= g_u is >= 0 and that of an active
+// lower bound is <= 0.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wolf/nlp/sparse_nlp.hpp"
+
+namespace wolf {
+
+enum class NlpStatus {
+  kSolved,
+  kSolvedToAcceptableLevel,
+  kInfeasible,
+  kMaxIterations,
+  kMaxCpuTime,
+  kDiverging,
+  kRestorationFailed,
+  kStepComputationError,
+  kEvaluationError,
+  kInvalidProblem,
+  kInternalError,
+};
+const char* to_string(NlpStatus status);
+inline bool succeeded(NlpStatus s) {
+  return s == NlpStatus::kSolved || s == NlpStatus::kSolvedToAcceptableLevel;
+}
+
+struct NlpResult {
+  NlpStatus status = NlpStatus::kInternalError;
+  std::string message;  // details of a failure (e.g. an exception's text)
+  Eigen::VectorXd x;
+  Eigen::VectorXd lambda;  // constraint multipliers (convention above)
+  double objective = 0.0;
+  int iterations = 0;
+};
+
+struct IpoptOptions {
+  double tol = 1e-8;
+  int max_iter = 500;
+  double max_cpu_time_s = 1e6;
+  bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
+  bool linear_constraints_constant = false;
+  int print_level = 0;
+  // Further options as (name, value) pairs, given in Ipopt's own syntax.
+  std::vector<std::pair<std::string, std::string>> string_options;
+  std::vector<std::pair<std::string, double>> numeric_options;
+  std::vector<std::pair<std::string, int>> integer_options;
+};
+
+class IpoptSolver {
+ public:
+  // Throws std::invalid_argument when Ipopt rejects an option.
+  explicit IpoptSolver(const IpoptOptions& options);
+  ~IpoptSolver();
+  IpoptSolver(const IpoptSolver&) = delete;
+  IpoptSolver& operator=(const IpoptSolver&) = delete;
+
+  // Solves from nlp.initial_point(). Never throws for numerical failures.
+  NlpResult solve(SparseNlp& nlp);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace wolf

@@ -1,0 +1,278 @@
+#include "wolf/nlp/ipopt_solver.hpp"
+
+#include <malloc.h>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+
+namespace wolf {
+
+const char* to_string(NlpStatus status) {
+  switch (status) {
+    case NlpStatus::kSolved:
+      return "solved";
+    case NlpStatus::kSolvedToAcceptableLevel:
+      return "solved_to_acceptable_level";
+    case NlpStatus::kInfeasible:
+      return "infeasible";
+    case NlpStatus::kMaxIterations:
+      return "max_iterations";
+    case NlpStatus::kMaxCpuTime:
+      return "max_cpu_time";
+    case NlpStatus::kDiverging:
+      return "diverging";
+    case NlpStatus::kRestorationFailed:
+      return "restoration_failed";
+    case NlpStatus::kStepComputationError:
+      return "step_computation_error";
+    case NlpStatus::kEvaluationError:
+      return "evaluation_error";
+    case NlpStatus::kInvalidProblem:
+      return "invalid_problem";
+    case NlpStatus::kInternalError:
+      return "internal_error";
+  }
+  return "unknown";
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+NlpStatus map_status(Ipopt::SolverReturn status) {
+  switch (status) {
+    case Ipopt::SUCCESS:
+      return NlpStatus::kSolved;
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT:
+      return NlpStatus::kSolvedToAcceptableLevel;
+    case Ipopt::LOCAL_INFEASIBILITY:
+      return NlpStatus::kInfeasible;
+    case Ipopt::MAXITER_EXCEEDED:
+      return NlpStatus::kMaxIterations;
+    case Ipopt::CPUTIME_EXCEEDED:
+      return NlpStatus::kMaxCpuTime;
+    case Ipopt::DIVERGING_ITERATES:
+      return NlpStatus::kDiverging;
+    case Ipopt::RESTORATION_FAILURE:
+      return NlpStatus::kRestorationFailed;
+    case Ipopt::ERROR_IN_STEP_COMPUTATION:
+      return NlpStatus::kStepComputationError;
+    case Ipopt::INVALID_NUMBER_DETECTED:
+      return NlpStatus::kEvaluationError;
+    case Ipopt::INVALID_OPTION:
+    case Ipopt::TOO_FEW_DEGREES_OF_FREEDOM:
+      return NlpStatus::kInvalidProblem;
+    default:
+      return NlpStatus::kInternalError;
+  }
+}
+
+// Keeps MUMPS's workspace mapped between solves (toolchain notes: repeated
+// solves ran ~1.8x slower otherwise).
+void tune_allocator_once() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+    mallopt(M_TOP_PAD, 64 * 1024 * 1024);
+  });
+}
+
+// Copies numbers between Ipopt and a SparseNlp; catches everything.
+class Adapter final : public Ipopt::TNLP {
+ public:
+  Adapter(SparseNlp& nlp, NlpResult& result) : nlp_(nlp), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
+                    IndexStyleEnum& style) override {
+    n = nlp_.variable_count();
+    m = nlp_.constraint_count();
+    nnz_jac = nlp_.jacobian_pattern().size();
+    nnz_h = nlp_.has_hessian() ? nlp_.hessian_pattern().size() : 0;
+    style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    return guarded([&] {
+      Eigen::VectorXd xl(n), xu(n), gl(m), gu(m);
+      nlp_.bounds(xl, xu, gl, gu);
+      constexpr double kIpoptInf = 1e19;  // Ipopt's default nlp_upper_bound_inf
+      auto copy = [](const Eigen::VectorXd& v, Number* out) {
+        for (Eigen::Index i = 0; i < v.size(); ++i)
+          out[i] = std::isinf(v(i)) ? (v(i) > 0 ? kIpoptInf : -kIpoptInf) : v(i);
+      };
+      copy(xl, x_l);
+      copy(xu, x_u);
+      copy(gl, g_l);
+      copy(gu, g_u);
+    });
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
+                          bool init_lambda, Number*) override {
+    if (init_z || init_lambda) return false;  // primal start only
+    if (!init_x) return true;
+    return guarded([&] { nlp_.initial_point(Eigen::Map<Eigen::VectorXd>(x, n)); });
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    return guarded([&] { f = nlp_.objective(map(x, n)); }) && std::isfinite(f);
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad) override {
+    return guarded([&] {
+      Eigen::Map<Eigen::VectorXd> out(grad, n);
+      nlp_.gradient(map(x, n), out);
+      if (!out.allFinite()) throw std::runtime_error("non-finite objective gradient");
+    });
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    return guarded([&] {
+      Eigen::Map<Eigen::VectorXd> out(g, m);
+      nlp_.constraints(map(x, n), out);
+      if (!out.allFinite()) throw std::runtime_error("non-finite constraint value");
+    });
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele, Index* rows, Index* cols,
+                  Number* values) override {
+    return guarded([&] {
+      if (values == nullptr) {
+        const SparsityPattern& p = nlp_.jacobian_pattern();
+        std::copy(p.rows.begin(), p.rows.end(), rows);
+        std::copy(p.cols.begin(), p.cols.end(), cols);
+        return;
+      }
+      nlp_.jacobian_values(map(x, n), values);
+      if (!Eigen::Map<Eigen::VectorXd>(values, nele).allFinite())
+        throw std::runtime_error("non-finite constraint Jacobian");
+    });
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele, Index* rows, Index* cols, Number* values) override {
+    return guarded([&] {
+      if (values == nullptr) {
+        const SparsityPattern& p = nlp_.hessian_pattern();
+        std::copy(p.rows.begin(), p.rows.end(), rows);
+        std::copy(p.cols.begin(), p.cols.end(), cols);
+        return;
+      }
+      nlp_.hessian_values(map(x, n), obj_factor, map(lambda, m), values);
+      if (!Eigen::Map<Eigen::VectorXd>(values, nele).allFinite())
+        throw std::runtime_error("non-finite Hessian");
+    });
+  }
+
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
+                         const Number*, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.status = map_status(status);
+    result_.x = map(x, n);
+    result_.lambda = map(lambda, m);
+    result_.objective = obj_value;
+  }
+
+  const std::string& error() const { return error_; }
+
+ private:
+  static Eigen::Map<const Eigen::VectorXd> map(const Number* p, Index n) {
+    return Eigen::Map<const Eigen::VectorXd>(p, n);
+  }
+
+  template <class F>
+  bool guarded(F&& f) {
+    try {
+      f();
+      return true;
+    } catch (const std::exception& e) {
+      if (error_.empty()) error_ = e.what();
+    } catch (...) {
+      if (error_.empty()) error_ = "unknown exception in problem callback";
+    }
+    return false;
+  }
+
+  SparseNlp& nlp_;
+  NlpResult& result_;
+  std::string error_;
+};
+
+}  // namespace
+
+struct IpoptSolver::Impl {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  IpoptOptions options;
+};
+
+IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<Impl>()) {
+  tune_allocator_once();
+  impl_->options = options;
+  impl_->app = IpoptApplicationFactory();
+  auto& opts = *impl_->app->Options();
+  auto require = [](bool ok, const std::string& name) {
+    if (!ok) throw std::invalid_argument("Ipopt rejected option '" + name + "'");
+  };
+  require(opts.SetStringValue("sb", "yes"), "sb");
+  require(opts.SetIntegerValue("print_level", options.print_level), "print_level");
+  require(opts.SetNumericValue("tol", options.tol), "tol");
+  require(opts.SetIntegerValue("max_iter", options.max_iter), "max_iter");
+  require(opts.SetNumericValue("max_cpu_time", options.max_cpu_time_s), "max_cpu_time");
+  if (options.mehrotra)
+    require(opts.SetStringValue("mehrotra_algorithm", "yes"), "mehrotra_algorithm");
+  for (const auto& [name, value] : options.string_options)
+    require(opts.SetStringValue(name, value), name);
+  for (const auto& [name, value] : options.numeric_options)
+    require(opts.SetNumericValue(name, value), name);
+  for (const auto& [name, value] : options.integer_options)
+    require(opts.SetIntegerValue(name, value), name);
+  // Initialize("") does not read ./ipopt.opt (Initialize() would).
+  if (impl_->app->Initialize("") != Ipopt::Solve_Succeeded)
+    throw std::invalid_argument("Ipopt initialisation failed");
+}
+
+IpoptSolver::~IpoptSolver() = default;
+
+NlpResult IpoptSolver::solve(SparseNlp& nlp) {
+  NlpResult result;
+  auto& opts = *impl_->app->Options();
+  opts.SetStringValue("hessian_approximation", nlp.has_hessian() ? "exact" : "limited-memory");
+  const bool constant = impl_->options.linear_constraints_constant && nlp.constraints_linear();
+  opts.SetStringValue("jac_c_constant", constant ? "yes" : "no");
+  opts.SetStringValue("jac_d_constant", constant ? "yes" : "no");
+  Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, result);
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  try {
+    status = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(adapter)));
+  } catch (const std::exception& e) {
+    result.status = NlpStatus::kInternalError;
+    result.message = e.what();
+    return result;
+  }
+  if (auto stats = impl_->app->Statistics(); IsValid(stats))
+    result.iterations = stats->IterationCount();
+  if (!adapter->error().empty()) {
+    result.status = NlpStatus::kEvaluationError;
+    result.message = adapter->error();
+  } else if (result.x.size() == 0) {
+    // Ipopt stopped before finalize_solution (e.g. invalid problem dimensions).
+    const bool invalid = status == Ipopt::Not_Enough_Degrees_Of_Freedom ||
+                         status == Ipopt::Invalid_Problem_Definition ||
+                         status == Ipopt::Invalid_Option;
+    result.status = invalid ? NlpStatus::kInvalidProblem : NlpStatus::kInternalError;
+    result.message = "Ipopt returned status " + std::to_string(static_cast<int>(status));
+  }
+  return result;
+}
+
+}  // namespace wolf

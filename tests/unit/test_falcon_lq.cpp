@@ -1,0 +1,150 @@
+// FALCON on LQ games with a known answer: the open-loop Nash equilibrium of
+// the stacked KKT system (tests/support/lq_games.hpp), matched to 1e-6
+// relative; and the Nash certificate finds no unilateral improvement.
+#include <gtest/gtest.h>
+
+#include "../support/lq_games.hpp"
+#include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/falcon/nash_certificate.hpp"
+
+namespace wolf {
+namespace {
+
+FalconSettings tight_settings() {
+  FalconSettings s;
+  s.scvx.eps_opt = 1e-12;
+  s.scvx.eps_feas = 1e-9;
+  s.scvx.max_iterations = 200;
+  s.ipopt.tol = 1e-11;
+  return s;
+}
+
+Eigen::MatrixXd d(std::initializer_list<double> diag) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(diag.size()));
+  Eigen::Index i = 0;
+  for (double x : diag) v(i++) = x;
+  return v.asDiagonal();
+}
+
+// Joint controls of a FALCON trajectory (nu x K).
+Eigen::MatrixXd joint_controls(const GameTrajectory& z) {
+  int nu = 0;
+  for (const auto& U : z.U) nu += U.rows();
+  Eigen::MatrixXd U(nu, z.U[0].cols());
+  int r = 0;
+  for (const auto& Ui : z.U) {
+    U.middleRows(r, Ui.rows()) = Ui;
+    r += Ui.rows();
+  }
+  return U;
+}
+
+void expect_nash(const std::vector<test::LqPlayer>& players, int K, double dt) {
+  const Game game = test::make_lq_game(players, K, dt);
+  FalconSolver solver(game, tight_settings());
+  const FalconResult r = solver.solve(zero_control_rollout(game));
+  ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message << " after " << r.iterations;
+  const Eigen::MatrixXd U_ref = test::lq_nash_controls(players, K, dt);
+  const Eigen::MatrixXd U = joint_controls(r.trajectory);
+  EXPECT_LT((U - U_ref).norm(), 1e-6 * U_ref.norm()) << "FALCON\n" << U << "\nreference\n" << U_ref;
+  EXPECT_LT(r.final_infeasibility, 1e-8);
+
+  GameEvaluator ev(game);
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert)) {
+    EXPECT_TRUE(succeeded(g.status)) << g.player << ": " << to_string(g.status);
+    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
+  }
+}
+
+TEST(FalconLq, TwoPlayerPursuit) {
+  // Player 0 chases player 1 (double integrators in 1-D); player 1 heads to 3.
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  test::LqPlayer p0{A,
+                    B,
+                    Eigen::MatrixXd::Zero(4, 4),
+                    d({0.5}),
+                    Eigen::MatrixXd::Zero(4, 4),
+                    Eigen::Vector2d(0.0, 0.0),
+                    Eigen::VectorXd::Zero(4)};
+  p0.Q(0, 0) = p0.Q(2, 2) = 1.0;
+  p0.Q(0, 2) = p0.Q(2, 0) = -1.0;  // (x0 - x1)^2
+  p0.Qf = 5.0 * p0.Q;
+  test::LqPlayer p1{A,
+                    B,
+                    d({0, 0, 2.0, 0.1}),
+                    d({1.0}),
+                    d({0, 0, 10.0, 1.0}),
+                    Eigen::Vector2d(1.0, 0.5),
+                    Eigen::VectorXd::Zero(4)};
+  p1.x_ref(2) = 3.0;
+  expect_nash({p0, p1}, 20, 0.25);
+}
+
+TEST(FalconLq, ThreePlayerConsensus) {
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << -0.2, 1.0, -0.5, -0.3;
+  B << 0.1, 1.0;
+  std::vector<test::LqPlayer> players;
+  const double starts[3] = {-2.0, 0.5, 3.0};
+  for (int i = 0; i < 3; ++i) {
+    test::LqPlayer p{A,
+                     B,
+                     Eigen::MatrixXd::Zero(6, 6),
+                     d({0.3 + 0.2 * i}),
+                     Eigen::MatrixXd::Zero(6, 6),
+                     Eigen::Vector2d(starts[i], 0.0),
+                     Eigen::VectorXd::Zero(6)};
+    // Player i pulls towards the next player's position and its own start.
+    const int j = (i + 1) % 3;
+    p.Q(2 * i, 2 * i) += 1.0 + 0.5;
+    p.Q(2 * j, 2 * j) += 1.0;
+    p.Q(2 * i, 2 * j) -= 1.0;
+    p.Q(2 * j, 2 * i) -= 1.0;
+    p.Q(2 * i + 1, 2 * i + 1) += 0.2;
+    p.x_ref(2 * i) = 0.0;
+    p.Qf = 2.0 * p.Q;
+    players.push_back(p);
+  }
+  expect_nash(players, 15, 0.4);
+}
+
+TEST(FalconLq, OpposingTermsWithStrictlyConvexOwnBlocks) {
+  // Zero-sum-like: player 1 is rewarded for distance from player 0
+  // (-0.5 w (x0 - x1)^2) but its own block stays convex (its own tracking
+  // weight exceeds w).
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  test::LqPlayer p0{A,
+                    B,
+                    Eigen::MatrixXd::Zero(4, 4),
+                    d({0.5}),
+                    Eigen::MatrixXd::Zero(4, 4),
+                    Eigen::Vector2d(0.0, 0.0),
+                    Eigen::VectorXd::Zero(4)};
+  p0.Q(0, 0) = p0.Q(2, 2) = 1.0;
+  p0.Q(0, 2) = p0.Q(2, 0) = -1.0;
+  p0.Qf = p0.Q;
+  const double w = 0.6;
+  test::LqPlayer p1{A,
+                    B,
+                    Eigen::MatrixXd::Zero(4, 4),
+                    d({0.8}),
+                    Eigen::MatrixXd::Zero(4, 4),
+                    Eigen::Vector2d(1.0, 0.0),
+                    Eigen::VectorXd::Zero(4)};
+  p1.Q(0, 0) = -w;
+  p1.Q(2, 2) = -w + 1.5;  // own block 0.9 > 0
+  p1.Q(0, 2) = p1.Q(2, 0) = w;
+  p1.Q(3, 3) = 0.3;
+  p1.Qf = p1.Q;
+  p1.Qf(2, 2) += 1.0;
+  expect_nash({p0, p1}, 20, 0.25);
+}
+
+}  // namespace
+}  // namespace wolf
