@@ -111,7 +111,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     rec.ipopt_status = sol.status;
     result.ipopt_iterations += sol.iterations;
 
-    bool accept = false;
+    bool accept = false, converged = false;
     GameTrajectory candidate;
     if (!succeeded(sol.status)) {
       rec.event = std::string("subproblem ") + to_string(sol.status) +
@@ -126,7 +126,11 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
         rec.event = "non-finite merit at the candidate";
       } else {
         rec.ratio = acceptance_ratio(rec.actual_reduction, rec.predicted_reduction, J_ref);
-        accept = rec.ratio >= s.rho0;
+        rec.infeasibility = evaluator_.infeasibility(candidate);
+        // SCvx* stops on the candidate before the ratio test: once the merit
+        // no longer changes, the ratio only measures the subproblem's noise.
+        converged = std::abs(rec.actual_reduction) <= s.eps_opt && rec.infeasibility <= s.eps_feas;
+        accept = converged || rec.ratio >= s.rho0;
       }
     }
 
@@ -140,7 +144,14 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     if (accept) {
       reference = candidate;
       result.inequality_multipliers = subproblem_.inequality_multipliers(sol.lambda);
-      rec.infeasibility = evaluator_.infeasibility(reference);
+      if (converged) {
+        rec.accepted = true;
+        rec.wall_time_s = seconds_since(iteration_start);
+        result.log.push_back(rec);
+        result.iterations = it;
+        result.status = FalconStatus::kConverged;
+        break;
+      }
       if (duals.due(rec.actual_reduction)) {
         update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
                            subproblem_.reference_defects(), subproblem_.reference_inequalities(),
@@ -152,16 +163,11 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     } else {
       // A rejected step (by the ratio or by a failure) shrinks the trust region.
       radius = std::max(radius / s.alpha1, s.r_min);
-      rec.infeasibility = NAN;
     }
     rec.accepted = accept;
     rec.wall_time_s = seconds_since(iteration_start);
     result.log.push_back(rec);
     result.iterations = it;
-    if (accept && std::abs(rec.actual_reduction) <= s.eps_opt && rec.infeasibility <= s.eps_feas) {
-      result.status = FalconStatus::kConverged;
-      break;
-    }
   }
   result.trajectory = reference;
   result.final_infeasibility = evaluator_.infeasibility(reference);

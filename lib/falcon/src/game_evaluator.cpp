@@ -36,6 +36,10 @@ GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality
     stage_du_.emplace_back(n, m);
     A_.emplace_back(n, n);
     B_.emplace_back(n, m);
+    sub_x_.emplace_back(n);
+    sub_next_.emplace_back(n);
+    sub_dx_.emplace_back(n, n);
+    sub_du_.emplace_back(n, m);
   }
   w_.resize(L.nw());
   g_.resize(L.nw());
@@ -129,46 +133,57 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
   f.jacobian(game_.time(b.knot), w_, J);
 }
 
-// Increment of y' = max(0, c)^3 over [t_k, t_k+1] by the RK4 quadrature on the
-// players' stage states, minus eps (so the row reads "<= 0").
+// Increment of y' = max(0, c)^3 over [t_k, t_k+1], minus eps (so the row
+// reads "<= 0"): S RK4 sub-steps of every player under the held control, the
+// cubic penalty integrated with the stage weights of each sub-step, and the
+// sensitivities chained through the sub-steps.
 void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
                                 MatOut* J) {
   const JointLayout& L = game_.layout;
   const auto& f = *game_.constraints[b.constraint].function;
-  const int k = b.knot, d = b.dim, np = L.players();
-  const double h = game_.dt_s;
+  const int k = b.knot, d = b.dim, np = L.players(), S = game_.continuous_time_substeps;
+  const double h = game_.dt_s / S;
   for (int p = 0; p < np; ++p) {
-    next_.resize(L.n(p));
-    rk4_[p].step_with_jacobians(game_.time(k), h, z.X[p].col(k), z.U[p].col(k), next_, A_[p],
-                                B_[p]);
+    sub_x_[p] = z.X[p].col(k);
+    sub_dx_[p].setIdentity();
+    sub_du_[p].setZero();
   }
   out.setConstant(-game_.continuous_time_eps);
   if (J) J->setZero();
   z.stage_vector(L, k, w_);  // controls are held over the interval
-  for (int s = 0; s < 4; ++s) {
-    for (int p = 0; p < np; ++p) {
-      rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
-      w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
-    }
-    const double ts = game_.time(k) + Rk4Discretization::kStageTime[s] * h;
-    const double weight = h * Rk4Discretization::kStageWeight[s];
-    f.value(ts, w_, c_.head(d));
-    for (int j = 0; j < d; ++j) {
-      const double pos = std::max(0.0, c_(j));
-      out(j) += weight * pos * pos * pos;
-    }
-    if (!J) continue;
-    f.jacobian(ts, w_, Jc_.topRows(d));
-    for (int j = 0; j < d; ++j) {
-      const double pos = std::max(0.0, c_(j));
-      const double dq = 3.0 * pos * pos * weight;
-      if (dq == 0.0) continue;
+  for (int j = 0; j < S; ++j) {
+    const double t_sub = game_.time(k) + j * h;
+    for (int p = 0; p < np; ++p)
+      rk4_[p].step_with_jacobians(t_sub, h, sub_x_[p], z.U[p].col(k), sub_next_[p], A_[p], B_[p]);
+    for (int s = 0; s < 4; ++s) {
       for (int p = 0; p < np; ++p) {
-        const int xo = L.x_offset(p), uo = L.w_u_offset(p), n = L.n(p), m = L.m(p);
-        const auto Jx = Jc_.row(j).segment(xo, n);
-        J->row(j).segment(xo, n) += dq * Jx * stage_dx_[p];
-        J->row(j).segment(uo, m) += dq * (Jx * stage_du_[p] + Jc_.row(j).segment(uo, m));
+        rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
+        w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
+        // Chain to the interval's start: d stage / d(x_k, u_k).
+        stage_du_[p] += stage_dx_[p] * sub_du_[p];
+        stage_dx_[p] = stage_dx_[p] * sub_dx_[p];
       }
+      const double ts = t_sub + Rk4Discretization::kStageTime[s] * h;
+      const double weight = h * Rk4Discretization::kStageWeight[s];
+      f.value(ts, w_, c_.head(d));
+      if (J) f.jacobian(ts, w_, Jc_.topRows(d));
+      for (int r = 0; r < d; ++r) {
+        const double pos = std::max(0.0, c_(r));
+        out(r) += weight * pos * pos * pos;
+        const double dq = 3.0 * pos * pos * weight;
+        if (!J || dq == 0.0) continue;
+        for (int p = 0; p < np; ++p) {
+          const int xo = L.x_offset(p), uo = L.w_u_offset(p), n = L.n(p), m = L.m(p);
+          const auto Jx = Jc_.row(r).segment(xo, n);
+          J->row(r).segment(xo, n) += dq * Jx * stage_dx_[p];
+          J->row(r).segment(uo, m) += dq * (Jx * stage_du_[p] + Jc_.row(r).segment(uo, m));
+        }
+      }
+    }
+    for (int p = 0; p < np; ++p) {
+      sub_x_[p] = sub_next_[p];
+      sub_du_[p] = A_[p] * sub_du_[p] + B_[p];
+      sub_dx_[p] = A_[p] * sub_dx_[p];
     }
   }
 }

@@ -38,6 +38,45 @@ PlayerProblem::PlayerProblem(GameEvaluator& evaluator, int player, const GameTra
   }
   constraints_ = K_ * n_ + ineq_rows_ + static_cast<int>(norm_rows_.size());
   walk_jacobian(nullptr, [&](int r, int c, double) { jacobian_pattern_.add(r, c); });
+  for (int k = 0; k <= K_; ++k)
+    for (int a = 0; a < block_size(k); ++a)
+      for (int b = 0; b <= a; ++b) hessian_pattern_.add(x_var(k) + a, x_var(k) + b);
+}
+
+void PlayerProblem::lagrangian_gradient(const Vec& z, double obj_factor, const Vec& lambda,
+                                        VecOut out) {
+  gradient(z, out);
+  out *= obj_factor;
+  walk_jacobian(&z, [&](int r, int c, double v) { out(c) += lambda(r) * v; });
+}
+
+void PlayerProblem::hessian_values(const Vec& z, double obj_factor, const Vec& lambda,
+                                   double* values) {
+  const int n_var = variables_;
+  Eigen::VectorXd zp(n_var), zm(n_var), gp(n_var), gm(n_var), step = Eigen::VectorXd::Zero(n_var);
+  std::vector<Eigen::MatrixXd> H;
+  for (int k = 0; k <= K_; ++k) H.emplace_back(block_size(k), block_size(k));
+  for (int j = 0; j < n_ + m_; ++j) {
+    zp = z;
+    zm = z;
+    for (int k = 0; k <= K_; ++k) {
+      if (j >= block_size(k)) continue;
+      const int v = x_var(k) + j;
+      step(v) = 1e-6 * std::max(1.0, std::abs(z(v)));
+      zp(v) += step(v);
+      zm(v) -= step(v);
+    }
+    lagrangian_gradient(zp, obj_factor, lambda, gp);
+    lagrangian_gradient(zm, obj_factor, lambda, gm);
+    for (int k = 0; k <= K_; ++k) {
+      if (j >= block_size(k)) continue;
+      H[k].col(j) = (gp - gm).segment(x_var(k), block_size(k)) / (2.0 * step(x_var(k) + j));
+    }
+  }
+  int e = 0;
+  for (int k = 0; k <= K_; ++k)
+    for (int a = 0; a < block_size(k); ++a)
+      for (int b = 0; b <= a; ++b) values[e++] = 0.5 * (H[k](a, b) + H[k](b, a));
 }
 
 const GameTrajectory& PlayerProblem::at(const Vec& z) {

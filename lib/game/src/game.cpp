@@ -53,6 +53,8 @@ void Game::finalize() {
       throw std::invalid_argument(c.name + ": only path constraints can be continuous-time");
   }
   if (!(continuous_time_eps > 0.0)) throw std::invalid_argument("continuous-time eps must be > 0");
+  if (continuous_time_substeps < 1)
+    throw std::invalid_argument("continuous-time substeps must be >= 1");
 }
 
 void GameTrajectory::stage_vector(const JointLayout& layout, int k, VecOut w) const {

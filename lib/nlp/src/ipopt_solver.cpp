@@ -261,7 +261,9 @@ NlpResult IpoptSolver::solve(SparseNlp& nlp) {
   }
   if (auto stats = impl_->app->Statistics(); IsValid(stats))
     result.iterations = stats->IterationCount();
-  if (!adapter->error().empty()) {
+  // A failed evaluation at a trial point is recoverable (Ipopt cuts the
+  // step back); it is the outcome only when the solve did not succeed.
+  if (!adapter->error().empty() && !succeeded(result.status)) {
     result.status = NlpStatus::kEvaluationError;
     result.message = adapter->error();
   } else if (result.x.size() == 0) {

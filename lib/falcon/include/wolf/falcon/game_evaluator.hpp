@@ -22,7 +22,8 @@ struct InequalityBlock {
   int dim = 0;
 };
 
-// Cubic penalty q(c) = max(0, c)^3 integrated with the RK4 stage weights.
+// Blocks of rows: path constraints at knots 1..K, continuous-time
+// accumulators on intervals 0..K-1, terminal constraints at K.
 std::vector<InequalityBlock> inequality_blocks(const Game& game);
 
 class GameEvaluator {
@@ -61,10 +62,12 @@ class GameEvaluator {
   int rows_ = 0;
   std::vector<Rk4Discretization> rk4_;
   // scratch
-  Eigen::VectorXd w_, g_, c_, next_;
+  Eigen::VectorXd w_, g_, c_;
   Eigen::MatrixXd H_, Jc_;
   std::vector<Eigen::VectorXd> stage_x_;
   std::vector<Eigen::MatrixXd> stage_dx_, stage_du_, A_, B_;
+  std::vector<Eigen::VectorXd> sub_x_, sub_next_;  // sub-step start and end states
+  std::vector<Eigen::MatrixXd> sub_dx_, sub_du_;   // their sensitivities to (x_k, u_k)
 };
 
 }  // namespace wolf

@@ -14,7 +14,11 @@
 namespace wolf {
 
 // Player i's optimal control problem with the others fixed; variables per
-// knot k < K: [x_k, u_k], then x_K. Quasi-Newton Hessian.
+// knot k < K: [x_k, u_k], then x_K. Every term couples only the variables of
+// one knot (x_{k+1} enters the dynamics linearly), so the Hessian of the
+// Lagrangian is block diagonal; it is formed by central differences of the
+// exact Lagrangian gradient, perturbing the same component of every block at
+// once (2 (n + m) gradient evaluations).
 class PlayerProblem final : public SparseNlp {
  public:
   PlayerProblem(GameEvaluator& evaluator, int player, const GameTrajectory& fixed);
@@ -30,9 +34,8 @@ class PlayerProblem final : public SparseNlp {
   void constraints(const Vec& x, VecOut g) override;
   const SparsityPattern& jacobian_pattern() const override { return jacobian_pattern_; }
   void jacobian_values(const Vec& x, double* values) override;
-  bool has_hessian() const override { return false; }
   const SparsityPattern& hessian_pattern() const override { return hessian_pattern_; }
-  void hessian_values(const Vec&, double, const Vec&, double*) override {}
+  void hessian_values(const Vec& x, double obj_factor, const Vec& lambda, double* values) override;
 
  private:
   struct NormRow {
@@ -44,6 +47,8 @@ class PlayerProblem final : public SparseNlp {
   const GameTrajectory& at(const Vec& z);  // the mixed trajectory for z
   template <class Emit>
   void walk_jacobian(const Vec* z, Emit&& emit);
+  void lagrangian_gradient(const Vec& z, double obj_factor, const Vec& lambda, VecOut out);
+  int block_size(int k) const { return k < K_ ? n_ + m_ : n_; }
 
   GameEvaluator& evaluator_;
   const Game& game_;

@@ -16,6 +16,9 @@ struct ScvxSettings {
   double beta = 2.0;    // weight growth factor
   double gamma = 0.9;   // decrease of the multiplier-update threshold delta
   double w_init = 100.0;
+  // SCvx*'s cap. Near convergence with w ~ 1e6 the predicted reduction falls
+  // to the subproblem's interior-point accuracy (~ rows x barrier parameter,
+  // 1e-7 in the crossing game), so eps_opt must stay above that floor.
   double w_max = 1e8;
   double r_init = 0.1;
   double r_min = 1e-8;

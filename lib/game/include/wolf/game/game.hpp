@@ -98,6 +98,9 @@ struct Game {
   double dt_s = 0.0;
   double t0_s = 0.0;
   double continuous_time_eps = 1e-3;  // bound on each interval's accumulator increment
+  // RK4 sub-steps per interval for the accumulator quadrature: a close pass
+  // between knots is seen only if the quadrature samples it.
+  int continuous_time_substeps = 4;
   JointLayout layout;
 
   // Fills in defaults (boxes, scales), builds the layout and checks sizes;

@@ -1,0 +1,287 @@
+// FALCON beyond LQ: derivatives of the inequality rows, a crossing game with
+// a shared continuous-time keep-out constraint, a single nonlinear spacecraft
+// against Ipopt on the same optimal control problem, and the SCvx* logic.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "../support/finite_difference.hpp"
+#include "wolf/dynamics/linear_model.hpp"
+#include "wolf/dynamics/relative_orbit_model.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/falcon/nash_certificate.hpp"
+#include "wolf/game/keep_out.hpp"
+#include "wolf/game/quadratic_cost.hpp"
+#include "wolf/sim/truth_simulator.hpp"
+
+namespace wolf {
+namespace {
+
+constexpr double kRadius = 1.0;
+
+// Two planar double integrators swap sides; the straight lines would collide.
+Game crossing_game(int K = 20, double dt = 0.5) {
+  Game game;
+  game.intervals = K;
+  game.dt_s = dt;
+  const auto model = std::make_shared<LinearModel>(make_double_integrator(2));
+  Player a{"a", model, Eigen::Vector4d(-3.0, 0.05, 0.0, 0.0)};
+  Player b{"b", model, Eigen::Vector4d(3.0, -0.05, 0.0, 0.0)};
+  a.control_norm_bounds.push_back({0, 2, 2.0});
+  b.control_norm_bounds.push_back({0, 2, 2.0});
+  game.players = {a, b};
+  const JointLayout layout(game.players);
+  auto cost = [&](int i, const Eigen::Vector2d& goal) {
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(8, 8), Qf = Eigen::MatrixXd::Zero(8, 8);
+    Q.block(4 * i, 4 * i, 2, 2) = 0.1 * Eigen::Matrix2d::Identity();
+    Qf.block(4 * i, 4 * i, 4, 4) = 20.0 * Eigen::Matrix4d::Identity();
+    Eigen::VectorXd ref = Eigen::VectorXd::Zero(8);
+    ref.segment<2>(4 * i) = goal;
+    return std::make_shared<QuadraticCost>(layout, i, Q, Eigen::Matrix2d::Identity(), Qf, ref);
+  };
+  game.players[0].costs.push_back(cost(0, Eigen::Vector2d(3.0, 0.0)));
+  game.players[1].costs.push_back(cost(1, Eigen::Vector2d(-3.0, 0.0)));
+  Constraint keep_out;
+  keep_out.name = "keep_out";
+  keep_out.function = std::make_shared<KeepOutConstraint>(layout, 0, 0, 1, 0, 2, kRadius);
+  keep_out.continuous_time = true;
+  game.constraints.push_back(keep_out);
+  game.finalize();
+  return game;
+}
+
+TEST(GameEvaluator, InequalityRowJacobiansMatchFiniteDifferences) {
+  const Game game = crossing_game(4, 0.5);
+  GameEvaluator ev(game);
+  // A trajectory that violates the keep-out so the accumulator is active.
+  GameTrajectory z = zero_control_rollout(game);
+  z.X[0].col(1) << -0.3, 0.1, 1.0, 0.2;
+  z.X[1].col(1) << 0.2, -0.1, -1.0, 0.1;
+  z.U[0].col(1) << 0.7, -0.4;
+  z.U[1].col(1) << -0.5, 0.3;
+  const JointLayout& L = game.layout;
+  int checked_accumulators = 0;
+  for (const auto& b : ev.blocks()) {
+    if (b.knot != 1) continue;
+    Eigen::VectorXd c(b.dim);
+    Eigen::MatrixXd J(b.dim, L.nw());
+    ev.block_jacobian(b, z, c, J);
+    Eigen::VectorXd w(L.nw());
+    z.stage_vector(L, 1, w);
+    auto f = [&](const Eigen::VectorXd& wv) {
+      GameTrajectory zz = z;
+      for (int p = 0; p < 2; ++p) {
+        zz.X[p].col(1) = wv.segment(L.x_offset(p), L.n(p));
+        zz.U[p].col(1) = wv.segment(L.w_u_offset(p), L.m(p));
+      }
+      Eigen::VectorXd out(b.dim);
+      ev.block_value(b, zz, out);
+      return out;
+    };
+    const Eigen::MatrixXd J_fd = test::central_difference(f, w);
+    EXPECT_LE(test::worst_excess(J, J_fd, 1e-8, 1e-6), 0.0) << "J\n" << J << "\nFD\n" << J_fd;
+    if (b.kind == InequalityBlock::Kind::kAccumulator) {
+      EXPECT_GT(c(0), 0.0);  // violated between knots
+      EXPECT_GT(J.cwiseAbs().maxCoeff(), 1e-3);
+      ++checked_accumulators;
+    }
+  }
+  EXPECT_EQ(checked_accumulators, 1);
+}
+
+TEST(PlayerProblem, DerivativesMatchFiniteDifferences) {
+  const Game game = crossing_game(4, 0.5);
+  GameEvaluator ev(game);
+  GameTrajectory z = zero_control_rollout(game);
+  z.X[1].col(2) << -2.5, 0.2, 0.3, -0.1;  // close to player a: keep-out rows active
+  z.U[0].col(1) << 0.4, -0.2;
+  PlayerProblem problem(ev, 0, z);
+  Eigen::VectorXd x(problem.variable_count());
+  problem.initial_point(x);
+  x += 0.1 * Eigen::VectorXd::LinSpaced(x.size(), -1.0, 1.0);
+  Eigen::VectorXd grad(x.size());
+  problem.gradient(x, grad);
+  auto f = [&](const Eigen::VectorXd& v) {
+    return Eigen::VectorXd::Constant(1, problem.objective(v));
+  };
+  EXPECT_LE(test::worst_excess(grad.transpose(), test::central_difference(f, x), 1e-7, 1e-6), 0.0);
+  const SparsityPattern& p = problem.jacobian_pattern();
+  std::vector<double> values(p.size());
+  problem.jacobian_values(x, values.data());
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.constraint_count(), x.size());
+  for (int e = 0; e < p.size(); ++e) J(p.rows[e], p.cols[e]) += values[e];
+  auto g = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd out(problem.constraint_count());
+    problem.constraints(v, out);
+    return out;
+  };
+  EXPECT_LE(test::worst_excess(J, test::central_difference(g, x), 1e-7, 1e-6), 0.0);
+}
+
+// Flies each plan with ZOH controls through CVODE and integrates the cubic
+// penalty max(0, r - |p_a - p_b|)^3 densely (trapezoid, 1 ms) over every
+// interval; returns the largest interval integral.
+double worst_dense_penalty_integral(const Game& game, const GameTrajectory& z) {
+  std::vector<std::unique_ptr<PiecewiseConstantControl>> laws;
+  std::vector<TruthAgent> agents;
+  for (int i = 0; i < 2; ++i) {
+    std::vector<PiecewiseConstantControl::Segment> segments;
+    for (int k = 0; k < game.intervals; ++k)
+      segments.push_back({game.time(k), game.time(k + 1), z.U[i].col(k)});
+    laws.push_back(std::make_unique<PiecewiseConstantControl>(2, segments));
+    agents.push_back({game.players[i].model.get(), laws.back().get(), nullptr, game.players[i].x0});
+  }
+  IntegratorSettings s;
+  s.rtol = 1e-11;
+  s.atol = 1e-11;
+  const double dt = 1e-3;
+  const TruthResult r = simulate_truth(agents, 0.0, game.time(game.intervals), dt, s);
+  EXPECT_EQ(r.status, SimStatus::kSuccess);
+  std::vector<double> integral(game.intervals, 0.0);
+  auto q = [&](Eigen::Index k) {
+    const double c =
+        kRadius - (r.agents[0].x.row(k).head<2>() - r.agents[1].x.row(k).head<2>()).norm();
+    return c > 0.0 ? c * c * c : 0.0;
+  };
+  for (Eigen::Index k = 0; k + 1 < r.t_s.size(); ++k) {
+    const int interval =
+        std::min(static_cast<int>(r.t_s(k) / game.dt_s + 1e-9), game.intervals - 1);
+    integral[interval] += 0.5 * (q(k) + q(k + 1)) * (r.t_s(k + 1) - r.t_s(k));
+  }
+  return *std::max_element(integral.begin(), integral.end());
+}
+
+TEST(FalconNonlinear, CrossingGameWithSharedContinuousTimeKeepOut) {
+  const Game game = crossing_game();
+  FalconSolver solver(game, FalconSettings{});  // SCvx* defaults
+  const FalconResult r = solver.solve(zero_control_rollout(game));
+  ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message;
+  EXPECT_LT(r.final_infeasibility, FalconSettings{}.scvx.eps_feas);
+
+  // Continuous time: on the true continuous trajectories, every interval's
+  // integral of max(0, c)^3 stays within eps (10 % for the quadrature of the
+  // RK4 sub-steps); planning the same game at the knots only does not.
+  const double eps = game.continuous_time_eps;
+  EXPECT_LT(worst_dense_penalty_integral(game, r.trajectory), 1.1 * eps);
+  Game knots_only = crossing_game();
+  knots_only.constraints[0].continuous_time = false;
+  FalconSolver knot_solver(knots_only, FalconSettings{});
+  const FalconResult r_knots = knot_solver.solve(zero_control_rollout(knots_only));
+  ASSERT_EQ(r_knots.status, FalconStatus::kConverged);
+  EXPECT_GT(worst_dense_penalty_integral(knots_only, r_knots.trajectory), 3.0 * eps);
+
+  // One shared multiplier vector: positive on the active knot rows.
+  GameEvaluator ev(game);
+  double largest_active = 0.0;
+  for (const auto& b : ev.blocks()) {
+    if (b.kind != InequalityBlock::Kind::kNode) continue;
+    Eigen::VectorXd c(1);
+    ev.block_value(b, r.trajectory, c);
+    const double mu = r.inequality_multipliers(b.first_row);
+    EXPECT_GE(mu, -1e-8);
+    if (c(0) > -1e-6) largest_active = std::max(largest_active, mu);
+    if (c(0) < -0.1) EXPECT_LT(mu, 1e-6) << "inactive row at knot " << b.knot;
+  }
+  EXPECT_GT(largest_active, 1e-3);
+
+  IpoptOptions cert;
+  cert.tol = 1e-9;
+  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert)) {
+    EXPECT_TRUE(succeeded(g.status)) << g.player << " " << to_string(g.status);
+    EXPECT_LT(g.relative_gap, 1e-5) << g.player;
+    EXPECT_LT(g.best_response_infeasibility, 1e-6) << g.player;
+  }
+}
+
+TEST(FalconNonlinear, SinglePlayerEqualsIpoptOnTheSameProblem) {
+  // Rendezvous on an elliptic chief: nonlinear, time-varying relative motion
+  // with a thrust bound that is active early on.
+  KeplerElements el;
+  el.semi_major_axis_m = 6878137.0;
+  el.eccentricity = 0.05;
+  const ChiefOrbit chief(el);
+  Game game;
+  game.intervals = 12;
+  game.dt_s = 25.0;
+  Player p;
+  p.name = "sc";
+  p.model = std::make_shared<RelativeOrbitModel>(chief, 100.0);
+  p.x0 = (Eigen::VectorXd(6) << 20.0, -80.0, 10.0, 0.0, 0.03, 0.0).finished();
+  p.control_norm_bounds = {{0, 3, 0.1}};
+  p.state_scale = (Eigen::VectorXd(6) << 10, 10, 10, 0.1, 0.1, 0.1).finished();
+  game.players = {p};
+  const JointLayout layout(game.players);
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(6, 6), Qf = 10.0 * Eigen::MatrixXd::Identity(6, 6);
+  Q.topLeftCorner(3, 3) = 1e-3 * Eigen::Matrix3d::Identity();
+  Qf.bottomRightCorner(3, 3) *= 100.0;
+  game.players[0].costs.push_back(std::make_shared<QuadraticCost>(
+      layout, 0, Q, 10.0 * Eigen::Matrix3d::Identity(), Qf, Eigen::VectorXd::Zero(6)));
+  game.finalize();
+
+  FalconSolver solver(game, FalconSettings{});
+  const FalconResult r = solver.solve(zero_control_rollout(game));
+  ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message;
+
+  // Ipopt directly on the nonlinear problem, from the zero-control rollout.
+  GameEvaluator ev(game);
+  PlayerProblem direct(ev, 0, zero_control_rollout(game));
+  IpoptOptions options;  // quasi-Newton: no exact Hessian of the RK4 map
+  options.tol = 1e-7;
+  options.max_iter = 5000;
+  IpoptSolver ipopt(options);
+  const NlpResult d = ipopt.solve(direct);
+  ASSERT_TRUE(succeeded(d.status))
+      << to_string(d.status) << " after " << d.iterations << ": " << d.message;
+  const GameTrajectory zd = direct.trajectory(d.x);
+  const double J_falcon = ev.player_cost(0, r.trajectory), J_direct = ev.player_cost(0, zd);
+  EXPECT_NEAR(J_falcon, J_direct, 1e-6 * std::abs(J_direct));
+  EXPECT_LT((r.trajectory.U[0] - zd.U[0]).norm(), 1e-3 * zd.U[0].norm());
+  EXPECT_LT((r.trajectory.X[0] - zd.X[0]).norm(), 1e-4 * zd.X[0].norm());
+  // The thrust bound is active somewhere (the problem is not trivially unconstrained).
+  EXPECT_GT(r.trajectory.U[0].colwise().norm().maxCoeff(), 0.1 - 1e-6);
+}
+
+TEST(Scvx, AcceptanceRatioAndTrustRegion) {
+  ScvxSettings s;
+  EXPECT_DOUBLE_EQ(acceptance_ratio(0.5, 1.0, 10.0), 0.5);
+  EXPECT_DOUBLE_EQ(acceptance_ratio(-0.1, 1e-20, 10.0), 1.0);  // nothing predicted
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.1, s), 0.5);    // rho < rho1: shrink
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.5, s), 1.0);    // keep
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.8, s), 3.0);    // rho >= rho2: grow
+  EXPECT_DOUBLE_EQ(updated_trust_radius(9.0, 0.9, s), s.r_max);
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.5e-8, -1.0, s), s.r_min);
+}
+
+TEST(Scvx, MultiplierScheduleFollowsScvxStar) {
+  ScvxSettings s;
+  DualUpdateSchedule schedule;
+  EXPECT_TRUE(schedule.due(1e6));  // delta starts infinite
+  schedule.advance(2.0, s);
+  EXPECT_DOUBLE_EQ(schedule.delta(), 2.0);  // first time: |dJ|
+  EXPECT_FALSE(schedule.due(2.5));
+  EXPECT_TRUE(schedule.due(1.0));
+  schedule.advance(1.0, s);
+  EXPECT_DOUBLE_EQ(schedule.delta(), 1.8);  // then gamma delta
+
+  std::vector<Eigen::MatrixXd> lambda{Eigen::MatrixXd::Zero(2, 1)};
+  Eigen::VectorXd mu(3);
+  mu << 0.0, 1.0, 5.0;
+  double w = 100.0;
+  Eigen::VectorXd h(3);
+  h << 0.01, -0.02, -0.01;
+  update_multipliers(lambda, mu, w, {(Eigen::MatrixXd(2, 1) << 0.1, -0.2).finished()}, h, s);
+  EXPECT_DOUBLE_EQ(lambda[0](0), 10.0);
+  EXPECT_DOUBLE_EQ(lambda[0](1), -20.0);
+  EXPECT_DOUBLE_EQ(mu(0), 1.0);
+  EXPECT_DOUBLE_EQ(mu(1), 0.0);  // max(0, 1 - 2)
+  EXPECT_DOUBLE_EQ(mu(2), 4.0);
+  EXPECT_DOUBLE_EQ(w, 200.0);
+  // P = lambda'g + w/2 |g|^2 + mu'h+ + w/2 |h+|^2
+  const double P =
+      penalty_value(lambda, mu, 2.0, {(Eigen::MatrixXd(2, 1) << 1.0, 0.5).finished()}, h);
+  EXPECT_DOUBLE_EQ(P, 10.0 - 10.0 + 1.0 * 1.25 + 1.0 * 0.01 + 1.0 * 1e-4);
+}
+
+}  // namespace
+}  // namespace wolf
