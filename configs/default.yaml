@@ -20,3 +20,40 @@ output:
   # Interval of the recorded truth samples in seconds (> 0); the final time is
   # always recorded as well.
   dt_s: 1.0
+
+falcon:
+  # FALCON (--mode falcon): sequential convexification with the SCvx* trust
+  # region and augmented Lagrangian (Oguri 2023 defaults).
+  # Stop when the merit changes by at most eps_opt (absolute) on a candidate
+  # whose infeasibility chi = |[dynamics defects; positive parts of the
+  # nonconvex rows]|_2 is at most eps_feas. Keep eps_opt above the
+  # subproblem's interior-point accuracy (~1e-7 for games with many rows).
+  eps_opt: 1.0e-5
+  eps_feas: 1.0e-5
+  max_iterations: 100        # SCP iterations; then the status is max_iterations
+  # Acceptance ratio rho = actual / predicted merit reduction:
+  rho0: 0.0                  # accept the step when rho >= rho0
+  rho1: 0.25                 # shrink the trust region when rho < rho1
+  rho2: 0.7                  # grow it when rho >= rho2
+  alpha1: 2.0                # shrink factor (> 1)
+  alpha2: 3.0                # growth factor (> 1)
+  # Trust region |x - xbar|_j <= r scale_j on states (scale: 10 m, 0.1 m/s,
+  # 0.1, 0.01 rad/s for spacecraft; 1 for other models).
+  r_init: 0.1
+  r_min: 1.0e-8
+  r_max: 10.0
+  # Augmented-Lagrangian weight w and multipliers: on an accepted step with
+  # |dJ| < delta: lambda += w g, mu = max(0, mu + w h), w = min(beta w, w_max);
+  # delta = |dJ| the first time, then gamma delta.
+  w_init: 100.0
+  w_max: 1.0e8
+  beta: 2.0
+  gamma: 0.9
+  # Ipopt on each convex subproblem.
+  ipopt_tol: 1.0e-8
+  ipopt_max_iter: 500
+  ipopt_mehrotra: false      # Mehrotra predictor-corrector
+  # Nash certificate after the solve: final (each player's own nonlinear
+  # problem with the others fixed, solved by Ipopt from the equilibrium) or off.
+  nash_certificate: final
+  certificate_tol: 1.0e-8

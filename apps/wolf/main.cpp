@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
   std::string output;
   std::uint64_t seed = 0;
   bool quiet = false;
+  std::string mode = "propagate";
   CLI::App* run = app.add_subcommand(
       "run",
       "Run a scenario: propagate every agent's scripted controls through the truth "
@@ -86,6 +87,11 @@ int main(int argc, char** argv) {
                   "Seed of every random draw of the run, recorded in the result file "
                   "(default 0)");
   run->add_flag("--quiet", quiet, "Print nothing but errors");
+  run->add_option("--mode", mode,
+                  "propagate: fly the scripted schedules (default); falcon: solve the scenario's "
+                  "game once over its duration (open-loop generalized Nash equilibrium) and fly "
+                  "the plan")
+      ->check(CLI::IsMember({"propagate", "falcon"}));
 
   InputOptions validate_in;
   CLI::App* validate =
@@ -115,7 +121,10 @@ int main(int argc, char** argv) {
     const LoadedInput in = load(run_in);
     if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
     wolf::check_output_writable(output);
-    const wolf::RunReport report = wolf::run_propagation(in.scenario, in.config, {output, seed});
+    const wolf::RunOptions options{output, seed};
+    const wolf::RunReport report = mode == "falcon"
+                                       ? wolf::run_falcon(in.scenario, in.config, options)
+                                       : wolf::run_propagation(in.scenario, in.config, options);
     if (!quiet) std::cout << report.summary;
     return 0;
   } catch (const wolf::InputError& e) {

@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(bench_truth_propagation bench_truth_propagation.cpp)
 target_link_libraries(bench_truth_propagation PRIVATE wolf_sim wolf_dynamics benchmark::benchmark)
+add_executable(bench_falcon bench_falcon.cpp)
+target_link_libraries(bench_falcon PRIVATE wolf_falcon benchmark::benchmark)

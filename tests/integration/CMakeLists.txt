@@ -6,3 +6,8 @@ gtest_discover_tests(test_run_file DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_exit_codes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
+
+add_executable(test_falcon_run test_falcon_run.cpp)
+target_link_libraries(test_falcon_run PRIVATE wolf_runner GTest::gtest_main)
+target_compile_definitions(test_falcon_run PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_falcon_run DISCOVERY_TIMEOUT 60)

@@ -83,6 +83,23 @@ if compgen -G "$work/fail.h5*" >/dev/null; then
   failures=$((failures + 1))
 fi
 
+expect_status 0 "falcon mode on the crossing game" "$wolf" run "$project/scenarios/crossing_game.yaml" --mode falcon -o "$work/crossing.h5"
+expect_in "$work/stdout" "falcon: converged" "falcon summary"
+expect_in "$work/stdout" "nash gap a:" "nash gap printed"
+/usr/bin/python3 - "$work/crossing.h5" <<'PY' || failures=$((failures + 1))
+import sys, h5py
+with h5py.File(sys.argv[1], "r") as f:
+    assert f.attrs["mode"] == "falcon"
+    assert f["solver/summary"].attrs["status"] == "converged"
+    assert f["agents/a/plan/u"].shape == (20, 2)
+    assert f["solver/shared_multipliers"].shape[0] > 0
+    assert max(f["solver/shared_multipliers"][:]) > 0
+print("ok: falcon records readable")
+PY
+expect_status 2 "falcon mode without a game" "$wolf" run "$demo" --mode falcon -o "$work/nogame.h5"
+expect_in "$work/stderr" "--mode falcon needs a 'game' section" "mode error"
+expect_status 2 "unknown mode" "$wolf" run "$demo" --mode wolfpack -o "$work/x.h5"
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"
   exit 1

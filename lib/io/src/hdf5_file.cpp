@@ -143,8 +143,9 @@ void Hdf5Writer::set_attribute(const std::string& object, const std::string& nam
                                const std::vector<std::string>& values) {
   const Handle type = string_type();
   const hsize_t dims[1] = {static_cast<hsize_t>(values.size())};
-  Handle space(H5Screate_simple(1, dims, nullptr), H5Sclose);
-  std::vector<const char*> data;
+  // An empty list is an attribute with a null dataspace.
+  Handle space(values.empty() ? H5Screate(H5S_NULL) : H5Screate_simple(1, dims, nullptr), H5Sclose);
+  std::vector<const char*> data(values.empty() ? 1 : 0, "");
   for (const auto& v : values) data.push_back(v.c_str());
   write_attribute(file_, object, name, type.get(), space.get(), data.data());
 }
@@ -195,6 +196,7 @@ std::vector<std::string> Hdf5Reader::string_list_attribute(const std::string& ob
   if (!attr.valid()) throw RunError("HDF5: no attribute " + object + "@" + name);
   Handle space(H5Aget_space(attr.get()), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  if (count <= 0) return {};
   const Handle type = string_type();
   std::vector<char*> data(static_cast<std::size_t>(count), nullptr);
   check(H5Aread(attr.get(), type.get(), data.data()), "cannot read attribute " + name);

@@ -142,6 +142,7 @@ AgentSpec read_agent(MapReader r, double duration_s) {
   } else if (model == "double_integrator") {
     a.model = ModelKind::kDoubleIntegrator;
     a.dim = static_cast<int>(r.integer("dim", 3, 1, 3));
+    a.accel_max_m_s2 = r.number("accel_max_m_s2", 0.0, non_negative());
     a.x0 = read_blocks(r.map("initial_state"), double_integrator_state_layout(a.dim));
     controls = double_integrator_control_layout(a.dim);
   } else if (model == "linear") {
@@ -158,8 +159,94 @@ AgentSpec read_agent(MapReader r, double duration_s) {
     return a;
   }
   a.schedule = read_schedule(r, a, controls, duration_s);
+  r.allow("cost");  // read once every agent's state size is known
   r.finish();
   return a;
+}
+
+// Player costs: sizes follow the joint state (all agents stacked in order).
+void read_costs(MapReader agent, AgentSpec& a, int joint_nx) {
+  for (const auto& [node, path] : agent.sequence("cost", /*optional=*/true)) {
+    MapReader c(node, path, agent.diagnostics());
+    c.choice("type", {"quadratic"}, "");
+    QuadraticCostSpec q;
+    q.Q = c.matrix("Q", joint_nx, joint_nx);
+    q.R = c.matrix("R", -1, -1);
+    q.Qf = c.matrix("Qf", joint_nx, joint_nx);
+    q.x_ref = c.optional_vector("x_ref", joint_nx).value_or(Eigen::VectorXd::Zero(joint_nx));
+    if (!q.Q.isApprox(q.Q.transpose(), 1e-12)) c.error("Q", "must be symmetric");
+    if (!q.Qf.isApprox(q.Qf.transpose(), 1e-12)) c.error("Qf", "must be symmetric");
+    c.finish();
+    a.costs.push_back(std::move(q));
+  }
+}
+
+int state_dim(const AgentSpec& a) {
+  switch (a.model) {
+    case ModelKind::kSpacecraft:
+      return 12;
+    case ModelKind::kDoubleIntegrator:
+      return 2 * a.dim;
+    case ModelKind::kLinear:
+      return static_cast<int>(a.A.rows());
+  }
+  return 0;
+}
+
+int control_dim(const AgentSpec& a) {
+  switch (a.model) {
+    case ModelKind::kSpacecraft:
+      return 6;
+    case ModelKind::kDoubleIntegrator:
+      return a.dim;
+    case ModelKind::kLinear:
+      return static_cast<int>(a.B.cols());
+  }
+  return 0;
+}
+
+GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double duration_s) {
+  GameSpec g;
+  g.dt_s = r.number("dt_s", positive());
+  if (g.dt_s > 0.0 && duration_s > 0.0) {
+    const double knots = duration_s / g.dt_s;
+    if (std::abs(knots - std::round(knots)) > 1e-9 * knots)
+      r.error("dt_s", "duration_s (" + std::to_string(duration_s) +
+                          " s) must be a whole number of intervals");
+  }
+  g.continuous_time_eps = r.number("continuous_time_eps", 1e-3, positive());
+  g.continuous_time_substeps = static_cast<int>(r.integer("continuous_time_substeps", 4, 1, 64));
+  for (const auto& [node, path] : r.sequence("constraints", /*optional=*/true)) {
+    MapReader c(node, path, r.diagnostics());
+    c.choice("type", {"keep_out"}, "");
+    KeepOutSpec k;
+    const auto players = c.sequence("players");
+    if (players.size() != 2) {
+      c.error("players", "expected two agent names");
+    } else {
+      int index[2] = {-1, -1};
+      for (int j = 0; j < 2; ++j) {
+        const std::string name = players[j].first.IsScalar() ? players[j].first.Scalar() : "";
+        for (std::size_t i = 0; i < agents.size(); ++i)
+          if (agents[i].name == name) index[j] = static_cast<int>(i);
+        if (index[j] < 0) {
+          r.diagnostics().add(players[j].first, players[j].second, "no agent named '" + name + "'");
+        } else if (agents[index[j]].model == ModelKind::kLinear) {
+          r.diagnostics().add(players[j].first, players[j].second,
+                              "keep-out needs a position: agent '" + name + "' is linear");
+        }
+      }
+      if (index[0] >= 0 && index[0] == index[1]) c.error("players", "must be two different agents");
+      k.player_a = index[0];
+      k.player_b = index[1];
+    }
+    k.radius_m = c.number("radius_m", positive());
+    k.continuous_time = c.boolean("continuous_time", true);
+    c.finish();
+    g.keep_out.push_back(k);
+  }
+  r.finish();
+  return g;
 }
 
 ScenarioSpec read_scenario(YamlDocument doc) {
@@ -184,6 +271,21 @@ ScenarioSpec read_scenario(YamlDocument doc) {
       diag.add(node, path, "spacecraft agents need a 'chief' orbit");
     spec.agents.push_back(std::move(a));
   }
+  int joint_nx = 0;
+  for (const auto& a : spec.agents) joint_nx += state_dim(a);
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    AgentSpec& a = spec.agents[i];
+    read_costs(MapReader(agents[i].first, agents[i].second, diag), a, joint_nx);
+    for (std::size_t c = 0; c < a.costs.size(); ++c) {
+      const int m = control_dim(a);
+      if (a.costs[c].R.rows() != m || a.costs[c].R.cols() != m)
+        diag.add(agents[i].first["cost"][c]["R"],
+                 agents[i].second + ".cost[" + std::to_string(c) + "].R",
+                 "expected a " + std::to_string(m) + " x " + std::to_string(m) +
+                     " matrix (the agent's own control)");
+    }
+  }
+  if (root.has("game")) spec.game = read_game(root.map("game"), spec.agents, spec.duration_s);
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();
@@ -193,7 +295,7 @@ ScenarioSpec read_scenario(YamlDocument doc) {
 }  // namespace
 
 const std::vector<std::string>& config_sections() {
-  static const std::vector<std::string> sections = {"integrator", "output"};
+  static const std::vector<std::string> sections = {"integrator", "output", "falcon"};
   return sections;
 }
 
@@ -234,6 +336,37 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   {
     MapReader r = root.map("output", /*optional=*/true);
     spec.output_dt_s = r.number("dt_s", 1.0, positive());
+    r.finish();
+  }
+  {
+    MapReader r = root.map("falcon", /*optional=*/true);
+    ScvxSettings& s = spec.falcon.scvx;
+    s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
+    s.eps_opt = r.number("eps_opt", s.eps_opt, positive());
+    s.eps_feas = r.number("eps_feas", s.eps_feas, positive());
+    s.rho0 = r.number("rho0", s.rho0, in_range(0.0, 1.0));
+    s.rho1 = r.number("rho1", s.rho1, in_range(0.0, 1.0));
+    s.rho2 = r.number("rho2", s.rho2, in_range(0.0, 1.0));
+    if (!(s.rho0 <= s.rho1 && s.rho1 <= s.rho2)) r.error("rho1", "need rho0 <= rho1 <= rho2");
+    s.alpha1 = r.number("alpha1", s.alpha1, in_range(1.0 + 1e-12, 1e6));
+    s.alpha2 = r.number("alpha2", s.alpha2, in_range(1.0 + 1e-12, 1e6));
+    s.beta = r.number("beta", s.beta, in_range(1.0, 1e6));
+    s.gamma = r.number("gamma", s.gamma, in_half_open(0.0, 1.0));
+    s.w_init = r.number("w_init", s.w_init, positive());
+    s.w_max = r.number("w_max", s.w_max, positive());
+    s.r_init = r.number("r_init", s.r_init, positive());
+    s.r_min = r.number("r_min", s.r_min, positive());
+    s.r_max = r.number("r_max", s.r_max, positive());
+    if (!(s.r_min <= s.r_init && s.r_init <= s.r_max))
+      r.error("r_init", "need r_min <= r_init <= r_max");
+    spec.falcon.ipopt_tol = r.number("ipopt_tol", spec.falcon.ipopt_tol, positive());
+    spec.falcon.ipopt_max_iter =
+        static_cast<int>(r.integer("ipopt_max_iter", spec.falcon.ipopt_max_iter, 1, 1000000));
+    spec.falcon.ipopt_mehrotra = r.boolean("ipopt_mehrotra", spec.falcon.ipopt_mehrotra);
+    spec.falcon.nash_certificate =
+        r.choice("nash_certificate", {"final", "off"}, "final") == "final";
+    spec.falcon.certificate_tol =
+        r.number("certificate_tol", spec.falcon.certificate_tol, positive());
     r.finish();
   }
   root.finish();

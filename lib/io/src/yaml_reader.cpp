@@ -455,6 +455,20 @@ Eigen::MatrixXd MapReader::matrix(const std::string& key, int rows, int cols) {
   return ok ? m : fallback;
 }
 
+bool MapReader::boolean(const std::string& key, bool default_value) {
+  known_.insert(key);
+  if (!valid_) return default_value;
+  if (!has(key)) {
+    node_[key] = default_value;
+    return default_value;
+  }
+  const YAML::Node value = get(key);
+  bool v = default_value;
+  if (!value.IsScalar() || !YAML::convert<bool>::decode(value, v))
+    diag_.add(value, child_path(key), "expected true or false, got " + describe(value));
+  return v;
+}
+
 MapReader MapReader::map(const std::string& key, bool optional) {
   const YAML::Node value = get(key);
   if (valid_ && !value && !optional) diag_.add(node_, child_path(key), "missing required key");

@@ -4,7 +4,6 @@
 #include <cstdio>
 
 #include "wolf/core/error.hpp"
-#include "wolf/runner/build_agents.hpp"
 #include "wolf/runner/run_file.hpp"
 
 namespace wolf {
@@ -16,11 +15,25 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buffer;
 }
 
-std::string summarize(const ScenarioSpec& scenario, const BuiltScenario& built,
-                      const TruthResult& truth, const std::string& path, double wall_time_s) {
-  std::string s = "scenario " + scenario.name + " (mode propagate): " +
-                  format("%.1f s simulated, %.0f integrator steps, %.0f shadow-set switches\n",
-                         scenario.duration_s, static_cast<double>(truth.steps), truth.events);
+}  // namespace
+
+TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
+                const std::vector<const ControlLaw*>& laws) {
+  std::vector<TruthAgent> agents;
+  for (std::size_t i = 0; i < built.agents.size(); ++i)
+    agents.push_back({built.agents[i].model.get(), laws[i], nullptr, built.agents[i].x0});
+  TruthResult truth =
+      simulate_truth(agents, 0.0, scenario.duration_s, config.output_dt_s, config.integrator);
+  if (truth.status != SimStatus::kSuccess) {
+    throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
+                   to_string(truth.status) + "): " + truth.message);
+  }
+  return truth;
+}
+
+std::string truth_summary(const BuiltScenario& built, const TruthResult& truth) {
+  std::string s = format("truth: %.0f integrator steps, %.0f shadow-set switches\n",
+                         static_cast<double>(truth.steps), truth.events);
   for (std::size_t i = 0; i < built.agents.size(); ++i) {
     const BuiltAgent& a = built.agents[i];
     const Eigen::VectorXd x_final = truth.agents[i].x.bottomRows(1).transpose();
@@ -33,30 +46,25 @@ std::string summarize(const ScenarioSpec& scenario, const BuiltScenario& built,
       s += format("final |x| = %.6g\n", x_final.norm());
     }
   }
-  s += "wrote " + path + format(" in %.3f s\n", wall_time_s);
   return s;
 }
-
-}  // namespace
 
 RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config,
                           const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const BuiltScenario built = build_scenario(scenario);
-  std::vector<TruthAgent> agents;
-  for (const auto& a : built.agents)
-    agents.push_back({a.model.get(), a.schedule.get(), nullptr, a.x0});
-  const TruthResult truth =
-      simulate_truth(agents, 0.0, scenario.duration_s, config.output_dt_s, config.integrator);
-  if (truth.status != SimStatus::kSuccess) {
-    throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
-                   to_string(truth.status) + "): " + truth.message);
-  }
+  std::vector<const ControlLaw*> laws;
+  for (const auto& a : built.agents) laws.push_back(a.schedule.get());
+  const TruthResult truth = fly(scenario, config, built, laws);
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RunRecord record{&scenario, &config, &built, &truth, options.seed, "propagate", wall_time_s};
   write_run_file(options.output_path, record);
-  return {summarize(scenario, built, truth, options.output_path, wall_time_s), wall_time_s};
+  const std::string summary = "scenario " + scenario.name + " (mode propagate): " +
+                              format("%.1f s simulated\n", scenario.duration_s) +
+                              truth_summary(built, truth) + "wrote " + options.output_path +
+                              format(" in %.3f s\n", wall_time_s);
+  return {summary, wall_time_s};
 }
 
 }  // namespace wolf

@@ -1,5 +1,7 @@
 #include "wolf/runner/run_file.hpp"
 
+#include <array>
+
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
 
@@ -35,6 +37,95 @@ void write_with_columns(Hdf5Writer& h5, const std::string& path, const Eigen::Ma
   h5.set_attribute(path, "units", layout.column_units());
 }
 
+void write_plan(Hdf5Writer& h5, const FalconRecord& f, const BuiltScenario& built) {
+  const Game& game = *f.game;
+  Eigen::VectorXd t(game.intervals + 1);
+  for (int k = 0; k <= game.intervals; ++k) t(k) = game.time(k);
+  for (std::size_t i = 0; i < built.agents.size(); ++i) {
+    const std::string base = "/agents/" + built.agents[i].name + "/plan/";
+    h5.write_vector(base + "t_s", t);
+    write_with_columns(h5, base + "x", f.result->trajectory.X[i].transpose(),
+                       built.agents[i].model->state_layout());
+    write_with_columns(h5, base + "u", f.result->trajectory.U[i].transpose(),
+                       built.agents[i].model->control_layout());
+  }
+}
+
+void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
+  const FalconResult& r = *f.result;
+  const std::vector<std::string> columns = {
+      "iteration",           "merit",        "actual_reduction",
+      "predicted_reduction", "ratio",        "trust_radius",
+      "infeasibility",       "accepted",     "penalty_weight",
+      "ipopt_iterations",    "ipopt_status", "wall_time_s"};
+  Eigen::MatrixXd log(static_cast<Eigen::Index>(r.log.size()), columns.size());
+  for (std::size_t j = 0; j < r.log.size(); ++j) {
+    const IterationRecord& it = r.log[j];
+    log.row(static_cast<Eigen::Index>(j)) << it.iteration, it.merit, it.actual_reduction,
+        it.predicted_reduction, it.ratio, it.trust_radius, it.infeasibility,
+        it.accepted ? 1.0 : 0.0, it.penalty_weight, it.ipopt_iterations,
+        static_cast<double>(it.ipopt_status), it.wall_time_s;
+  }
+  h5.write_matrix("/solver/iterations", log);
+  h5.set_attribute("/solver/iterations", "columns", columns);
+  std::vector<std::string> status_names;
+  for (int s = 0; s <= static_cast<int>(NlpStatus::kInternalError); ++s)
+    status_names.push_back(to_string(static_cast<NlpStatus>(s)));
+  h5.set_attribute("/solver/iterations", "ipopt_status_names", status_names);
+
+  h5.create_group("/solver/summary");
+  h5.set_attribute("/solver/summary", "status", std::string(to_string(r.status)));
+  h5.set_attribute("/solver/summary", "message", r.message);
+  h5.set_attribute("/solver/summary", "iterations", static_cast<std::int64_t>(r.iterations));
+  h5.set_attribute("/solver/summary", "ipopt_iterations",
+                   static_cast<std::int64_t>(r.ipopt_iterations));
+  h5.set_attribute("/solver/summary", "total_time_s", r.total_time_s);
+  h5.set_attribute("/solver/summary", "final_infeasibility", r.final_infeasibility);
+
+  if (!f.nash_gaps->empty()) {
+    const std::vector<std::string> gap_columns = {
+        "equilibrium_cost", "best_response_cost",          "gap",
+        "relative_gap",     "best_response_infeasibility", "ipopt_status",
+        "ipopt_iterations"};
+    Eigen::MatrixXd gaps(static_cast<Eigen::Index>(f.nash_gaps->size()), gap_columns.size());
+    std::vector<std::string> players;
+    for (std::size_t i = 0; i < f.nash_gaps->size(); ++i) {
+      const NashGap& g = (*f.nash_gaps)[i];
+      gaps.row(static_cast<Eigen::Index>(i)) << g.equilibrium_cost, g.best_response_cost, g.gap,
+          g.relative_gap, g.best_response_infeasibility, static_cast<double>(g.status),
+          g.iterations;
+      players.push_back(g.player);
+    }
+    h5.write_matrix("/solver/nash_gap", gaps);
+    h5.set_attribute("/solver/nash_gap", "columns", gap_columns);
+    h5.set_attribute("/solver/nash_gap", "players", players);
+  }
+
+  // Shared-constraint multipliers (one vector for all players: the v-NE's).
+  std::vector<double> values;
+  std::vector<std::array<double, 3>> rows;
+  for (const auto& b : f.blocks) {
+    if (f.game->constraints[b.constraint].owner) continue;
+    for (int j = 0; j < b.dim; ++j) {
+      values.push_back(r.inequality_multipliers(b.first_row + j));
+      rows.push_back({static_cast<double>(b.constraint), static_cast<double>(b.knot),
+                      b.kind == InequalityBlock::Kind::kNode ? 0.0 : 1.0});
+    }
+  }
+  Eigen::VectorXd mult = Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+  Eigen::MatrixXd index(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t j = 0; j < rows.size(); ++j)
+    index.row(static_cast<Eigen::Index>(j)) << rows[j][0], rows[j][1], rows[j][2];
+  h5.write_vector("/solver/shared_multipliers", mult);
+  h5.write_matrix("/solver/shared_multiplier_rows", index);
+  h5.set_attribute(
+      "/solver/shared_multiplier_rows", "columns",
+      std::vector<std::string>{"constraint", "knot", "kind (0 knot, 1 between knots)"});
+  std::vector<std::string> names;
+  for (const auto& c : f.game->constraints) names.push_back(c.name);
+  h5.set_attribute("/solver/shared_multiplier_rows", "constraints", names);
+}
+
 }  // namespace
 
 void write_run_file(const std::string& path, const RunRecord& rec) {
@@ -61,6 +152,10 @@ void write_run_file(const std::string& path, const RunRecord& rec) {
       write_with_columns(h5, base + "/truth/u", traj.u, agent.model->control_layout());
       write_with_columns(h5, base + "/truth/d", traj.d, agent.model->control_layout());
       h5.set_attribute(base, "model", agent.model_kind);
+    }
+    if (rec.falcon) {
+      write_plan(h5, *rec.falcon, *rec.built);
+      write_solver(h5, *rec.falcon);
     }
     h5.create_group("/run");
     h5.set_attribute("/run", "integrator_steps", static_cast<std::int64_t>(truth.steps));

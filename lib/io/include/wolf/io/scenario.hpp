@@ -11,6 +11,7 @@
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/falcon/scvx.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
@@ -22,6 +23,12 @@ struct ControlSegmentSpec {
   double t_start_s = 0.0;
   double t_end_s = 0.0;
   Eigen::VectorXd u;  // in the model's control layout
+};
+
+// Joint quadratic cost term of an LQ game (see QuadraticCost).
+struct QuadraticCostSpec {
+  Eigen::MatrixXd Q, R, Qf;
+  Eigen::VectorXd x_ref;  // empty: zero
 };
 
 struct AgentSpec {
@@ -37,6 +44,23 @@ struct AgentSpec {
   Eigen::MatrixXd A, B;
   Eigen::VectorXd x0;  // initial state in the model's state layout
   std::vector<ControlSegmentSpec> schedule;
+  // game
+  std::vector<QuadraticCostSpec> costs;
+  double accel_max_m_s2 = 0.0;  // double_integrator norm bound; 0: none
+};
+
+struct KeepOutSpec {
+  int player_a = 0, player_b = 1;  // agent indices
+  double radius_m = 0.0;
+  bool continuous_time = true;
+};
+
+// The discretised game played in --mode falcon.
+struct GameSpec {
+  double dt_s = 0.0;
+  double continuous_time_eps = 1e-3;
+  int continuous_time_substeps = 4;
+  std::vector<KeepOutSpec> keep_out;
 };
 
 struct ScenarioSpec {
@@ -46,13 +70,24 @@ struct ScenarioSpec {
   double duration_s = 0.0;
   std::optional<KeplerElements> chief;
   std::vector<AgentSpec> agents;
+  std::optional<GameSpec> game;
   std::string effective_yaml;  // after defaults and overrides
+};
+
+struct FalconConfig {
+  ScvxSettings scvx;
+  double ipopt_tol = 1e-8;
+  int ipopt_max_iter = 500;
+  bool ipopt_mehrotra = false;
+  bool nash_certificate = true;
+  double certificate_tol = 1e-8;
 };
 
 struct ConfigSpec {
   std::string file;  // empty when the built-in defaults are used
   IntegratorSettings integrator;
   double output_dt_s = 1.0;
+  FalconConfig falcon;
   std::string effective_yaml;
 };
 

@@ -102,6 +102,9 @@ class MapReader {
   std::optional<Eigen::VectorXd> optional_vector(const std::string& key, int size);
   // Sequence of `rows` sequences of `cols` numbers (any size when < 0).
   Eigen::MatrixXd matrix(const std::string& key, int rows, int cols);
+  bool boolean(const std::string& key, bool default_value);
+  // Marks a key as known without reading it (read elsewhere).
+  void allow(const std::string& key) { known_.insert(key); }
   MapReader map(const std::string& key, bool optional = false);
   // Elements of a sequence with their key paths ("agents[0]").
   std::vector<std::pair<YAML::Node, std::string>> sequence(const std::string& key,

@@ -1,11 +1,16 @@
 #pragma once
-// `wolf run` in propagate mode: every agent flies its scripted open-loop
-// schedule through the CVODE truth simulation; the result file is written
-// atomically and a short text summary is returned.
+// The run modes of `wolf run`:
+// - propagate: every agent flies its scripted open-loop schedule;
+// - falcon: one FALCON solve over the whole duration, then the truth
+//   simulation flies the open-loop plan (the paper's open-loop baseline).
+// Both write the result file atomically and return a short text summary.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+#include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
 
@@ -19,8 +24,17 @@ struct RunReport {
   double wall_time_s = 0.0;
 };
 
-// Throws RunError when the propagation fails (nothing is written then).
+// Throw RunError when the truth simulation fails (nothing is written then),
+// InputError when the scenario does not fit the mode.
 RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config,
                           const RunOptions& options);
+RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
+                     const RunOptions& options);
+
+// Shared by the modes: fly the agents under `laws` (one per agent) through the
+// truth simulation over the scenario's duration; throws RunError on failure.
+TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
+                const std::vector<const ControlLaw*>& laws);
+std::string truth_summary(const BuiltScenario& built, const TruthResult& truth);
 
 }  // namespace wolf

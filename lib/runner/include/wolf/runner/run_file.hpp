@@ -5,11 +5,21 @@
 #include <cstdint>
 #include <string>
 
+#include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
+
+// What a FALCON solve adds to the result file.
+struct FalconRecord {
+  const Game* game = nullptr;
+  const FalconResult* result = nullptr;
+  const std::vector<NashGap>* nash_gaps = nullptr;  // empty when the certificate is off
+  std::vector<InequalityBlock> blocks;              // rows of the multipliers
+};
 
 struct RunRecord {
   const ScenarioSpec* scenario = nullptr;
@@ -19,6 +29,7 @@ struct RunRecord {
   std::uint64_t seed = 0;
   std::string mode;
   double wall_time_s = 0.0;
+  const FalconRecord* falcon = nullptr;  // --mode falcon only
 };
 
 void write_run_file(const std::string& path, const RunRecord& record);

@@ -1,0 +1,15 @@
+#pragma once
+// Turns a validated scenario with a `game` section into a FALCON game:
+// players from the built agents (models, initial states, hard convex bounds,
+// trust-region scales), their cost terms, and the shared constraints.
+#include "wolf/game/game.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+
+namespace wolf {
+
+// Throws InputError when the scenario cannot be played as a game (no game
+// section, a player without cost, scripted schedules, mismatched keep-out).
+Game build_game(const ScenarioSpec& spec, const BuiltScenario& built);
+
+}  // namespace wolf
