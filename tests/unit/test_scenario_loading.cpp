@@ -64,11 +64,12 @@ TEST(ScenarioLoading, ValidFileLoadsWithDefaultsFilledIn) {
 }
 
 TEST(ScenarioLoading, UnknownKey) {
-  EXPECT_THAT(errors_of(replace(kValid, "    thrust_max_N: 1.0\n",
-                                "    thrust_max_N: 1.0\n    colour: red\n")),
-              ElementsAre("s.yaml:11:5: agents[0].colour: unknown key (allowed: inertia_kg_m2, "
-                          "initial_state, mass_kg, model, name, schedule, thrust_max_N, "
-                          "torque_max_N_m)"));
+  EXPECT_THAT(
+      errors_of(
+          replace(kValid, "    thrust_max_N: 1.0\n", "    thrust_max_N: 1.0\n    colour: red\n")),
+      ElementsAre("s.yaml:11:5: agents[0].colour: unknown key (allowed: cost, "
+                  "inertia_kg_m2, initial_state, mass_kg, model, name, schedule, thrust_max_N, "
+                  "torque_max_N_m)"));
 }
 
 TEST(ScenarioLoading, WrongType) {
@@ -155,7 +156,7 @@ TEST(ScenarioLoading, OverridesApplyBeforeValidationAndAreLocated) {
               ElementsAre("--set[1]:1:19: agents[0].mass_kg: must be positive, got -5"));
   EXPECT_THAT(errors_of(kValid, {parse_override("agents.a.r_DC_H_m=[1, 2, 3]", 1)}),
               ElementsAre("--set[1]:1:19: agents[0].r_DC_H_m: unknown key (allowed: "
-                          "inertia_kg_m2, initial_state, mass_kg, model, name, schedule, "
+                          "cost, inertia_kg_m2, initial_state, mass_kg, model, name, schedule, "
                           "thrust_max_N, torque_max_N_m)"));
   EXPECT_THAT(errors_of(kValid, {parse_override("agents[0].initial_state.sigma_BN=[0, 0, y]", 2)}),
               ElementsAre("--set[2]:1:41: agents[0].initial_state.sigma_BN[2]: expected a number, "
