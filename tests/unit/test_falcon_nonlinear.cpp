@@ -242,6 +242,26 @@ TEST(FalconNonlinear, SinglePlayerEqualsIpoptOnTheSameProblem) {
   EXPECT_GT(r.trajectory.U[0].colwise().norm().maxCoeff(), 0.1 - 1e-6);
 }
 
+TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
+  const Game game = crossing_game();
+  FalconSettings settings;
+  settings.ipopt.max_iter = 1;  // every subproblem stops unsolved
+  settings.scvx.max_iterations = 4;
+  FalconSolver solver(game, settings);
+  const FalconResult r = solver.solve(zero_control_rollout(game));
+  EXPECT_EQ(r.status, FalconStatus::kMaxIterations);
+  ASSERT_EQ(r.log.size(), 4u);
+  double radius = settings.scvx.r_init;
+  for (const auto& it : r.log) {
+    EXPECT_FALSE(it.accepted);
+    EXPECT_EQ(it.ipopt_status, NlpStatus::kMaxIterations);
+    EXPECT_EQ(it.event, "subproblem max_iterations");
+    EXPECT_DOUBLE_EQ(it.trust_radius, radius);  // shrinks after every failure
+    radius /= settings.scvx.alpha1;
+  }
+  EXPECT_NE(r.message.find("iteration limit"), std::string::npos);
+}
+
 TEST(Scvx, AcceptanceRatioAndTrustRegion) {
   ScvxSettings s;
   EXPECT_DOUBLE_EQ(acceptance_ratio(0.5, 1.0, 10.0), 0.5);
