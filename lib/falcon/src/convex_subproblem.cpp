@@ -76,7 +76,8 @@ ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
     }
     defects_[i].resize(n, K_);
   }
-  for (const auto& b : evaluator.blocks()) Jc_.emplace_back(b.dim, layout_.nw());
+  for (const auto& b : evaluator.blocks())
+    Jc_.emplace_back(b.dim, layout_.nw() * static_cast<int>(evaluator.block_knots(b).size()));
   cbar_.resize(evaluator.inequality_rows());
 }
 
@@ -127,15 +128,19 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
   }
   const auto& blocks = evaluator_.blocks();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const int k = blocks[b].knot;
+    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
     for (int j = 0; j < blocks[b].dim; ++j) {
       const int row = ineq_row_offset_ + blocks[b].first_row + j;
-      for (int p = 0; p < layout_.players(); ++p) {
-        for (int c = 0; c < layout_.n(p); ++c)
-          emit(row, x_var(p, k) + c, values ? Jc_[b](j, layout_.x_offset(p) + c) : 0.0);
-        if (k < K_)
-          for (int c = 0; c < layout_.m(p); ++c)
-            emit(row, u_var(p, k) + c, values ? Jc_[b](j, layout_.w_u_offset(p) + c) : 0.0);
+      for (std::size_t q = 0; q < knots.size(); ++q) {
+        const int k = knots[q], off = static_cast<int>(q) * layout_.nw();
+        for (int p = 0; p < layout_.players(); ++p) {
+          for (int c = 0; c < layout_.n(p); ++c)
+            emit(row, x_var(p, k) + c, values ? Jc_[b](j, off + layout_.x_offset(p) + c) : 0.0);
+          if (k < K_)
+            for (int c = 0; c < layout_.m(p); ++c)
+              emit(row, u_var(p, k) + c,
+                   values ? Jc_[b](j, off + layout_.w_u_offset(p) + c) : 0.0);
+        }
       }
       emit(row, zeta_var(blocks[b].first_row + j), -1.0);
     }
@@ -208,10 +213,14 @@ void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const 
   const auto& blocks = evaluator_.blocks();
   Eigen::VectorXd wbar(layout_.nw());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    reference_.stage_vector(layout_, blocks[b].knot, wbar);
     const int row = ineq_row_offset_ + blocks[b].first_row, d = blocks[b].dim;
     gl.segment(row, d).setConstant(-kInf);
-    gu.segment(row, d) = Jc_[b] * wbar - cbar_.segment(blocks[b].first_row, d);
+    gu.segment(row, d) = -cbar_.segment(blocks[b].first_row, d);
+    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
+    for (std::size_t q = 0; q < knots.size(); ++q) {
+      reference_.stage_vector(layout_, knots[q], wbar);
+      gu.segment(row, d) += Jc_[b].middleCols(static_cast<int>(q) * layout_.nw(), layout_.nw()) * wbar;
+    }
   }
   for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
     gl(convex_row_offset_ + static_cast<int>(r)) = -kInf;
@@ -289,19 +298,22 @@ void ConvexSubproblem::constraints(const Vec& z, VecOut g) {
   }
   const auto& blocks = evaluator_.blocks();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const int k = blocks[b].knot;
+    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
     for (int j = 0; j < blocks[b].dim; ++j) {
       double v = -z(zeta_var(blocks[b].first_row + j));
-      for (int p = 0; p < layout_.players(); ++p) {
-        v += Jc_[b]
-                 .row(j)
-                 .segment(layout_.x_offset(p), layout_.n(p))
-                 .dot(z.segment(x_var(p, k), layout_.n(p)));
-        if (k < K_)
+      for (std::size_t q = 0; q < knots.size(); ++q) {
+        const int k = knots[q], off = static_cast<int>(q) * layout_.nw();
+        for (int p = 0; p < layout_.players(); ++p) {
           v += Jc_[b]
                    .row(j)
-                   .segment(layout_.w_u_offset(p), layout_.m(p))
-                   .dot(z.segment(u_var(p, k), layout_.m(p)));
+                   .segment(off + layout_.x_offset(p), layout_.n(p))
+                   .dot(z.segment(x_var(p, k), layout_.n(p)));
+          if (k < K_)
+            v += Jc_[b]
+                     .row(j)
+                     .segment(off + layout_.w_u_offset(p), layout_.m(p))
+                     .dot(z.segment(u_var(p, k), layout_.m(p)));
+        }
       }
       g(ineq_row_offset_ + blocks[b].first_row + j) = v;
     }

@@ -18,6 +18,10 @@ std::vector<InequalityBlock> inequality_blocks(const Game& game) {
       add(c, game.intervals, InequalityBlock::Kind::kNode);
       continue;
     }
+    if (con.timing == Constraint::Timing::kIntegral) {
+      add(c, -1, InequalityBlock::Kind::kIntegral);
+      continue;
+    }
     for (int k = 1; k <= game.intervals; ++k) add(c, k, InequalityBlock::Kind::kNode);
     if (con.continuous_time)
       for (int k = 0; k < game.intervals; ++k) add(c, k, InequalityBlock::Kind::kAccumulator);
@@ -112,9 +116,35 @@ void GameEvaluator::defect_with_jacobians(int i, const GameTrajectory& z, int k,
   g = z.X[i].col(k + 1) - g;
 }
 
+std::vector<int> GameEvaluator::block_knots(const InequalityBlock& b) const {
+  if (b.kind != InequalityBlock::Kind::kIntegral) return {b.knot};
+  std::vector<int> knots(game_.intervals);
+  for (int k = 0; k < game_.intervals; ++k) knots[k] = k;
+  return knots;
+}
+
+void GameEvaluator::integral(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
+                             MatOut* J) {
+  const Constraint& con = game_.constraints[b.constraint];
+  const int nw = game_.layout.nw();
+  out.setConstant(-con.integral_bound);
+  for (int k = 0; k < game_.intervals; ++k) {
+    z.stage_vector(game_.layout, k, w_);
+    con.function->value(game_.time(k), w_, c_.head(b.dim));
+    out += game_.dt_s * c_.head(b.dim);
+    if (!J) continue;
+    con.function->jacobian(game_.time(k), w_, Jc_.topRows(b.dim));
+    J->middleCols(k * nw, nw) = game_.dt_s * Jc_.topRows(b.dim);
+  }
+}
+
 void GameEvaluator::block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c) {
   if (b.kind == InequalityBlock::Kind::kAccumulator) {
     accumulator(b, z, c, nullptr);
+    return;
+  }
+  if (b.kind == InequalityBlock::Kind::kIntegral) {
+    integral(b, z, c, nullptr);
     return;
   }
   z.stage_vector(game_.layout, b.knot, w_);
@@ -125,6 +155,10 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
                                    MatOut J) {
   if (b.kind == InequalityBlock::Kind::kAccumulator) {
     accumulator(b, z, c, &J);
+    return;
+  }
+  if (b.kind == InequalityBlock::Kind::kIntegral) {
+    integral(b, z, c, &J);
     return;
   }
   z.stage_vector(game_.layout, b.knot, w_);

@@ -171,18 +171,22 @@ void PlayerProblem::walk_jacobian(const Vec* z, Emit&& emit) {
   Eigen::VectorXd cv;
   Eigen::MatrixXd J;
   for (const auto& b : blocks_) {
+    const std::vector<int> knots = evaluator_.block_knots(b);
     if (values) {
       cv.resize(b.dim);
-      J.resize(b.dim, L.nw());
+      J.resize(b.dim, L.nw() * static_cast<int>(knots.size()));
       evaluator_.block_jacobian(b, *t, cv, J);
     }
     for (int j = 0; j < b.dim; ++j) {
       const int row = K_ * n_ + b.first_row + j;
-      for (int c = 0; c < n_; ++c)
-        emit(row, x_var(b.knot) + c, values ? J(j, L.x_offset(player_) + c) : 0.0);
-      if (b.knot < K_)
-        for (int c = 0; c < m_; ++c)
-          emit(row, u_var(b.knot) + c, values ? J(j, L.w_u_offset(player_) + c) : 0.0);
+      for (std::size_t q = 0; q < knots.size(); ++q) {
+        const int k = knots[q], off = static_cast<int>(q) * L.nw();
+        for (int c = 0; c < n_; ++c)
+          emit(row, x_var(k) + c, values ? J(j, off + L.x_offset(player_) + c) : 0.0);
+        if (k < K_)
+          for (int c = 0; c < m_; ++c)
+            emit(row, u_var(k) + c, values ? J(j, off + L.w_u_offset(player_) + c) : 0.0);
+      }
     }
   }
   const int base = K_ * n_ + ineq_rows_;

@@ -7,6 +7,7 @@
 #include "wolf/runner/build_game.hpp"
 #include "wolf/runner/propagate_run.hpp"
 #include "wolf/runner/run_file.hpp"
+#include "wolf/runner/space_games.hpp"
 
 namespace wolf {
 namespace {
@@ -53,7 +54,10 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                      const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const BuiltScenario built = build_scenario(scenario);
-  const Game game = build_game(scenario, built);
+  Game game = build_game(scenario, built);
+  const SpaceGameModels models = make_space_game_models(scenario, built, game.layout);
+  add_space_game_terms(scenario, models, game);
+  game.finalize();
   FalconSolver solver(game, falcon_settings(config.falcon));
   const FalconResult result = solver.solve(zero_control_rollout(game));
   if (result.status == FalconStatus::kFailed) throw RunError("FALCON failed: " + result.message);
@@ -70,22 +74,34 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   std::vector<PiecewiseConstantControl> plans;
   for (std::size_t i = 0; i < built.agents.size(); ++i)
     plans.push_back(plan_law(game, result.trajectory.U[i]));
+  const GameTruthStates truth_states(scenario, models, game.layout);
+  std::vector<std::unique_ptr<SafeModeGate>> gates;
   std::vector<const ControlLaw*> laws;
-  for (const auto& p : plans) laws.push_back(&p);
-  const TruthResult truth = fly(scenario, config, built, laws);
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    laws.push_back(&plans[i]);
+    if (truth_states.safe_mode_agent() == static_cast<int>(i)) {
+      gates.push_back(std::make_unique<SafeModeGate>(plans[i], truth_states.safe_mode()));
+      laws.back() = gates.back().get();
+    }
+  }
+  const TruthResult truth = fly(scenario, config, built, laws, truth_states.states());
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   FalconRecord falcon{&game, &result, &gaps, inequality_blocks(game)};
   RunRecord record{&scenario,    &config,  &built,      &truth,
                    options.seed, "falcon", wall_time_s, &falcon};
+  std::string metrics_summary;
+  record.write_metrics = [&](Hdf5Writer& h5) {
+    metrics_summary = write_game_metrics(h5, scenario, models, game.layout, truth, truth_states);
+  };
   write_run_file(options.output_path, record);
   char tail[256];
   std::snprintf(tail, sizeof tail, " in %.3f s\n", wall_time_s);
   const std::string summary =
       "scenario " + scenario.name + " (mode falcon): " + std::to_string(game.intervals) +
       " intervals of " + std::to_string(game.dt_s) + " s\n" + solver_summary(result, gaps) +
-      truth_summary(built, truth) + "wrote " + options.output_path + tail;
+      truth_summary(built, truth) + metrics_summary + "wrote " + options.output_path + tail;
   return {summary, wall_time_s};
 }
 

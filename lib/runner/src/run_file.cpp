@@ -109,7 +109,7 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
     for (int j = 0; j < b.dim; ++j) {
       values.push_back(r.inequality_multipliers(b.first_row + j));
       rows.push_back({static_cast<double>(b.constraint), static_cast<double>(b.knot),
-                      b.kind == InequalityBlock::Kind::kNode ? 0.0 : 1.0});
+                      static_cast<double>(b.kind)});
     }
   }
   Eigen::VectorXd mult = Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
@@ -120,7 +120,7 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   h5.write_matrix("/solver/shared_multiplier_rows", index);
   h5.set_attribute(
       "/solver/shared_multiplier_rows", "columns",
-      std::vector<std::string>{"constraint", "knot", "kind (0 knot, 1 between knots)"});
+      std::vector<std::string>{"constraint", "knot", "kind (0 at a knot, 1 between knots, 2 integral over the horizon)"});
   std::vector<std::string> names;
   for (const auto& c : f.game->constraints) names.push_back(c.name);
   h5.set_attribute("/solver/shared_multiplier_rows", "constraints", names);
@@ -157,6 +157,7 @@ void write_run_file(const std::string& path, const RunRecord& rec) {
       write_plan(h5, *rec.falcon, *rec.built);
       write_solver(h5, *rec.falcon);
     }
+    if (rec.write_metrics) rec.write_metrics(h5);
     h5.create_group("/run");
     h5.set_attribute("/run", "integrator_steps", static_cast<std::int64_t>(truth.steps));
     h5.set_attribute("/run", "state_events", static_cast<std::int64_t>(truth.events));

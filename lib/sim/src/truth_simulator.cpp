@@ -70,7 +70,8 @@ using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDelete
 // Joint right-hand side shared by CVODE callbacks; holds all scratch memory.
 class JointSystem {
  public:
-  explicit JointSystem(const std::vector<TruthAgent>& agents) : agents_(agents) {
+  JointSystem(const std::vector<TruthAgent>& agents, const std::vector<const CoupledState*>& coupled)
+      : agents_(agents), coupled_(coupled) {
     int x_offset = 0, g_offset = 0;
     for (const auto& a : agents_) {
       offsets_.push_back({x_offset, g_offset});
@@ -79,10 +80,22 @@ class JointSystem {
       u_.emplace_back(a.model->control_dim());
       d_.emplace_back(a.model->control_dim());
       plant_input_.emplace_back(a.model->control_dim());
+      x_.emplace_back(a.model->state_dim());
+    }
+    agent_state_dim_ = x_offset;
+    for (const auto* c : coupled_) {
+      coupled_offsets_.push_back({x_offset, g_offset});
+      x_offset += c->layout().size();
+      g_offset += c->event_count();
     }
     state_dim_ = x_offset;
     event_count_ = g_offset;
   }
+
+  int agent_state_dim() const { return agent_state_dim_; }
+  std::size_t coupled_count() const { return coupled_.size(); }
+  const CoupledState& coupled(std::size_t j) const { return *coupled_[j]; }
+  int coupled_offset(std::size_t j) const { return coupled_offsets_[j].state; }
 
   int state_dim() const { return state_dim_; }
   int event_count() const { return event_count_; }
@@ -121,6 +134,11 @@ class JointSystem {
       evaluate_inputs(i, t, x_i);
       plant_input_[i] = u_[i] + d_[i];
       agents_[i].model->dynamics(t, x_i, plant_input_[i], Ydot.segment(offsets_[i].state, n));
+      x_[i] = x_i;
+    }
+    for (std::size_t j = 0; j < coupled_.size(); ++j) {
+      const int k = coupled_[j]->layout().size(), o = coupled_offsets_[j].state;
+      coupled_[j]->rate(t, x_, plant_input_, Y.segment(o, k), Ydot.segment(o, k));
     }
     return Ydot.allFinite() ? 0 : 1;
   }
@@ -134,10 +152,17 @@ class JointSystem {
       m.event_functions(Y.segment(offsets_[i].state, m.state_dim()),
                         G.segment(offsets_[i].event, m.event_count()));
     }
+    for (std::size_t j = 0; j < coupled_.size(); ++j) {
+      const CoupledState& c = *coupled_[j];
+      if (c.event_count() == 0) continue;
+      c.event_functions(Y.segment(coupled_offsets_[j].state, c.layout().size()),
+                        G.segment(coupled_offsets_[j].event, c.event_count()));
+    }
   }
 
-  // Applies every fired event (root_info[j] == 1: g_j crossed upward).
-  int apply_events(const int* root_info, double* y) const {
+  // Applies every fired event (root_info[j] == 1: g_j crossed upward);
+  // returns the number of agent events, appends coupled events to `log`.
+  int apply_events(const int* root_info, double t, double* y, std::vector<StateEvent>& log) const {
     Eigen::Map<Eigen::VectorXd> Y(y, state_dim_);
     int fired = 0;
     for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -146,6 +171,13 @@ class JointSystem {
         if (root_info[offsets_[i].event + k] != 1) continue;
         m.apply_event(k, Y.segment(offsets_[i].state, m.state_dim()));
         ++fired;
+      }
+    }
+    for (std::size_t j = 0; j < coupled_.size(); ++j) {
+      for (int k = 0; k < coupled_[j]->event_count(); ++k) {
+        if (root_info[coupled_offsets_[j].event + k] != 1) continue;
+        coupled_[j]->on_event(k, t);
+        log.push_back({t, static_cast<int>(j), k});
       }
     }
     return fired;
@@ -158,8 +190,10 @@ class JointSystem {
     int state, event;
   };
   const std::vector<TruthAgent>& agents_;
-  std::vector<Offsets> offsets_;
-  std::vector<Eigen::VectorXd> u_, d_, plant_input_;
+  const std::vector<const CoupledState*>& coupled_;
+  std::vector<Offsets> offsets_, coupled_offsets_;
+  std::vector<Eigen::VectorXd> u_, d_, plant_input_, x_;
+  int agent_state_dim_ = 0;
   int state_dim_ = 0;
   int event_count_ = 0;
   double interval_start_ = 0.0, interval_last_ = 0.0;
@@ -251,6 +285,12 @@ void record(JointSystem& sys, TruthResult& result, std::size_t k, double t, cons
     result.agents[i].u.row(k) = sys.u(i).transpose();
     result.agents[i].d.row(k) = sys.d(i).transpose();
   }
+  for (std::size_t j = 0; j < sys.coupled_count(); ++j) {
+    int column = 0;
+    for (std::size_t q = 0; q < j; ++q) column += sys.coupled(q).layout().size();
+    const int n = sys.coupled(j).layout().size();
+    result.coupled.block(k, column, 1, n) = Y.segment(sys.coupled_offset(j), n).transpose();
+  }
 }
 
 void validate(const std::vector<TruthAgent>& agents, double t0, double tf, double dt,
@@ -273,8 +313,14 @@ void validate(const std::vector<TruthAgent>& agents, double t0, double tf, doubl
 
 TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, double tf,
                            double dt_out, const IntegratorSettings& settings) {
+  return simulate_truth(agents, {}, t0, tf, dt_out, settings);
+}
+
+TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
+                           const std::vector<const CoupledState*>& coupled, double t0, double tf,
+                           double dt_out, const IntegratorSettings& settings) {
   validate(agents, t0, tf, dt_out, settings);
-  JointSystem sys(agents);
+  JointSystem sys(agents, coupled);
 
   std::vector<double> outputs;
   for (long j = 0;; ++j) {
@@ -293,6 +339,8 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
                              Eigen::MatrixXd(K, a.model->control_dim()),
                              Eigen::MatrixXd(K, a.model->control_dim())});
   }
+  result.coupled.resize(static_cast<Eigen::Index>(outputs.size()),
+                        sys.state_dim() - sys.agent_state_dim());
 
   SUNContext raw_ctx = nullptr;
   if (SUNContext_Create(nullptr, &raw_ctx) != 0) throw std::runtime_error("SUNContext_Create");
@@ -302,6 +350,8 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
     Eigen::Map<Eigen::VectorXd> Y(N_VGetArrayPointer(y.get()), sys.state_dim());
     for (std::size_t i = 0; i < agents.size(); ++i)
       Y.segment(sys.state_offset(i), agents[i].x0.size()) = agents[i].x0;
+    for (std::size_t j = 0; j < coupled.size(); ++j)
+      Y.segment(sys.coupled_offset(j), coupled[j]->layout().size()) = coupled[j]->initial_value();
   }
   const bool adams = settings.method == IntegratorSettings::Method::kAdams;
   CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx.get()));
@@ -326,6 +376,7 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
     // Keep only the outputs actually reached.
     const auto K = static_cast<Eigen::Index>(next_out);
     result.t_s.conservativeResize(K);
+    result.coupled.conservativeResize(K, Eigen::NoChange);
     for (auto& a : result.agents) {
       a.x.conservativeResize(K, Eigen::NoChange);
       a.u.conservativeResize(K, Eigen::NoChange);
@@ -381,7 +432,8 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
         return fail(SimStatus::kNonFiniteState, "state became non-finite", t);
       if (flag == CV_ROOT_RETURN) {
         CVodeGetRootInfo(mem.get(), root_info.data());
-        result.events += sys.apply_events(root_info.data(), N_VGetArrayPointer(y.get()));
+        result.events += sys.apply_events(root_info.data(), t, N_VGetArrayPointer(y.get()),
+                                          result.coupled_events);
         if (!reinit(t))
           return fail(SimStatus::kSolverFailure, "CVodeReInit after event: " + cvode_message, t);
         CVodeSetStopTime(mem.get(), b);

@@ -5,12 +5,30 @@
 
 namespace wolf::mrp {
 
-// Skew-symmetric cross-product matrix: skew(a) * b = a x b.
-Eigen::Matrix3d skew(const Eigen::Vector3d& a);
+// Skew-symmetric cross-product matrix: skew(a) * b = a x b. Templated on the
+// scalar so automatic differentiation can run through it.
+template <class T>
+Eigen::Matrix<T, 3, 3> skew(const Eigen::Matrix<T, 3, 1>& a) {
+  Eigen::Matrix<T, 3, 3> S;
+  S << T(0.0), -a.z(), a.y(), a.z(), T(0.0), -a.x(), -a.y(), a.x(), T(0.0);
+  return S;
+}
 
 // Direction cosine matrix [BN] mapping N-frame components to B-frame:
 // [BN] = I + (8 [s x]^2 - 4 (1 - s's) [s x]) / (1 + s's)^2.
-Eigen::Matrix3d dcm_BN(const Eigen::Vector3d& sigma_BN);
+template <class T>
+Eigen::Matrix<T, 3, 3> dcm_BN(const Eigen::Matrix<T, 3, 1>& sigma_BN) {
+  const T s2 = sigma_BN.squaredNorm();
+  const Eigen::Matrix<T, 3, 3> S = skew(sigma_BN);
+  const T denom = (1.0 + s2) * (1.0 + s2);
+  Eigen::Matrix<T, 3, 3> C = (8.0 * S * S - 4.0 * (1.0 - s2) * S) / denom;
+  C.diagonal().array() += T(1.0);
+  return C;
+}
+
+// Double versions, so that Eigen expressions convert implicitly.
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) { return skew<double>(a); }
+inline Eigen::Matrix3d dcm_BN(const Eigen::Vector3d& sigma_BN) { return dcm_BN<double>(sigma_BN); }
 
 // Kinematic matrix of the paper: sigma_dot = 1/4 B(sigma) omega,
 // B = (1 - s's) I + 2 [s x] + 2 s s'.

@@ -14,9 +14,9 @@ namespace wolf {
 
 // One block of inequality rows handed to the augmented Lagrangian.
 struct InequalityBlock {
-  enum class Kind { kNode, kAccumulator };
+  enum class Kind { kNode, kAccumulator, kIntegral };
   int constraint = 0;  // index into Game::constraints
-  int knot = 0;        // node: knot k; accumulator: interval [k, k+1]
+  int knot = 0;        // node: knot k; accumulator: interval [k, k+1]; integral: unused
   Kind kind = Kind::kNode;
   int first_row = 0;
   int dim = 0;
@@ -47,7 +47,10 @@ class GameEvaluator {
   void defect(int i, const GameTrajectory& z, int k, VecOut g);
   void defect_with_jacobians(int i, const GameTrajectory& z, int k, VecOut g, MatOut A, MatOut B);
 
-  // Value (and Jacobian with respect to the joint stage vector w_k) of block b.
+  // Knots whose stage vectors block b reads; its Jacobian has nw columns per
+  // knot, in this order.
+  std::vector<int> block_knots(const InequalityBlock& b) const;
+  // Value (and Jacobian with respect to the stage vectors of block_knots) of block b.
   void block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c);
   void block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut J);
 
@@ -56,6 +59,7 @@ class GameEvaluator {
 
  private:
   void accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
+  void integral(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
 
   const Game& game_;
   std::vector<InequalityBlock> blocks_;

@@ -49,7 +49,10 @@ class ConstraintFunction {
 };
 
 struct Constraint {
-  enum class Timing { kPath, kTerminal };
+  // kPath: c(t_k, w_k) <= 0 at knots 1..K; kTerminal: at K only;
+  // kIntegral: sum_{k<K} dt c(t_k, w_k) <= integral_bound (one row per
+  // component, reading the whole trajectory, e.g. a detection budget).
+  enum class Timing { kPath, kTerminal, kIntegral };
   std::string name;
   std::shared_ptr<const ConstraintFunction> function;
   std::optional<int> owner;  // player index for a private constraint; none: shared
@@ -57,6 +60,7 @@ struct Constraint {
   // Path constraints only: also bound the violation between knots with the
   // cubic-penalty accumulator, integral over [t_k, t_k+1] of max(0, c)^3 <= eps.
   bool continuous_time = false;
+  double integral_bound = 0.0;  // kIntegral only
 };
 
 struct Player {

@@ -12,6 +12,8 @@
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/falcon/scvx.hpp"
+#include "wolf/game/jamming.hpp"
+#include "wolf/game/sun_blocking.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
@@ -55,12 +57,33 @@ struct KeepOutSpec {
   bool continuous_time = true;
 };
 
+struct JammingSpec {
+  JammingParameters params;  // player indices filled from the names
+  GroundStation station;
+  double sinr_weight = 1.0;  // cost per unit SINR per second
+};
+
+struct BatterySpec {
+  double capacity_J = 0.0;
+  double initial_soc = 1.0;
+  double safe_mode_soc = 0.2;
+  double clamp_width_J = 100.0;  // smoothing of the full-battery clamp
+};
+
+struct SunBlockingSpec {
+  SunBlockingParameters params;
+  double power_weight = 1.0;  // cost per watt per second
+  BatterySpec battery;
+};
+
 // The discretised game played in --mode falcon.
 struct GameSpec {
   double dt_s = 0.0;
   double continuous_time_eps = 1e-3;
   int continuous_time_substeps = 4;
   std::vector<KeepOutSpec> keep_out;
+  std::optional<JammingSpec> jamming;
+  std::optional<SunBlockingSpec> sun_blocking;
 };
 
 struct ScenarioSpec {

@@ -7,7 +7,10 @@
 
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
+#include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
+
+#include <functional>
 #include "wolf/runner/build_agents.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
@@ -30,6 +33,8 @@ struct RunRecord {
   std::string mode;
   double wall_time_s = 0.0;
   const FalconRecord* falcon = nullptr;  // --mode falcon only
+  // Writes further groups (game metrics) before the file is marked complete.
+  std::function<void(Hdf5Writer&)> write_metrics;
 };
 
 void write_run_file(const std::string& path, const RunRecord& record);

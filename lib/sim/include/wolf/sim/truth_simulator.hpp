@@ -48,6 +48,29 @@ struct TruthAgent {
   Eigen::VectorXd x0;
 };
 
+// States that read several agents (detection intensity, battery energy),
+// integrated together with them; their events may act on the run (a safe
+// mode that disables an agent), after which the integrator restarts.
+class CoupledState {
+ public:
+  virtual ~CoupledState() = default;
+  virtual const VectorLayout& layout() const = 0;
+  virtual Eigen::VectorXd initial_value() const = 0;
+  // x[i]: agent i's state; u[i]: the input its plant receives (u + d).
+  virtual void rate(double t, const std::vector<Eigen::VectorXd>& x,
+                    const std::vector<Eigen::VectorXd>& u, const VecRef& y, VecOut ydot) const = 0;
+  virtual int event_count() const { return 0; }
+  // Events fire when a function crosses zero upward.
+  virtual void event_functions(const VecRef& /*y*/, VecOut /*g*/) const {}
+  virtual void on_event(int /*index*/, double /*t*/) const {}
+};
+
+struct StateEvent {
+  double t_s = 0.0;
+  int coupled_state = 0;  // index into the coupled states
+  int index = 0;          // event index within it
+};
+
 struct AgentTrajectory {
   Eigen::MatrixXd x;  // K x n, one row per output time
   Eigen::MatrixXd u;  // K x m, control applied (law output)
@@ -60,13 +83,18 @@ struct TruthResult {
   double t_reached_s = 0.0;
   Eigen::VectorXd t_s;  // K output times (only those reached)
   std::vector<AgentTrajectory> agents;
+  Eigen::MatrixXd coupled;  // K x (sum of coupled dims)
   long steps = 0;
-  int events = 0;  // shadow-set switches and other state events
+  int events = 0;  // shadow-set switches and other agent state events
+  std::vector<StateEvent> coupled_events;
 };
 
 // Propagates from t0 to tf, recording at t0 + j dt_out and at tf.
 // Throws std::invalid_argument on inconsistent agents or times.
 TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0_s, double tf_s,
                            double dt_out_s, const IntegratorSettings& settings);
+TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
+                           const std::vector<const CoupledState*>& coupled, double t0_s,
+                           double tf_s, double dt_out_s, const IntegratorSettings& settings);
 
 }  // namespace wolf

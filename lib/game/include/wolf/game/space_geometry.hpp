@@ -1,0 +1,76 @@
+#pragma once
+// Shared geometry of the space games, templated on the scalar type so that
+// costs and constraints built on it are differentiated automatically.
+//
+// Frames: N inertial (Earth-centred), H the chief's Hill frame, B a body.
+// A ground station is fixed on the rotating Earth (WGS84 geodetic site, the
+// Earth turning about N's z axis at a constant rate from a given Greenwich
+// sidereal angle at t = 0). The Sun is inertially fixed over a game.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "wolf/dynamics/chief_orbit.hpp"
+#include "wolf/dynamics/mrp.hpp"
+
+namespace wolf {
+
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+
+struct GroundStation {
+  static constexpr double kEarthRate_rad_s = 7.2921150e-5;
+  double latitude_rad = 0.0;
+  double longitude_rad = 0.0;
+  double altitude_m = 0.0;
+  double gmst_at_epoch_rad = 0.0;
+  Eigen::Vector3d position_N(double t_s) const;  // m
+};
+
+// Unit vector of right ascension / declination in N.
+Eigen::Vector3d unit_from_ra_dec(double right_ascension_rad, double declination_rad);
+
+// Whether the inertial point r_N is in the Earth's cylindrical shadow for an
+// inertially fixed Sun direction s_N (unit, from the Earth toward the Sun).
+bool in_earth_shadow(const Eigen::Vector3d& r_N, const Eigen::Vector3d& s_N);
+
+// Body axis `axis_B` of a body with attitude sigma_BN, in H components.
+template <class T>
+Vec3<T> body_axis_H(const Eigen::Matrix3d& dcm_HN, const Vec3<T>& sigma_BN,
+                    const Eigen::Vector3d& axis_B) {
+  const Eigen::Matrix<T, 3, 3> dcm_NB = mrp::dcm_BN<T>(sigma_BN).transpose();
+  return dcm_HN.cast<T>() * (dcm_NB * axis_B.cast<T>());
+}
+
+template <class T>
+T sigmoid(const T& z) {
+  using std::exp;
+  return 1.0 / (1.0 + exp(-z));
+}
+
+// 0.5 (c + sqrt(c^2 + eps^2)): a smooth positive part.
+template <class T>
+T smooth_positive(const T& c, double eps) {
+  using std::sqrt;
+  return 0.5 * (c + sqrt(c * c + eps * eps));
+}
+
+// sqrt(|v|^2 + eps^2) - eps: a smooth norm, zero at v = 0.
+template <class T>
+T smooth_norm(const Vec3<T>& v, double eps) {
+  using std::sqrt;
+  return sqrt(v.squaredNorm() + eps * eps) - eps;
+}
+
+// Main-lobe antenna gain g(c) = g_min + (1 - g_min) exp(-beta (1 - c)).
+template <class T>
+T antenna_gain(const T& c, double g_min, double beta) {
+  using std::exp;
+  return g_min + (1.0 - g_min) * exp(-beta * (1.0 - c));
+}
+
+// beta with g(cos(Theta / 2)) = 1/2 for the full half-power beam width Theta;
+// needs g_min < 1/2.
+double gain_beta(double half_power_beamwidth_rad, double g_min);
+
+}  // namespace wolf

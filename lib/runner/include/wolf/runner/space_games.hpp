@@ -1,0 +1,71 @@
+#pragma once
+// The two space games on top of the generic game machinery: their cost terms
+// and constraints for planning, their coupled truth states (detection
+// intensity, battery energy with the safe-mode event), and their metrics.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "wolf/game/game.hpp"
+#include "wolf/game/jamming.hpp"
+#include "wolf/game/sun_blocking.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+#include "wolf/sim/truth_simulator.hpp"
+
+namespace wolf {
+
+struct SpaceGameModels {
+  std::shared_ptr<const JammingModel> jamming;
+  std::shared_ptr<const SunBlockingModel> sun_blocking;
+};
+
+SpaceGameModels make_space_game_models(const ScenarioSpec& spec, const BuiltScenario& built,
+                                       const JointLayout& layout);
+
+// Adds the games' stage costs (SINR, net power) and constraints (the
+// jammer's detection budget) to a game whose players are already built.
+void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& models, Game& game);
+
+// When the target's battery falls below its safe-mode threshold.
+struct SafeMode {
+  std::optional<double> t_s;
+};
+
+// Coupled states flown with the truth simulation.
+class GameTruthStates {
+ public:
+  GameTruthStates(const ScenarioSpec& spec, const SpaceGameModels& models,
+                  const JointLayout& layout);
+  std::vector<const CoupledState*> states() const;
+  const std::shared_ptr<SafeMode>& safe_mode() const { return safe_mode_; }
+  // The agent disabled by the safe mode, if the game has one.
+  std::optional<int> safe_mode_agent() const { return safe_mode_agent_; }
+
+ private:
+  std::vector<std::unique_ptr<CoupledState>> states_;
+  std::shared_ptr<SafeMode> safe_mode_ = std::make_shared<SafeMode>();
+  std::optional<int> safe_mode_agent_;
+};
+
+// A control law that outputs zero once the safe mode is active.
+class SafeModeGate final : public ControlLaw {
+ public:
+  SafeModeGate(const ControlLaw& inner, std::shared_ptr<const SafeMode> safe_mode)
+      : inner_(inner), safe_mode_(std::move(safe_mode)) {}
+  int control_dim() const override { return inner_.control_dim(); }
+  void control(double t, const VecRef& x, VecOut u) const override;
+  std::vector<double> breakpoints() const override { return inner_.breakpoints(); }
+
+ private:
+  const ControlLaw& inner_;
+  std::shared_ptr<const SafeMode> safe_mode_;
+};
+
+// Writes /metrics/jamming or /metrics/sun_blocking and returns summary lines.
+std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
+                               const SpaceGameModels& models, const JointLayout& layout,
+                               const TruthResult& truth, const GameTruthStates& states);
+
+}  // namespace wolf
