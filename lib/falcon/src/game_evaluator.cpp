@@ -231,9 +231,11 @@ double GameEvaluator::infeasibility(const GameTrajectory& z) {
       sum += g.squaredNorm();
     }
   }
+  Eigen::VectorXd c;  // not the scratch c_: block_value uses it internally
   for (const auto& b : blocks_) {
-    block_value(b, z, c_.head(b.dim));
-    sum += c_.head(b.dim).cwiseMax(0.0).squaredNorm();
+    c.resize(b.dim);
+    block_value(b, z, c);
+    sum += c.cwiseMax(0.0).squaredNorm();
   }
   return std::sqrt(sum);
 }
