@@ -49,6 +49,11 @@ falcon:
   w_max: 1.0e8
   beta: 2.0
   gamma: 0.9
+  # Proximal term (proximal_weight / 2) |z - zbar|^2 added to each player's
+  # convexified cost (states in trust-region scale units, controls raw). It
+  # damps the simultaneous best responses of strongly coupled (zero-sum-like)
+  # games and does not move the equilibrium; 0 is FALCON as published.
+  proximal_weight: 0.0
   # Ipopt on each convex subproblem.
   ipopt_tol: 1.0e-8
   ipopt_max_iter: 500

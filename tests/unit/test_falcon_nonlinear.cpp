@@ -90,6 +90,28 @@ TEST(GameEvaluator, InequalityRowJacobiansMatchFiniteDifferences) {
   EXPECT_EQ(checked_accumulators, 1);
 }
 
+TEST(GameEvaluator, InfeasibilityIsTheNormOfDefectsAndPositiveRows) {
+  const Game game = crossing_game(4, 0.5);
+  GameEvaluator ev(game);
+  GameTrajectory z = zero_control_rollout(game);
+  z.X[0].col(2) << -0.2, 0.1, 0.5, 0.0;  // a defect and a keep-out violation
+  z.X[1].col(2) << 0.1, 0.0, 0.0, 0.0;
+  double sum = 0.0;
+  for (int i = 0; i < 2; ++i)
+    for (int k = 0; k < game.intervals; ++k) {
+      Eigen::VectorXd g(4);
+      ev.defect(i, z, k, g);
+      sum += g.squaredNorm();
+    }
+  for (const auto& b : ev.blocks()) {
+    Eigen::VectorXd c(b.dim);
+    ev.block_value(b, z, c);
+    sum += c.cwiseMax(0.0).squaredNorm();
+  }
+  EXPECT_GT(sum, 1.0);
+  EXPECT_DOUBLE_EQ(ev.infeasibility(z), std::sqrt(sum));
+}
+
 TEST(PlayerProblem, DerivativesMatchFiniteDifferences) {
   const Game game = crossing_game(4, 0.5);
   GameEvaluator ev(game);

@@ -46,7 +46,8 @@ void AttitudeModel::jacobians(double /*t*/, const VecRef& x, const VecRef& /*u*/
   A.block<3, 3>(0, 0) = 0.25 * (-2.0 * omega * sigma.transpose() - 2.0 * mrp::skew(omega) +
                                 2.0 * sigma.dot(omega) * I3 + 2.0 * sigma * omega.transpose());
   A.block<3, 3>(0, 3) = 0.25 * mrp::kinematics_matrix(sigma);
-  A.block<3, 3>(3, 3) = inertia_inv_ * (-mrp::skew(omega) * inertia_ + mrp::skew(Eigen::Vector3d(inertia_ * omega)));
+  A.block<3, 3>(3, 3) =
+      inertia_inv_ * (-mrp::skew(omega) * inertia_ + mrp::skew(Eigen::Vector3d(inertia_ * omega)));
   B.setZero();
   B.block<3, 3>(3, 0) = inertia_inv_;
 }

@@ -99,7 +99,15 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     for (int k = 0; k <= K_; ++k) {
       evaluator_.player_cost_derivatives(i, reference, k, grad_[i][k], H_[i][k]);
       finite = finite && grad_[i][k].allFinite() && H_[i][k].allFinite();
-      if (finite) make_psd(H_[i][k]);
+      if (!finite) continue;
+      make_psd(H_[i][k]);
+      // Proximal term (rho_p / 2) |dz|^2 in trust-region-scaled states and
+      // raw controls: damps the best-response iteration of strongly coupled
+      // games and leaves the fixed point (the equilibrium) unchanged.
+      const int n = layout_.n(i);
+      H_[i][k].diagonal().head(n).array() +=
+          proximal_weight_ / game_.players[i].state_scale.array().square();
+      if (k < K_) H_[i][k].diagonal().tail(layout_.m(i)).array() += proximal_weight_;
     }
   }
   const auto& blocks = evaluator_.blocks();
@@ -138,8 +146,7 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
             emit(row, x_var(p, k) + c, values ? Jc_[b](j, off + layout_.x_offset(p) + c) : 0.0);
           if (k < K_)
             for (int c = 0; c < layout_.m(p); ++c)
-              emit(row, u_var(p, k) + c,
-                   values ? Jc_[b](j, off + layout_.w_u_offset(p) + c) : 0.0);
+              emit(row, u_var(p, k) + c, values ? Jc_[b](j, off + layout_.w_u_offset(p) + c) : 0.0);
         }
       }
       emit(row, zeta_var(blocks[b].first_row + j), -1.0);
@@ -219,7 +226,8 @@ void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const 
     const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
     for (std::size_t q = 0; q < knots.size(); ++q) {
       reference_.stage_vector(layout_, knots[q], wbar);
-      gu.segment(row, d) += Jc_[b].middleCols(static_cast<int>(q) * layout_.nw(), layout_.nw()) * wbar;
+      gu.segment(row, d) +=
+          Jc_[b].middleCols(static_cast<int>(q) * layout_.nw(), layout_.nw()) * wbar;
     }
   }
   for (std::size_t r = 0; r < convex_rows_.size(); ++r) {

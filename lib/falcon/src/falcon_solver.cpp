@@ -56,7 +56,9 @@ FalconSolver::FalconSolver(const Game& game, const FalconSettings& settings)
       settings_(settings),
       evaluator_(game),
       subproblem_(evaluator_),
-      ipopt_(settings.ipopt) {}
+      ipopt_(settings.ipopt) {
+  subproblem_.set_proximal_weight(settings.proximal_weight);
+}
 
 double FalconSolver::merit(const GameTrajectory& candidate, const GameTrajectory& reference,
                            const PenaltyState& penalty) {

@@ -19,6 +19,8 @@ JammingModel::JammingModel(const JointLayout& layout, ChiefOrbit chief, GroundSt
     throw std::invalid_argument("detection probability bound must be in (0, 1)");
 }
 
-double JammingModel::intensity_bound() const { return -std::log(1.0 - p_.detection_bound); }
+double JammingModel::intensity_bound() const {
+  return -std::log(1.0 - p_.detection_bound);
+}
 
 }  // namespace wolf

@@ -18,8 +18,7 @@ Eigen::Vector3d GroundStation::position_N(double t_s) const {
 }
 
 Eigen::Vector3d unit_from_ra_dec(double ra, double dec) {
-  return Eigen::Vector3d(std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra),
-                         std::sin(dec));
+  return Eigen::Vector3d(std::cos(dec) * std::cos(ra), std::cos(dec) * std::sin(ra), std::sin(dec));
 }
 
 bool in_earth_shadow(const Eigen::Vector3d& r_N, const Eigen::Vector3d& s_N) {

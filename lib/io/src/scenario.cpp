@@ -218,7 +218,8 @@ int spacecraft_index(MapReader& r, const std::string& key, const std::vector<Age
   const std::string name = r.string(key);
   for (std::size_t i = 0; i < agents.size(); ++i) {
     if (agents[i].name != name) continue;
-    if (agents[i].model != ModelKind::kSpacecraft) r.error(key, "agent '" + name + "' is not a spacecraft");
+    if (agents[i].model != ModelKind::kSpacecraft)
+      r.error(key, "agent '" + name + "' is not a spacecraft");
     return static_cast<int>(i);
   }
   if (!name.empty()) r.error(key, "no agent named '" + name + "'");
@@ -359,7 +360,8 @@ GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double dur
   }
   if (r.has("jamming")) g.jamming = read_jamming(r.map("jamming"), agents);
   if (r.has("sun_blocking")) g.sun_blocking = read_sun_blocking(r.map("sun_blocking"), agents);
-  if (g.jamming && g.sun_blocking) r.error("sun_blocking", "a game is either jamming or sun-blocking");
+  if (g.jamming && g.sun_blocking)
+    r.error("sun_blocking", "a game is either jamming or sun-blocking");
   r.finish();
   return g;
 }
@@ -474,6 +476,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     s.r_max = r.number("r_max", s.r_max, positive());
     if (!(s.r_min <= s.r_init && s.r_init <= s.r_max))
       r.error("r_init", "need r_min <= r_init <= r_max");
+    spec.falcon.proximal_weight = r.number("proximal_weight", 0.0, non_negative());
     spec.falcon.ipopt_tol = r.number("ipopt_tol", spec.falcon.ipopt_tol, positive());
     spec.falcon.ipopt_max_iter =
         static_cast<int>(r.integer("ipopt_max_iter", spec.falcon.ipopt_max_iter, 1, 1000000));

@@ -18,6 +18,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.tol = c.ipopt_tol;
   s.ipopt.max_iter = c.ipopt_max_iter;
   s.ipopt.mehrotra = c.ipopt_mehrotra;
+  s.proximal_weight = c.proximal_weight;
   return s;
 }
 

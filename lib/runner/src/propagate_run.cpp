@@ -23,8 +23,8 @@ TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const Bu
   std::vector<TruthAgent> agents;
   for (std::size_t i = 0; i < built.agents.size(); ++i)
     agents.push_back({built.agents[i].model.get(), laws[i], nullptr, built.agents[i].x0});
-  TruthResult truth = simulate_truth(agents, coupled, 0.0, scenario.duration_s,
-                                     config.output_dt_s, config.integrator);
+  TruthResult truth = simulate_truth(agents, coupled, 0.0, scenario.duration_s, config.output_dt_s,
+                                     config.integrator);
   if (truth.status != SimStatus::kSuccess) {
     throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
                    to_string(truth.status) + "): " + truth.message);

@@ -120,7 +120,8 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   h5.write_matrix("/solver/shared_multiplier_rows", index);
   h5.set_attribute(
       "/solver/shared_multiplier_rows", "columns",
-      std::vector<std::string>{"constraint", "knot", "kind (0 at a knot, 1 between knots, 2 integral over the horizon)"});
+      std::vector<std::string>{"constraint", "knot",
+                               "kind (0 at a knot, 1 between knots, 2 integral over the horizon)"});
   std::vector<std::string> names;
   for (const auto& c : f.game->constraints) names.push_back(c.name);
   h5.set_attribute("/solver/shared_multiplier_rows", "constraints", names);

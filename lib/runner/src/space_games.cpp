@@ -6,16 +6,6 @@
 namespace wolf {
 namespace {
 
-// Joint stage vector from agents' states and plant inputs.
-void stage_vector(const JointLayout& L, const std::vector<Eigen::VectorXd>& x,
-                  const std::vector<Eigen::VectorXd>& u, Eigen::VectorXd& w) {
-  w.resize(L.nw());
-  for (int i = 0; i < L.players(); ++i) {
-    w.segment(L.x_offset(i), L.n(i)) = x[i].head(L.n(i));
-    w.segment(L.w_u_offset(i), L.m(i)) = u[i];
-  }
-}
-
 // Stage vector of truth sample k (plant input u + d).
 Eigen::VectorXd truth_stage(const JointLayout& L, const TruthResult& truth, Eigen::Index k) {
   std::vector<Eigen::VectorXd> x, u;
@@ -24,70 +14,9 @@ Eigen::VectorXd truth_stage(const JointLayout& L, const TruthResult& truth, Eige
     u.push_back((a.u.row(k) + a.d.row(k)).transpose());
   }
   Eigen::VectorXd w;
-  stage_vector(L, x, u, w);
+  joint_stage_vector(L, x, u, w);
   return w;
 }
-
-// Lambda' of the jammer (RF intercept + thruster detection).
-class DetectionIntensity final : public CoupledState {
- public:
-  DetectionIntensity(std::shared_ptr<const JammingModel> model, const JointLayout& layout)
-      : model_(std::move(model)), layout_(layout), vars_({{"lambda_detection", 1, "1"}}) {}
-  const VectorLayout& layout() const override { return vars_; }
-  Eigen::VectorXd initial_value() const override { return Eigen::VectorXd::Zero(1); }
-  void rate(double t, const std::vector<Eigen::VectorXd>& x, const std::vector<Eigen::VectorXd>& u,
-            const VecRef&, VecOut ydot) const override {
-    stage_vector(layout_, x, u, w_);
-    ydot(0) = model_->evaluate<double>(t, w_).detection_rate_per_s;
-  }
-
- private:
-  std::shared_ptr<const JammingModel> model_;
-  JointLayout layout_;
-  VectorLayout vars_;
-  mutable Eigen::VectorXd w_;
-};
-
-// Battery energy E' = P_net, clamped smoothly at capacity:
-// E' = h(P_net) (1 - sig((E - E_cap) / delta)) - h(-P_net), h the smooth positive part.
-// Event: the state of charge falls below the safe-mode threshold.
-class BatteryEnergy final : public CoupledState {
- public:
-  BatteryEnergy(std::shared_ptr<const SunBlockingModel> model, const JointLayout& layout,
-                BatterySpec battery, std::shared_ptr<SafeMode> safe_mode)
-      : model_(std::move(model)),
-        layout_(layout),
-        battery_(battery),
-        safe_mode_(std::move(safe_mode)),
-        vars_({{"battery_energy_J", 1, "J"}}) {}
-  const VectorLayout& layout() const override { return vars_; }
-  Eigen::VectorXd initial_value() const override {
-    return Eigen::VectorXd::Constant(1, battery_.initial_soc * battery_.capacity_J);
-  }
-  void rate(double t, const std::vector<Eigen::VectorXd>& x, const std::vector<Eigen::VectorXd>& u,
-            const VecRef& y, VecOut ydot) const override {
-    stage_vector(layout_, x, u, w_);
-    const double p = model_->evaluate<double>(t, w_).p_net_W;
-    constexpr double kSmooth_W = 1e-3;
-    const double full = sigmoid((y(0) - battery_.capacity_J) / battery_.clamp_width_J);
-    ydot(0) = smooth_positive(p, kSmooth_W) * (1.0 - full) - smooth_positive(-p, kSmooth_W);
-  }
-  int event_count() const override { return 1; }
-  void event_functions(const VecRef& y, VecOut g) const override {
-    g(0) = battery_.safe_mode_soc - y(0) / battery_.capacity_J;
-  }
-  void on_event(int, double t) const override {
-    if (!safe_mode_->t_s) safe_mode_->t_s = t;
-  }
-
- private:
-  std::shared_ptr<const SunBlockingModel> model_;
-  JointLayout layout_;
-  BatterySpec battery_;
-  std::shared_ptr<SafeMode> safe_mode_;
-  VectorLayout vars_;
-  mutable Eigen::VectorXd w_;
-};
 
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buffer[256];
@@ -97,6 +26,57 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, do
 
 }  // namespace
 
+void joint_stage_vector(const JointLayout& L, const std::vector<Eigen::VectorXd>& x,
+                        const std::vector<Eigen::VectorXd>& u, Eigen::VectorXd& w) {
+  w.resize(L.nw());
+  for (int i = 0; i < L.players(); ++i) {
+    w.segment(L.x_offset(i), L.n(i)) = x[i].head(L.n(i));
+    w.segment(L.w_u_offset(i), L.m(i)) = u[i];
+  }
+}
+
+DetectionIntensity::DetectionIntensity(std::shared_ptr<const JammingModel> model,
+                                       const JointLayout& layout)
+    : model_(std::move(model)), layout_(layout), vars_({{"lambda_detection", 1, "1"}}) {}
+
+void DetectionIntensity::rate(double t, const std::vector<Eigen::VectorXd>& x,
+                              const std::vector<Eigen::VectorXd>& u, const VecRef&,
+                              VecOut ydot) const {
+  joint_stage_vector(layout_, x, u, w_);
+  ydot(0) = model_->evaluate<double>(t, w_).detection_rate_per_s;
+}
+
+BatteryEnergy::BatteryEnergy(std::shared_ptr<const SunBlockingModel> model,
+                             const JointLayout& layout, BatterySpec battery,
+                             std::shared_ptr<SafeMode> safe_mode)
+    : model_(std::move(model)),
+      layout_(layout),
+      battery_(battery),
+      safe_mode_(std::move(safe_mode)),
+      vars_({{"battery_energy_J", 1, "J"}}) {}
+
+Eigen::VectorXd BatteryEnergy::initial_value() const {
+  return Eigen::VectorXd::Constant(1, battery_.initial_soc * battery_.capacity_J);
+}
+
+void BatteryEnergy::rate(double t, const std::vector<Eigen::VectorXd>& x,
+                         const std::vector<Eigen::VectorXd>& u, const VecRef& y,
+                         VecOut ydot) const {
+  joint_stage_vector(layout_, x, u, w_);
+  const double p = model_->evaluate<double>(t, w_).p_net_W;
+  constexpr double kSmooth_W = 1e-3;
+  const double full = sigmoid((y(0) - battery_.capacity_J) / battery_.clamp_width_J);
+  ydot(0) = smooth_positive(p, kSmooth_W) * (1.0 - full) - smooth_positive(-p, kSmooth_W);
+}
+
+void BatteryEnergy::event_functions(const VecRef& y, VecOut g) const {
+  g(0) = battery_.safe_mode_soc - y(0) / battery_.capacity_J;
+}
+
+void BatteryEnergy::on_event(int, double t) const {
+  if (!safe_mode_->t_s) safe_mode_->t_s = t;
+}
+
 SpaceGameModels make_space_game_models(const ScenarioSpec& spec, const BuiltScenario& built,
                                        const JointLayout& layout) {
   SpaceGameModels m;
@@ -105,8 +85,8 @@ SpaceGameModels make_space_game_models(const ScenarioSpec& spec, const BuiltScen
     m.jamming = std::make_shared<JammingModel>(layout, *built.chief, spec.game->jamming->station,
                                                spec.game->jamming->params);
   if (spec.game->sun_blocking)
-    m.sun_blocking = std::make_shared<SunBlockingModel>(layout, *built.chief,
-                                                        spec.game->sun_blocking->params);
+    m.sun_blocking =
+        std::make_shared<SunBlockingModel>(layout, *built.chief, spec.game->sun_blocking->params);
   return m;
 }
 
@@ -130,8 +110,9 @@ void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& model
   if (models.sun_blocking) {
     const SunBlockingSpec& sb = *spec.game->sun_blocking;
     // The target maximises its net power, the blocker minimises it.
-    game.players[sb.params.target].costs.push_back(std::make_shared<AutoDiffStageCost<NetPowerStage>>(
-        NetPowerStage{models.sun_blocking}, -sb.power_weight));
+    game.players[sb.params.target].costs.push_back(
+        std::make_shared<AutoDiffStageCost<NetPowerStage>>(NetPowerStage{models.sun_blocking},
+                                                           -sb.power_weight));
     game.players[sb.params.blocker].costs.push_back(
         std::make_shared<AutoDiffStageCost<NetPowerStage>>(NetPowerStage{models.sun_blocking},
                                                            sb.power_weight));
@@ -140,10 +121,11 @@ void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& model
 
 GameTruthStates::GameTruthStates(const ScenarioSpec& spec, const SpaceGameModels& models,
                                  const JointLayout& layout) {
-  if (models.jamming) states_.push_back(std::make_unique<DetectionIntensity>(models.jamming, layout));
+  if (models.jamming)
+    states_.push_back(std::make_unique<DetectionIntensity>(models.jamming, layout));
   if (models.sun_blocking) {
-    states_.push_back(std::make_unique<BatteryEnergy>(models.sun_blocking, layout,
-                                                      spec.game->sun_blocking->battery, safe_mode_));
+    states_.push_back(std::make_unique<BatteryEnergy>(
+        models.sun_blocking, layout, spec.game->sun_blocking->battery, safe_mode_));
     safe_mode_agent_ = spec.game->sun_blocking->params.target;
   }
 }
@@ -168,7 +150,8 @@ std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
   const Eigen::Index K = truth.t_s.size();
   std::string summary;
   if (models.jamming) {
-    Eigen::VectorXd sinr(K), sinr_db(K), c_Tg(K), c_JT(K), c_TJ(K), departure(K), range(K), p_det(K);
+    Eigen::VectorXd sinr(K), sinr_db(K), c_Tg(K), c_JT(K), c_TJ(K), departure(K), range(K),
+        p_det(K);
     for (Eigen::Index k = 0; k < K; ++k) {
       const auto q = models.jamming->evaluate<double>(truth.t_s(k), truth_stage(layout, truth, k));
       sinr(k) = q.sinr;
@@ -202,7 +185,8 @@ std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
     const BatterySpec& b = spec.game->sun_blocking->battery;
     Eigen::VectorXd kp(K), km(K), gain(K), p_gen(K), p_net(K), soc(K);
     for (Eigen::Index k = 0; k < K; ++k) {
-      const auto q = models.sun_blocking->evaluate<double>(truth.t_s(k), truth_stage(layout, truth, k));
+      const auto q =
+          models.sun_blocking->evaluate<double>(truth.t_s(k), truth_stage(layout, truth, k));
       kp(k) = q.kappa_plus;
       km(k) = q.kappa_minus;
       gain(k) = q.panel_gain;

@@ -70,7 +70,8 @@ using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDelete
 // Joint right-hand side shared by CVODE callbacks; holds all scratch memory.
 class JointSystem {
  public:
-  JointSystem(const std::vector<TruthAgent>& agents, const std::vector<const CoupledState*>& coupled)
+  JointSystem(const std::vector<TruthAgent>& agents,
+              const std::vector<const CoupledState*>& coupled)
       : agents_(agents), coupled_(coupled) {
     int x_offset = 0, g_offset = 0;
     for (const auto& a : agents_) {

@@ -27,8 +27,12 @@ Eigen::Matrix<T, 3, 3> dcm_BN(const Eigen::Matrix<T, 3, 1>& sigma_BN) {
 }
 
 // Double versions, so that Eigen expressions convert implicitly.
-inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) { return skew<double>(a); }
-inline Eigen::Matrix3d dcm_BN(const Eigen::Vector3d& sigma_BN) { return dcm_BN<double>(sigma_BN); }
+inline Eigen::Matrix3d skew(const Eigen::Vector3d& a) {
+  return skew<double>(a);
+}
+inline Eigen::Matrix3d dcm_BN(const Eigen::Vector3d& sigma_BN) {
+  return dcm_BN<double>(sigma_BN);
+}
 
 // Kinematic matrix of the paper: sigma_dot = 1/4 B(sigma) omega,
 // B = (1 - s's) I + 2 [s x] + 2 s s'.

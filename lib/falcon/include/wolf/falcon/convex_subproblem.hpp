@@ -41,6 +41,8 @@ class ConvexSubproblem final : public SparseNlp {
   bool linearize(const GameTrajectory& reference);
   void set_penalty(const PenaltyState& penalty) { penalty_ = &penalty; }
   void set_trust_radius(double r) { radius_ = r; }
+  // Weight of the proximal term added to every own-block Hessian (>= 0).
+  void set_proximal_weight(double w) { proximal_weight_ = w; }
 
   // Pieces of the SCvx* merit at the reference (available after linearize).
   double reference_cost_sum() const { return cost_sum_; }
@@ -107,6 +109,7 @@ class ConvexSubproblem final : public SparseNlp {
   double cost_sum_ = 0.0;
   const PenaltyState* penalty_ = nullptr;
   double radius_ = 0.1;
+  double proximal_weight_ = 0.0;
 };
 
 }  // namespace wolf

@@ -24,6 +24,7 @@ namespace wolf {
 struct FalconSettings {
   ScvxSettings scvx;
   IpoptOptions ipopt;
+  double proximal_weight = 0.0;  // see ConvexSubproblem::set_proximal_weight
 };
 
 struct IterationRecord {

@@ -11,10 +11,9 @@
 //                                      Eigen::Matrix<T, -1, 1>& c) const;
 #include <Eigen/Core>
 // AutoDiff needs Eigen/Core first.
-#include <unsupported/Eigen/AutoDiff>
-
 #include <algorithm>
 #include <cmath>
+#include <unsupported/Eigen/AutoDiff>
 #include <utility>
 
 #include "wolf/game/game.hpp"

@@ -74,7 +74,8 @@ class JammingModel {
     const T g_Tg = antenna_gain(q.c_Tg, p_.g_min, p_.target_beta);
     const T g_TJ = antenna_gain(q.c_TJ, p_.g_min, p_.target_beta);
     const T g_JT = antenna_gain(q.c_JT, p_.g_min, p_.jammer_beta);
-    q.sinr = p_.sigma_r * g_Tg / (1.0 + p_.sigma_r * (p_.d_eq_m * p_.d_eq_m / d_eps2) * g_JT * g_TJ);
+    q.sinr =
+        p_.sigma_r * g_Tg / (1.0 + p_.sigma_r * (p_.d_eq_m * p_.d_eq_m / d_eps2) * g_JT * g_TJ);
     const Vec3<T> accel = w.template segment<3>(uo_J_) / p_.jammer_mass_kg;
     q.detection_rate_per_s =
         p_.rf_rate_at_ref_per_s * p_.rf_ref_range_m * p_.rf_ref_range_m * g_JT / d_eps2 +

@@ -27,12 +27,12 @@
 namespace wolf {
 
 struct SunBlockingParameters {
-  int blocker = 0, target = 1;  // player indices
+  int blocker = 0, target = 1;                       // player indices
   Eigen::Vector3d sun_N = Eigen::Vector3d::UnitX();  // unit, toward the Sun
   Eigen::Vector3d disk_normal_B = Eigen::Vector3d::UnitX();
   double disk_radius_m = 2.0;
   double sun_angular_radius_rad = 4.65e-3;
-  int sun_rings = 2;        // solar-disk quadrature: 1 + 6 + 12 + ... points
+  int sun_rings = 2;  // solar-disk quadrature: 1 + 6 + 12 + ... points
   double eps_ray = 1e-3;
   double delta_lambda_m = 0.5;
   double delta_R_m = 0.5;
@@ -91,11 +91,10 @@ class SunBlockingModel {
     const std::vector<Eigen::Vector3d> rays = rays_H(t);
     const Eigen::Vector3d s_H = c.dcm_HN * p_.sun_N;
     const Vec3<T> r_B = w.template segment<3>(xo_B_), r_T = w.template segment<3>(xo_T_);
-    const Vec3<T> n_B = body_axis_H<T>(c.dcm_HN, Vec3<T>(w.template segment<3>(xo_B_ + 6)),
-                                       p_.disk_normal_B);
+    const Vec3<T> n_B =
+        body_axis_H<T>(c.dcm_HN, Vec3<T>(w.template segment<3>(xo_B_ + 6)), p_.disk_normal_B);
     const Eigen::Matrix<T, 3, 3> dcm_HB =
-        c.dcm_HN.cast<T>() *
-        mrp::dcm_BN<T>(Vec3<T>(w.template segment<3>(xo_T_ + 6))).transpose();
+        c.dcm_HN.cast<T>() * mrp::dcm_BN<T>(Vec3<T>(w.template segment<3>(xo_T_ + 6))).transpose();
     Quantities<T> q;
     q.kappa_plus = T(0.0);
     q.kappa_minus = T(0.0);
@@ -112,8 +111,8 @@ class SunBlockingModel {
     q.p_gen_W = p_.efficiency * p_.irradiance_W_m2 * q.panel_gain * wing_area() *
                 (2.0 - q.kappa_plus - q.kappa_minus);
     const Vec3<T> thrust = w.template segment<3>(uo_T_);
-    const T p_thr = p_.thrust_power_max_W * smooth_norm(thrust, p_.eps_thrust_N) /
-                    p_.target_thrust_max_N;
+    const T p_thr =
+        p_.thrust_power_max_W * smooth_norm(thrust, p_.eps_thrust_N) / p_.target_thrust_max_N;
     q.p_net_W = q.p_gen_W - p_.bus_power_W - p_thr;
     return q;
   }

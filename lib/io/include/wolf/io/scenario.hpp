@@ -102,6 +102,7 @@ struct FalconConfig {
   double ipopt_tol = 1e-8;
   int ipopt_max_iter = 500;
   bool ipopt_mehrotra = false;
+  double proximal_weight = 0.0;
   bool nash_certificate = true;
   double certificate_tol = 1e-8;
 };

@@ -3,14 +3,13 @@
 // "Output format"). The file is written under a temporary name and renamed
 // onto `path` only after every dataset and the `complete` flag are written.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
-
-#include <functional>
 #include "wolf/runner/build_agents.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 

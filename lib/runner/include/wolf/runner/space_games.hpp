@@ -24,13 +24,58 @@ struct SpaceGameModels {
 SpaceGameModels make_space_game_models(const ScenarioSpec& spec, const BuiltScenario& built,
                                        const JointLayout& layout);
 
+// When the target's battery falls below its safe-mode threshold.
+struct SafeMode {
+  std::optional<double> t_s;
+};
+
 // Adds the games' stage costs (SINR, net power) and constraints (the
 // jammer's detection budget) to a game whose players are already built.
 void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& models, Game& game);
 
-// When the target's battery falls below its safe-mode threshold.
-struct SafeMode {
-  std::optional<double> t_s;
+// Joint stage vector [x; u] from agents' states and plant inputs.
+void joint_stage_vector(const JointLayout& layout, const std::vector<Eigen::VectorXd>& x,
+                        const std::vector<Eigen::VectorXd>& u, Eigen::VectorXd& w);
+
+// The jammer's detection intensity Lambda, Lambda' = the model's rate.
+class DetectionIntensity final : public CoupledState {
+ public:
+  DetectionIntensity(std::shared_ptr<const JammingModel> model, const JointLayout& layout);
+  const VectorLayout& layout() const override { return vars_; }
+  Eigen::VectorXd initial_value() const override { return Eigen::VectorXd::Zero(1); }
+  void rate(double t, const std::vector<Eigen::VectorXd>& x, const std::vector<Eigen::VectorXd>& u,
+            const VecRef& y, VecOut ydot) const override;
+
+ private:
+  std::shared_ptr<const JammingModel> model_;
+  JointLayout layout_;
+  VectorLayout vars_;
+  mutable Eigen::VectorXd w_;
+};
+
+// The target's battery energy E: E' = P_net, clamped smoothly at capacity,
+//   E' = h(P_net) (1 - sig((E - E_cap) / delta)) - h(-P_net)
+// with h the smooth positive part; its event (the state of charge falling
+// below the safe-mode threshold) starts the safe mode.
+class BatteryEnergy final : public CoupledState {
+ public:
+  BatteryEnergy(std::shared_ptr<const SunBlockingModel> model, const JointLayout& layout,
+                BatterySpec battery, std::shared_ptr<SafeMode> safe_mode);
+  const VectorLayout& layout() const override { return vars_; }
+  Eigen::VectorXd initial_value() const override;
+  void rate(double t, const std::vector<Eigen::VectorXd>& x, const std::vector<Eigen::VectorXd>& u,
+            const VecRef& y, VecOut ydot) const override;
+  int event_count() const override { return 1; }
+  void event_functions(const VecRef& y, VecOut g) const override;
+  void on_event(int index, double t) const override;
+
+ private:
+  std::shared_ptr<const SunBlockingModel> model_;
+  JointLayout layout_;
+  BatterySpec battery_;
+  std::shared_ptr<SafeMode> safe_mode_;
+  VectorLayout vars_;
+  mutable Eigen::VectorXd w_;
 };
 
 // Coupled states flown with the truth simulation.
