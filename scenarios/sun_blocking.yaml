@@ -50,7 +50,7 @@ game:
     disk_normal_B: [1.0, 0.0, 0.0]
     eps_ray: 1.0e-3               # regularises rays parallel to the disk
     delta_lambda_m: 0.5           # sigmoid width of "disk in front of the point" [m]
-    delta_R_m: 1.0                # edge softness: sigmoid in (R_B^2 - rho^2) / delta_R^2
+    delta_R_m: 2.5                # edge softness: sigmoid in (R_B^2 - rho^2) / delta_R^2; wide enough that a shaded wing still feels the way out
     wing_inner_m: 0.5             # wings from 0.5 m to 1.5 m off the body, 1 m wide
     wing_length_m: 1.0
     wing_width_m: 1.0
@@ -76,7 +76,8 @@ agents:
     thrust_max_N: 1.0
     torque_max_N_m: 0.1
     initial_state:
-      r_DC_H_m: [0.0, 0.0, 30.0]        # 30 m sunward (+z_H) of the target
+      r_DC_H_m: [0.4, 0.3, 30.0]        # 30 m sunward (+z_H), slightly off the axis: the
+                                        # symmetric start is a stationary point (a saddle)
       v_DC_H_m_s: [0.0, 0.0, 0.0]
       sigma_BN: [0.0, 0.0, -0.41421356] # body x (disk normal) on the Sun: -90 deg about N z
       omega_BN_B_rad_s: [0.0, 0.0, 0.0]

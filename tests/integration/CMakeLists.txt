@@ -11,3 +11,8 @@ add_executable(test_falcon_run test_falcon_run.cpp)
 target_link_libraries(test_falcon_run PRIVATE wolf_runner GTest::gtest_main)
 target_compile_definitions(test_falcon_run PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_falcon_run DISCOVERY_TIMEOUT 60)
+
+add_executable(test_space_game_runs test_space_game_runs.cpp)
+target_link_libraries(test_space_game_runs PRIVATE wolf_runner GTest::gtest_main)
+target_compile_definitions(test_space_game_runs PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_space_game_runs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

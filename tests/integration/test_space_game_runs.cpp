@@ -1,0 +1,63 @@
+// The shipped jamming game solves with --mode falcon over a short horizon:
+// converged, Nash gaps below tolerance, every documented metric written.
+// (The sun-blocking game does not converge under FALCON yet: its
+// simultaneous best responses cycle; see README, "The space games".)
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/propagate_run.hpp"
+
+namespace wolf {
+namespace {
+
+struct ShortRun {
+  std::string scenario;
+  std::string duration;
+  std::vector<std::string> metrics;
+};
+
+class SpaceGameRun : public ::testing::TestWithParam<ShortRun> {};
+
+TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
+  const ShortRun& run = GetParam();
+  const std::string source = WOLF_SOURCE_DIR;
+  const std::vector<Override> overrides = {parse_override("duration_s=" + run.duration, 1)};
+  const ScenarioSpec scenario =
+      load_scenario(source + "/scenarios/" + run.scenario + ".yaml", overrides);
+  const ConfigSpec config = load_config(source + "/configs/default.yaml", overrides);
+  const auto dir = std::filesystem::temp_directory_path() / ("wolf_game_" + run.scenario);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  run_falcon(scenario, config, {path, 0});
+
+  const Hdf5Reader h5(path);
+  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "converged");
+  const Eigen::MatrixXd gaps = h5.read_matrix("/solver/nash_gap");
+  ASSERT_EQ(gaps.rows(), 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(gaps(i, 5), 0.0) << "certificate Ipopt status of player " << i;
+    EXPECT_LT(gaps(i, 3), 1e-4) << "relative Nash gap of player " << i;
+  }
+  for (const auto& m : run.metrics) {
+    const Eigen::MatrixXd v = h5.read_matrix(m);
+    EXPECT_EQ(v.rows(), h5.read_matrix("/agents/target/truth/t_s").rows()) << m;
+    EXPECT_TRUE(v.allFinite()) << m;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedGames, SpaceGameRun,
+    ::testing::Values(ShortRun{
+        "jamming",
+        "60",
+        {"/metrics/jamming/sinr", "/metrics/jamming/sinr_dB", "/metrics/jamming/p_det",
+         "/metrics/jamming/c_Tg", "/metrics/jamming/c_JT",
+         "/metrics/jamming/ground_pointing_departure_deg", "/metrics/jamming/range_m"}}),
+    [](const auto& info) { return info.param.scenario; });
+
+}  // namespace
+}  // namespace wolf
