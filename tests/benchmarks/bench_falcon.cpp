@@ -70,6 +70,14 @@ Game spacecraft_game() {
   return game;
 }
 
+// Zero multipliers and the default weight, as at FALCON's first iteration.
+PenaltyState initial_penalty(const GameEvaluator& ev) {
+  PenaltyState penalty;
+  for (int i = 0; i < 2; ++i) penalty.lambda.push_back(Eigen::MatrixXd::Zero(12, 30));
+  penalty.mu = Eigen::VectorXd::Zero(ev.inequality_rows());
+  return penalty;
+}
+
 void BM_Linearize(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
@@ -83,9 +91,7 @@ void BM_Subproblem(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
   ConvexSubproblem sub(ev);
-  PenaltyState penalty;
-  for (int i = 0; i < 2; ++i) penalty.lambda.push_back(Eigen::MatrixXd::Zero(12, 30));
-  penalty.mu = Eigen::VectorXd::Zero(ev.inequality_rows());
+  const PenaltyState penalty = initial_penalty(ev);
   sub.set_penalty(penalty);
   sub.set_trust_radius(1.0);
   sub.linearize(zero_control_rollout(game));
@@ -105,9 +111,7 @@ void BM_KktFactorisation(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
   ConvexSubproblem sub(ev);
-  PenaltyState penalty;
-  for (int i = 0; i < 2; ++i) penalty.lambda.push_back(Eigen::MatrixXd::Zero(12, 30));
-  penalty.mu = Eigen::VectorXd::Zero(ev.inequality_rows());
+  const PenaltyState penalty = initial_penalty(ev);
   sub.set_penalty(penalty);
   sub.linearize(zero_control_rollout(game));
   const int n = sub.variable_count(), m = sub.constraint_count();

@@ -256,16 +256,19 @@ double ConvexSubproblem::objective(const Vec& z) {
   return model_increment(z);
 }
 
+Eigen::VectorXd ConvexSubproblem::step(const Vec& z, int i, int k) const {
+  Eigen::VectorXd d(block_size(i, k));
+  d.head(layout_.n(i)) = z.segment(x_var(i, k), layout_.n(i)) - reference_.X[i].col(k);
+  if (k < K_) d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
+  return d;
+}
+
 double ConvexSubproblem::model_increment(const Vec& z) const {
   const double w = penalty_->weight;
   double f = 0.0;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      const int size = block_size(i, k), first = x_var(i, k);
-      Eigen::VectorXd d(size);
-      d.head(layout_.n(i)) = z.segment(first, layout_.n(i)) - reference_.X[i].col(k);
-      if (k < K_)
-        d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
+      const Eigen::VectorXd d = step(z, i, k);
       f += grad_[i][k].dot(d) + 0.5 * d.dot(H_[i][k] * d);
       if (k < K_) {
         const auto xi = z.segment(xi_var(i, k), layout_.n(i));
@@ -282,12 +285,7 @@ void ConvexSubproblem::gradient(const Vec& z, VecOut grad) {
   const double w = penalty_->weight;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      const int size = block_size(i, k), first = x_var(i, k);
-      Eigen::VectorXd d(size);
-      d.head(layout_.n(i)) = z.segment(first, layout_.n(i)) - reference_.X[i].col(k);
-      if (k < K_)
-        d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
-      grad.segment(first, size) = grad_[i][k] + H_[i][k] * d;
+      grad.segment(x_var(i, k), block_size(i, k)) = grad_[i][k] + H_[i][k] * step(z, i, k);
       if (k < K_)
         grad.segment(xi_var(i, k), layout_.n(i)) =
             penalty_->lambda[i].col(k) + w * z.segment(xi_var(i, k), layout_.n(i));

@@ -292,16 +292,16 @@ double MapReader::number(const std::string& key, const NumberCheck& check) {
   return *v;
 }
 
+bool MapReader::take_default(const std::string& key, const YAML::Node& default_value) {
+  known_.insert(key);
+  if (!valid_) return true;
+  if (has(key)) return false;
+  node_[key] = default_value;
+  return true;
+}
+
 double MapReader::number(const std::string& key, double default_value, const NumberCheck& check) {
-  if (valid_ && !has(key)) {
-    known_.insert(key);
-    node_[key] = default_value;
-    return default_value;
-  }
-  if (!valid_) {
-    known_.insert(key);
-    return default_value;
-  }
+  if (take_default(key, YAML::Node(default_value))) return default_value;
   return number(key, check);
 }
 
@@ -326,15 +326,7 @@ long MapReader::integer(const std::string& key, long lo, long hi) {
 }
 
 long MapReader::integer(const std::string& key, long default_value, long lo, long hi) {
-  if (valid_ && !has(key)) {
-    known_.insert(key);
-    node_[key] = default_value;
-    return default_value;
-  }
-  if (!valid_) {
-    known_.insert(key);
-    return default_value;
-  }
+  if (take_default(key, YAML::Node(default_value))) return default_value;
   return integer(key, lo, hi);
 }
 
@@ -456,12 +448,7 @@ Eigen::MatrixXd MapReader::matrix(const std::string& key, int rows, int cols) {
 }
 
 bool MapReader::boolean(const std::string& key, bool default_value) {
-  known_.insert(key);
-  if (!valid_) return default_value;
-  if (!has(key)) {
-    node_[key] = default_value;
-    return default_value;
-  }
+  if (take_default(key, YAML::Node(default_value))) return default_value;
   const YAML::Node value = get(key);
   bool v = default_value;
   if (!value.IsScalar() || !YAML::convert<bool>::decode(value, v))

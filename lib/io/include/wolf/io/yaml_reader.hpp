@@ -118,6 +118,9 @@ class MapReader {
 
  private:
   YAML::Node get(const std::string& key);
+  // Marks `key` known; when it is absent (or the mapping is invalid) writes
+  // the default into the tree and returns true.
+  bool take_default(const std::string& key, const YAML::Node& default_value);
   std::optional<double> to_number(const YAML::Node& value, const std::string& path);
 
   YAML::Node node_;
