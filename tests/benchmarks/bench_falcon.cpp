@@ -87,6 +87,7 @@ void BM_Linearize(benchmark::State& state) {
 }
 BENCHMARK(BM_Linearize)->Unit(benchmark::kMillisecond);
 
+// state.range(0) = 1: Ipopt with the Mehrotra predictor-corrector.
 void BM_Subproblem(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
@@ -95,7 +96,9 @@ void BM_Subproblem(benchmark::State& state) {
   sub.set_penalty(penalty);
   sub.set_trust_radius(1.0);
   sub.linearize(zero_control_rollout(game));
-  IpoptSolver ipopt({});
+  IpoptOptions options;
+  options.mehrotra = state.range(0) == 1;
+  IpoptSolver ipopt(options);
   int iterations = 0;
   for (auto _ : state) {
     const NlpResult r = ipopt.solve(sub);
@@ -105,7 +108,7 @@ void BM_Subproblem(benchmark::State& state) {
   state.counters["variables"] = sub.variable_count();
   state.counters["ipopt_iterations"] = iterations;
 }
-BENCHMARK(BM_Subproblem)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Subproblem)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_KktFactorisation(benchmark::State& state) {
   const Game game = spacecraft_game();
