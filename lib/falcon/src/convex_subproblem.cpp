@@ -206,8 +206,13 @@ void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const 
       xu.segment(x_var(i, k), n) = hi;
     }
     for (int k = 0; k < K_; ++k) {
-      xl.segment(u_var(i, k), m) = p.u_lower;
-      xu.segment(u_var(i, k), m) = p.u_upper;
+      const Eigen::VectorXd& ubar = reference_.U[i].col(k);
+      Eigen::VectorXd lo = p.u_lower.cwiseMax(ubar - radius_ * p.control_scale);
+      Eigen::VectorXd hi = p.u_upper.cwiseMin(ubar + radius_ * p.control_scale);
+      for (int j = 0; j < m; ++j)
+        if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(ubar(j), p.u_lower(j), p.u_upper(j));
+      xl.segment(u_var(i, k), m) = lo;
+      xu.segment(u_var(i, k), m) = hi;
     }
   }
   xl.tail(evaluator_.inequality_rows()).setZero();

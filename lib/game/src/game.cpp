@@ -34,6 +34,15 @@ void Game::finalize() {
     fill(p.u_lower, m, -inf);
     fill(p.u_upper, m, inf);
     fill(p.state_scale, n, 1.0);
+    if (p.control_scale.size() == 0) {
+      p.control_scale = Eigen::VectorXd::Ones(m);
+      for (const auto& b : p.control_norm_bounds)
+        if (b.offset >= 0 && b.offset + b.size <= m)
+          p.control_scale.segment(b.offset, b.size).setConstant(b.max);
+    }
+    fill(p.control_scale, m, 1.0);
+    if (!(p.control_scale.array() > 0.0).all())
+      throw std::invalid_argument(p.name + ": control scales must be positive");
     if (!(p.state_scale.array() > 0.0).all())
       throw std::invalid_argument(p.name + ": state scales must be positive");
     for (const auto& b : p.control_norm_bounds)
