@@ -56,6 +56,14 @@ game:
       eps_accel_m_s2: 1.0e-4      # smoothing of |a|
       p_bar: 0.3                  # Lambda(T) <= -ln(1 - 0.3) = 0.357
 
+# Truth-simulation disturbance (the paper's runs): in each 10 s interval a
+# random direction per control block, magnitude up to 3 % of the applied
+# thrust and torque; drawn from --seed.
+disturbance:
+  fraction_of_control: 0.03
+  interval_s: 10.0
+  process: random            # random (uniform in the ball) | worst_case (on the bound)
+
 agents:
   - name: target
     model: spacecraft

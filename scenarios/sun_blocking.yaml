@@ -68,6 +68,14 @@ game:
       safe_mode_soc: 0.2          # below this the target goes into safe mode (disabled)
       clamp_width_J: 1000.0       # smoothing of the full-charge clamp
 
+# Truth-simulation disturbance (the paper's runs): in each 10 s interval a
+# random direction per control block, magnitude up to 3 % of the applied
+# thrust and torque; drawn from --seed.
+disturbance:
+  fraction_of_control: 0.03
+  interval_s: 10.0
+  process: random            # random (uniform in the ball) | worst_case (on the bound)
+
 agents:
   - name: blocker
     model: spacecraft

@@ -83,6 +83,26 @@ if compgen -G "$work/fail.h5*" >/dev/null; then
   failures=$((failures + 1))
 fi
 
+disturbed=(--set 'disturbance={fraction_of_control: 0.03, interval_s: 5.0}')
+expect_status 0 "disturbed run, seed 11" "$wolf" run "$demo" -o "$work/d11.h5" --seed 11 "${disturbed[@]}"
+expect_status 0 "disturbed run, seed 11 again" "$wolf" run "$demo" -o "$work/d11b.h5" --seed 11 "${disturbed[@]}"
+expect_status 0 "disturbed run, seed 12" "$wolf" run "$demo" -o "$work/d12.h5" --seed 12 "${disturbed[@]}"
+/usr/bin/python3 - "$work" <<'PY' || failures=$((failures + 1))
+import sys, h5py, numpy as np
+w = sys.argv[1]
+def read(name, path):
+    with h5py.File(f"{w}/{name}.h5", "r") as f:
+        return f[path][:]
+x = "agents/inspector/truth/x"
+assert np.array_equal(read("d11", x), read("d11b", x)), "same seed, different numbers"
+assert not np.array_equal(read("d11", x), read("d12", x)), "different seeds, same numbers"
+u, d = read("d11", "agents/inspector/truth/u"), read("d11", "agents/inspector/truth/d")
+for b in (slice(0, 3), slice(3, 6)):
+    assert np.all(np.linalg.norm(d[:, b], axis=1) <= 0.03 * np.linalg.norm(u[:, b], axis=1) + 1e-15)
+assert np.abs(d).max() > 0, "no disturbance applied"
+print("ok: disturbance reproducible from the seed and bounded")
+PY
+
 expect_status 0 "falcon mode on the crossing game" "$wolf" run "$project/scenarios/crossing_game.yaml" --mode falcon -o "$work/crossing.h5"
 expect_in "$work/stdout" "falcon: converged" "falcon summary"
 expect_in "$work/stdout" "nash gap a:" "nash gap printed"

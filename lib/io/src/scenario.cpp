@@ -403,6 +403,17 @@ ScenarioSpec read_scenario(YamlDocument doc) {
     }
   }
   if (root.has("game")) spec.game = read_game(root.map("game"), spec.agents, spec.duration_s);
+  if (root.has("disturbance")) {
+    MapReader d = root.map("disturbance");
+    DisturbanceSettings s;
+    s.fraction = d.number("fraction_of_control", in_range(0.0, 1.0));
+    s.interval_s = d.number("interval_s", positive());
+    s.process = d.choice("process", {"random", "worst_case"}, "random") == "worst_case"
+                    ? DisturbanceSettings::Process::kWorstCase
+                    : DisturbanceSettings::Process::kRandom;
+    d.finish();
+    spec.disturbance = s;
+  }
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();

@@ -85,7 +85,7 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
       laws.back() = gates.back().get();
     }
   }
-  const TruthResult truth = fly(scenario, config, built, laws, truth_states.states());
+  const TruthResult truth = fly(scenario, config, built, laws, options.seed, truth_states.states());
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

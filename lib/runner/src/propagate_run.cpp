@@ -5,6 +5,7 @@
 
 #include "wolf/core/error.hpp"
 #include "wolf/runner/run_file.hpp"
+#include "wolf/sim/sampled_disturbance.hpp"
 
 namespace wolf {
 namespace {
@@ -18,11 +19,19 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 }  // namespace
 
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
-                const std::vector<const ControlLaw*>& laws,
+                const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
                 const std::vector<const CoupledState*>& coupled) {
+  std::vector<std::unique_ptr<SampledDisturbance>> disturbances;
   std::vector<TruthAgent> agents;
-  for (std::size_t i = 0; i < built.agents.size(); ++i)
-    agents.push_back({built.agents[i].model.get(), laws[i], nullptr, built.agents[i].x0});
+  for (std::size_t i = 0; i < built.agents.size(); ++i) {
+    const DynamicsModel& model = *built.agents[i].model;
+    if (scenario.disturbance)
+      disturbances.push_back(
+          std::make_unique<SampledDisturbance>(model.control_layout(), *scenario.disturbance, seed,
+                                               static_cast<int>(i), scenario.duration_s));
+    agents.push_back({&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(),
+                      built.agents[i].x0});
+  }
   TruthResult truth = simulate_truth(agents, coupled, 0.0, scenario.duration_s, config.output_dt_s,
                                      config.integrator);
   if (truth.status != SimStatus::kSuccess) {
@@ -56,7 +65,7 @@ RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config
   const BuiltScenario built = build_scenario(scenario);
   std::vector<const ControlLaw*> laws;
   for (const auto& a : built.agents) laws.push_back(a.schedule.get());
-  const TruthResult truth = fly(scenario, config, built, laws);
+  const TruthResult truth = fly(scenario, config, built, laws, options.seed);
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RunRecord record{&scenario, &config, &built, &truth, options.seed, "propagate", wall_time_s};

@@ -55,8 +55,8 @@ void SampledDisturbance::disturbance(double t, const VecRef& u, VecOut d) const 
                           directions_.size() - 1);
   int offset = 0;
   for (const auto& b : controls_.blocks()) {
-    d.segment(offset, b.size) =
-        settings_.fraction * u.segment(offset, b.size).norm() * directions_[j].segment(offset, b.size);
+    d.segment(offset, b.size) = settings_.fraction * u.segment(offset, b.size).norm() *
+                                directions_[j].segment(offset, b.size);
     offset += b.size;
   }
 }

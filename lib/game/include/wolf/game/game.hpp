@@ -71,7 +71,7 @@ struct Player {
   std::vector<NormBound> state_norm_bounds;  // e.g. |sigma_BN| <= 1
   Eigen::VectorXd x_lower, x_upper;          // boxes; +-inf where unbounded
   Eigen::VectorXd u_lower, u_upper;
-  Eigen::VectorXd state_scale;    // trust-region scale per state component (> 0)
+  Eigen::VectorXd state_scale;  // trust-region scale per state component (> 0)
   // Trust-region scale per control component (> 0); default: the norm bound
   // of the component's block, else 1. Controls are in the trust region too:
   // with virtual controls absorbing the dynamics, a region on states alone

@@ -15,6 +15,7 @@
 #include "wolf/game/jamming.hpp"
 #include "wolf/game/sun_blocking.hpp"
 #include "wolf/io/yaml_reader.hpp"
+#include "wolf/sim/sampled_disturbance.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
@@ -94,7 +95,8 @@ struct ScenarioSpec {
   std::optional<KeplerElements> chief;
   std::vector<AgentSpec> agents;
   std::optional<GameSpec> game;
-  std::string effective_yaml;  // after defaults and overrides
+  std::optional<DisturbanceSettings> disturbance;  // none: d = 0
+  std::string effective_yaml;                      // after defaults and overrides
 };
 
 struct FalconConfig {

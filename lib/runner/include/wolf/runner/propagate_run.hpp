@@ -33,8 +33,9 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
 
 // Shared by the modes: fly the agents under `laws` (one per agent) through the
 // truth simulation over the scenario's duration; throws RunError on failure.
+// The scenario's disturbance (if any) is sampled from `seed`.
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
-                const std::vector<const ControlLaw*>& laws,
+                const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
                 const std::vector<const CoupledState*>& coupled = {});
 std::string truth_summary(const BuiltScenario& built, const TruthResult& truth);
 
