@@ -62,3 +62,13 @@ falcon:
   # problem with the others fixed, solved by Ipopt from the equilibrium) or off.
   nash_certificate: final
   certificate_tol: 1.0e-8
+
+receding_horizon:
+  # --mode falcon-rh: every replan_interval_s the truth state is measured and
+  # the game is solved over the next horizon_s (capped at the scenario's end),
+  # warm-started from the previous plan shifted in time; the plan is flown
+  # until the next replan. Both must be whole numbers of game.dt_s. A step
+  # that does not converge flies the previous plan, shifted (recorded as a
+  # fallback in /solver/steps).
+  horizon_s: 30.0            # the paper's look-ahead
+  replan_interval_s: 10.0

@@ -12,7 +12,7 @@
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
-#include "wolf/runner/propagate_run.hpp"
+#include "wolf/runner/run_modes.hpp"
 
 namespace {
 
@@ -90,8 +90,9 @@ int main(int argc, char** argv) {
   run->add_option("--mode", mode,
                   "propagate: fly the scripted schedules (default); falcon: solve the scenario's "
                   "game once over its duration (open-loop generalized Nash equilibrium) and fly "
-                  "the plan")
-      ->check(CLI::IsMember({"propagate", "falcon"}));
+                  "the plan; falcon-rh: solve it in a receding-horizon loop from the measured "
+                  "truth state (config section receding_horizon)")
+      ->check(CLI::IsMember({"propagate", "falcon", "falcon-rh"}));
 
   InputOptions validate_in;
   CLI::App* validate =
@@ -122,9 +123,10 @@ int main(int argc, char** argv) {
     if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
     wolf::check_output_writable(output);
     const wolf::RunOptions options{output, seed};
-    const wolf::RunReport report = mode == "falcon"
-                                       ? wolf::run_falcon(in.scenario, in.config, options)
-                                       : wolf::run_propagation(in.scenario, in.config, options);
+    const wolf::RunReport report =
+        mode == "falcon"      ? wolf::run_falcon(in.scenario, in.config, options)
+        : mode == "falcon-rh" ? wolf::run_receding_horizon(in.scenario, in.config, options)
+                              : wolf::run_propagation(in.scenario, in.config, options);
     if (!quiet) std::cout << report.summary;
     return 0;
   } catch (const wolf::InputError& e) {

@@ -16,3 +16,8 @@ add_executable(test_space_game_runs test_space_game_runs.cpp)
 target_link_libraries(test_space_game_runs PRIVATE wolf_runner GTest::gtest_main)
 target_compile_definitions(test_space_game_runs PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_space_game_runs DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_executable(test_receding_horizon test_receding_horizon.cpp)
+target_link_libraries(test_receding_horizon PRIVATE wolf_runner GTest::gtest_main)
+target_compile_definitions(test_receding_horizon PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_receding_horizon DISCOVERY_TIMEOUT 60)

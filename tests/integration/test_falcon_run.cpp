@@ -8,7 +8,7 @@
 #include "../support/lq_games.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
-#include "wolf/runner/propagate_run.hpp"
+#include "wolf/runner/run_modes.hpp"
 
 #ifndef WOLF_SOURCE_DIR
 #error "WOLF_SOURCE_DIR must be defined"

@@ -8,7 +8,7 @@
 
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
-#include "wolf/runner/propagate_run.hpp"
+#include "wolf/runner/run_modes.hpp"
 
 namespace wolf {
 namespace {

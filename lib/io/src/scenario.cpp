@@ -423,7 +423,8 @@ ScenarioSpec read_scenario(YamlDocument doc) {
 }  // namespace
 
 const std::vector<std::string>& config_sections() {
-  static const std::vector<std::string> sections = {"integrator", "output", "falcon"};
+  static const std::vector<std::string> sections = {"integrator", "output", "falcon",
+                                                    "receding_horizon"};
   return sections;
 }
 
@@ -496,6 +497,15 @@ ConfigSpec load_config(const std::optional<std::string>& path,
         r.choice("nash_certificate", {"final", "off"}, "final") == "final";
     spec.falcon.certificate_tol =
         r.number("certificate_tol", spec.falcon.certificate_tol, positive());
+    r.finish();
+  }
+  {
+    MapReader r = root.map("receding_horizon", /*optional=*/true);
+    RecedingHorizonConfig& rh = spec.receding_horizon;
+    rh.horizon_s = r.number("horizon_s", rh.horizon_s, positive());
+    rh.replan_interval_s = r.number("replan_interval_s", rh.replan_interval_s, positive());
+    if (rh.replan_interval_s > rh.horizon_s)
+      r.error("replan_interval_s", "must not exceed horizon_s");
     r.finish();
   }
   root.finish();

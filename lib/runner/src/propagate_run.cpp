@@ -1,10 +1,9 @@
-#include "wolf/runner/propagate_run.hpp"
-
 #include <chrono>
 #include <cstdio>
 
 #include "wolf/core/error.hpp"
 #include "wolf/runner/run_file.hpp"
+#include "wolf/runner/run_modes.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
 
 namespace wolf {
@@ -21,6 +20,17 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
                 const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
                 const std::vector<const CoupledState*>& coupled) {
+  std::vector<Eigen::VectorXd> x0;
+  for (const auto& a : built.agents) x0.push_back(a.x0);
+  return fly_segment(scenario, config, built, laws, seed, coupled, 0.0, scenario.duration_s, x0,
+                     {});
+}
+
+TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
+                        const BuiltScenario& built, const std::vector<const ControlLaw*>& laws,
+                        std::uint64_t seed, const std::vector<const CoupledState*>& coupled,
+                        double t0, double tf, const std::vector<Eigen::VectorXd>& x0,
+                        const std::vector<Eigen::VectorXd>& coupled_initial) {
   std::vector<std::unique_ptr<SampledDisturbance>> disturbances;
   std::vector<TruthAgent> agents;
   for (std::size_t i = 0; i < built.agents.size(); ++i) {
@@ -29,11 +39,11 @@ TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const Bu
       disturbances.push_back(
           std::make_unique<SampledDisturbance>(model.control_layout(), *scenario.disturbance, seed,
                                                static_cast<int>(i), scenario.duration_s));
-    agents.push_back({&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(),
-                      built.agents[i].x0});
+    agents.push_back(
+        {&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(), x0[i]});
   }
-  TruthResult truth = simulate_truth(agents, coupled, 0.0, scenario.duration_s, config.output_dt_s,
-                                     config.integrator);
+  TruthResult truth = simulate_truth(agents, coupled, t0, tf, config.output_dt_s, config.integrator,
+                                     coupled_initial);
   if (truth.status != SimStatus::kSuccess) {
     throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
                    to_string(truth.status) + "): " + truth.message);

@@ -319,7 +319,10 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0, dou
 
 TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
                            const std::vector<const CoupledState*>& coupled, double t0, double tf,
-                           double dt_out, const IntegratorSettings& settings) {
+                           double dt_out, const IntegratorSettings& settings,
+                           const std::vector<Eigen::VectorXd>& coupled_initial) {
+  if (!coupled_initial.empty() && coupled_initial.size() != coupled.size())
+    throw std::invalid_argument("one initial value per coupled state");
   validate(agents, t0, tf, dt_out, settings);
   JointSystem sys(agents, coupled);
 
@@ -352,7 +355,8 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
     for (std::size_t i = 0; i < agents.size(); ++i)
       Y.segment(sys.state_offset(i), agents[i].x0.size()) = agents[i].x0;
     for (std::size_t j = 0; j < coupled.size(); ++j)
-      Y.segment(sys.coupled_offset(j), coupled[j]->layout().size()) = coupled[j]->initial_value();
+      Y.segment(sys.coupled_offset(j), coupled[j]->layout().size()) =
+          coupled_initial.empty() ? coupled[j]->initial_value() : coupled_initial[j];
   }
   const bool adams = settings.method == IntegratorSettings::Method::kAdams;
   CvodePtr mem(CVodeCreate(adams ? CV_ADAMS : CV_BDF, ctx.get()));

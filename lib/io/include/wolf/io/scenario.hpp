@@ -109,11 +109,17 @@ struct FalconConfig {
   double certificate_tol = 1e-8;
 };
 
+struct RecedingHorizonConfig {
+  double horizon_s = 30.0;          // look-ahead of each solve (capped at the end)
+  double replan_interval_s = 10.0;  // the plan is flown this long before the next solve
+};
+
 struct ConfigSpec {
   std::string file;  // empty when the built-in defaults are used
   IntegratorSettings integrator;
   double output_dt_s = 1.0;
   FalconConfig falcon;
+  RecedingHorizonConfig receding_horizon;
   std::string effective_yaml;
 };
 

@@ -93,8 +93,11 @@ struct TruthResult {
 // Throws std::invalid_argument on inconsistent agents or times.
 TruthResult simulate_truth(const std::vector<TruthAgent>& agents, double t0_s, double tf_s,
                            double dt_out_s, const IntegratorSettings& settings);
+// `coupled_initial` (one vector per coupled state) continues a run that was
+// split into segments; empty: each state's initial_value().
 TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
                            const std::vector<const CoupledState*>& coupled, double t0_s,
-                           double tf_s, double dt_out_s, const IntegratorSettings& settings);
+                           double tf_s, double dt_out_s, const IntegratorSettings& settings,
+                           const std::vector<Eigen::VectorXd>& coupled_initial = {});
 
 }  // namespace wolf

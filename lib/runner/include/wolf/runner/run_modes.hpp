@@ -2,7 +2,11 @@
 // The run modes of `wolf run`:
 // - propagate: every agent flies its scripted open-loop schedule;
 // - falcon: one FALCON solve over the whole duration, then the truth
-//   simulation flies the open-loop plan (the paper's open-loop baseline).
+//   simulation flies the open-loop plan (the paper's open-loop baseline);
+// - falcon-rh: FALCON in a receding-horizon loop: every replanning interval
+//   the truth state is measured, the game is solved over the look-ahead from
+//   it (warm-started from the previous plan shifted in time), and the plan is
+//   flown until the next replan (the paper's second baseline).
 // Both write the result file atomically and return a short text summary.
 #include <cstdint>
 #include <string>
@@ -30,6 +34,8 @@ RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config
                           const RunOptions& options);
 RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                      const RunOptions& options);
+RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
+                               const RunOptions& options);
 
 // Shared by the modes: fly the agents under `laws` (one per agent) through the
 // truth simulation over the scenario's duration; throws RunError on failure.
@@ -37,6 +43,13 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
                 const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
                 const std::vector<const CoupledState*>& coupled = {});
+// The same over [t0, tf] from the agents' states x0 (and the coupled states'
+// values, empty: their initial values): one segment of a receding-horizon run.
+TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
+                        const BuiltScenario& built, const std::vector<const ControlLaw*>& laws,
+                        std::uint64_t seed, const std::vector<const CoupledState*>& coupled,
+                        double t0, double tf, const std::vector<Eigen::VectorXd>& x0,
+                        const std::vector<Eigen::VectorXd>& coupled_initial);
 std::string truth_summary(const BuiltScenario& built, const TruthResult& truth);
 
 }  // namespace wolf

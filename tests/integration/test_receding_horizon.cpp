@@ -1,0 +1,83 @@
+// --mode falcon-rh: without disturbance and with a look-ahead reaching the
+// end, re-solving from the measured state reproduces the single open-loop
+// solve (open-loop Nash equilibria are time-consistent along their path);
+// with a short look-ahead every step is recorded.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "wolf/core/error.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/run_modes.hpp"
+
+namespace wolf {
+namespace {
+
+class RecedingHorizon : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("wolf_rh_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+  const std::string source_ = WOLF_SOURCE_DIR;
+};
+
+TEST_F(RecedingHorizon, ReproducesTheSingleSolveWhereTheHorizonsCoincide) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/lq_game.yaml", {});
+  const std::vector<Override> rh = {parse_override("receding_horizon.horizon_s=5", 1),
+                                    parse_override("receding_horizon.replan_interval_s=1", 2),
+                                    parse_override("output.dt_s=0.25", 3)};
+  const ConfigSpec config = load_config(source_ + "/configs/ground_truth.yaml", rh);
+  run_receding_horizon(scenario, config, {path("rh.h5"), 0});
+  run_falcon(scenario, config, {path("single.h5"), 0});
+  const Hdf5Reader a(path("rh.h5")), b(path("single.h5"));
+  for (const std::string agent : {"pursuer", "evader"}) {
+    const Eigen::MatrixXd ua = a.read_matrix("/agents/" + agent + "/truth/u");
+    const Eigen::MatrixXd ub = b.read_matrix("/agents/" + agent + "/truth/u");
+    ASSERT_EQ(ua.rows(), ub.rows());
+    EXPECT_LT((ua - ub).cwiseAbs().maxCoeff(), 1e-6 * ub.cwiseAbs().maxCoeff()) << agent;
+    EXPECT_LT((a.read_matrix("/agents/" + agent + "/truth/x") -
+               b.read_matrix("/agents/" + agent + "/truth/x"))
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-6)
+        << agent;
+  }
+  const Eigen::MatrixXd steps = a.read_matrix("/solver/steps");
+  ASSERT_EQ(steps.rows(), 5);
+  for (Eigen::Index j = 0; j < steps.rows(); ++j) {
+    EXPECT_DOUBLE_EQ(steps(j, 0), static_cast<double>(j));  // replan times
+    EXPECT_EQ(steps(j, 4), 0.0);                            // converged
+    EXPECT_EQ(steps(j, 5), 0.0);                            // no fallback
+  }
+  EXPECT_EQ(a.string_attribute("/", "mode"), "falcon-rh");
+}
+
+TEST_F(RecedingHorizon, ShortLookAheadOnTheCrossingGame) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/crossing_game.yaml", {});
+  const ConfigSpec config =
+      load_config(std::nullopt, {parse_override("receding_horizon.horizon_s=3", 1),
+                                 parse_override("receding_horizon.replan_interval_s=1", 2)});
+  const RunReport report = run_receding_horizon(scenario, config, {path("crossing.h5"), 0});
+  EXPECT_NE(report.summary.find("falcon-rh: 10 steps"), std::string::npos) << report.summary;
+  const Hdf5Reader h5(path("crossing.h5"));
+  EXPECT_EQ(h5.read_matrix("/solver/steps").rows(), 10);
+  EXPECT_EQ(h5.read_matrix("/agents/a/truth/t_s").rows(), 11);
+  EXPECT_EQ(h5.int_attribute("/", "complete"), 1);
+}
+
+TEST_F(RecedingHorizon, IntervalsMustBeWholeKnots) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/lq_game.yaml", {});
+  const ConfigSpec config =
+      load_config(std::nullopt, {parse_override("receding_horizon.replan_interval_s=0.3", 1)});
+  EXPECT_THROW(run_receding_horizon(scenario, config, {path("x.h5"), 0}), InputError);
+}
+
+}  // namespace
+}  // namespace wolf
