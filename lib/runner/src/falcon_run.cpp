@@ -253,6 +253,12 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
     game.t0_s = base.time(k0);
     game.intervals = std::min(horizon, base.intervals - k0);
     for (std::size_t i = 0; i < game.players.size(); ++i) game.players[i].x0 = x_measured[i];
+    // The jammer's detection budget left: what the truth has already spent
+    // (the detection intensity is the first coupled state) is gone.
+    if (prepared.models.jamming && !coupled_values.empty())
+      for (auto& c : game.constraints)
+        if (c.timing == Constraint::Timing::kIntegral && c.name == "detection_budget")
+          c.integral_bound = prepared.models.jamming->intensity_bound() - coupled_values[0](0);
     game.finalize();
     const GameTrajectory guess = previous.X.empty()
                                      ? zero_control_rollout(game)
