@@ -42,6 +42,28 @@ Eigen::Vector3d pointing_mrp(const ChiefOrbit& chief, double t, const Eigen::Vec
   return mrp::from_axis_angle(axis.normalized(), angle);
 }
 
+TEST(Geometry, EarthShadowIsTheAntiSunCylinder) {
+  const Eigen::Vector3d s = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  const Eigen::Vector3d side = s.cross(Eigen::Vector3d::UnitZ()).normalized();
+  EXPECT_TRUE(in_earth_shadow(-7e6 * s, s));
+  EXPECT_FALSE(in_earth_shadow(7e6 * s, s));
+  EXPECT_TRUE(in_earth_shadow(-7e6 * s + 6.3e6 * side, s));
+  EXPECT_FALSE(in_earth_shadow(-7e6 * s + 6.4e6 * side, s));
+}
+
+TEST(Geometry, GroundStationTurnsWithTheEarth) {
+  GroundStation g;
+  g.latitude_rad = 40.0 * kDeg;
+  g.longitude_rad = -105.0 * kDeg;
+  g.altitude_m = 1600.0;
+  const Eigen::Vector3d r0 = g.position_N(0.0);
+  const double sidereal_day = 2.0 * std::numbers::pi / GroundStation::kEarthRate_rad_s;
+  EXPECT_LT((g.position_N(sidereal_day) - r0).norm(), 1e-6);
+  EXPECT_NEAR(r0.z(), g.position_N(3600.0).z(), 1e-6);                  // rotation about N z
+  EXPECT_NEAR(std::asin(r0.z() / r0.norm()), 40.0 * kDeg, 0.2 * kDeg);  // geocentric ~ geodetic
+  EXPECT_NEAR(r0.norm(), 6369e3 + 1600.0, 5e3);
+}
+
 TEST(Antenna, HalfPowerAtHalfTheBeamWidth) {
   for (double g_min : {0.0, 0.01, 0.2}) {
     const double beta = gain_beta(40.0 * kDeg, g_min);
