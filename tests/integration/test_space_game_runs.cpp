@@ -61,3 +61,36 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace wolf
+
+namespace wolf {
+namespace {
+
+// The shipped jamming game over half its pass: the jammer spends its whole
+// detection budget (the integral constraint is active with a positive
+// multiplier) and the SINR falls below 5 dB.
+TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
+  const std::string source = WOLF_SOURCE_DIR;
+  const std::vector<Override> overrides = {parse_override("duration_s=300", 1),
+                                           parse_override("falcon.nash_certificate=off", 2)};
+  const ScenarioSpec scenario = load_scenario(source + "/scenarios/jamming.yaml", overrides);
+  const ConfigSpec config = load_config(source + "/configs/space_games.yaml", overrides);
+  const auto dir = std::filesystem::temp_directory_path() / "wolf_jamming_bound";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  const RunReport report = run_falcon(scenario, config, {path, 0});
+
+  const Hdf5Reader h5(path);
+  EXPECT_LT(h5.double_attribute("/solver/summary", "final_infeasibility"), 1e-5);
+  const Eigen::MatrixXd sinr_db = h5.read_matrix("/metrics/jamming/sinr_dB");
+  EXPECT_LT(sinr_db.minCoeff(), 5.0);
+  // The plan's budget row: value ~ 0 and a positive multiplier.
+  const Eigen::VectorXd rows = h5.read_matrix("/solver/private_multipliers").col(0);
+  ASSERT_EQ(rows.size(), 1);
+  EXPECT_GT(rows(0), 0.0);
+  const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
+  EXPECT_NEAR(p_det, scenario.game->jamming->params.detection_bound, 0.02) << report.summary;
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace wolf

@@ -206,13 +206,27 @@ std::vector<std::string> Hdf5Reader::string_list_attribute(const std::string& ob
   return values;
 }
 
-std::int64_t Hdf5Reader::int_attribute(const std::string& object, const std::string& name) const {
-  Handle attr(H5Aopen_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+namespace {
+
+template <class T>
+T read_scalar_attribute(hid_t file, const std::string& object, const std::string& name,
+                        hid_t type) {
+  Handle attr(H5Aopen_by_name(file, object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
               H5Aclose);
   if (!attr.valid()) throw RunError("HDF5: no attribute " + object + "@" + name);
-  std::int64_t value = 0;
-  check(H5Aread(attr.get(), H5T_NATIVE_INT64, &value), "cannot read attribute " + name);
+  T value{};
+  check(H5Aread(attr.get(), type, &value), "cannot read attribute " + name);
   return value;
+}
+
+}  // namespace
+
+std::int64_t Hdf5Reader::int_attribute(const std::string& object, const std::string& name) const {
+  return read_scalar_attribute<std::int64_t>(file_, object, name, H5T_NATIVE_INT64);
+}
+
+double Hdf5Reader::double_attribute(const std::string& object, const std::string& name) const {
+  return read_scalar_attribute<double>(file_, object, name, H5T_NATIVE_DOUBLE);
 }
 
 AtomicOutputPath::AtomicOutputPath(std::string target) : target_(std::move(target)) {

@@ -51,6 +51,36 @@ void write_plan(Hdf5Writer& h5, const FalconRecord& f, const BuiltScenario& buil
   }
 }
 
+// Multipliers of the shared rows (one vector for all players: the v-NE's) or
+// of the private rows, with a row index naming constraint, knot and kind.
+void write_multipliers(Hdf5Writer& h5, const FalconRecord& f, bool shared,
+                       const std::string& path) {
+  std::vector<double> values;
+  std::vector<std::array<double, 3>> rows;
+  for (const auto& b : f.blocks) {
+    if (f.game->constraints[b.constraint].owner.has_value() == shared) continue;
+    for (int j = 0; j < b.dim; ++j) {
+      values.push_back(f.result->inequality_multipliers(b.first_row + j));
+      rows.push_back({static_cast<double>(b.constraint), static_cast<double>(b.knot),
+                      static_cast<double>(b.kind)});
+    }
+  }
+  const Eigen::VectorXd mult = Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
+  Eigen::MatrixXd index(static_cast<Eigen::Index>(rows.size()), 3);
+  for (std::size_t j = 0; j < rows.size(); ++j)
+    index.row(static_cast<Eigen::Index>(j)) << rows[j][0], rows[j][1], rows[j][2];
+  const std::string rows_path = path.substr(0, path.size() - 1) + "_rows";  // "..._multiplier_rows"
+  h5.write_vector(path, mult);
+  h5.write_matrix(rows_path, index);
+  h5.set_attribute(
+      rows_path, "columns",
+      std::vector<std::string>{"constraint", "knot",
+                               "kind (0 at a knot, 1 between knots, 2 integral over the horizon)"});
+  std::vector<std::string> names;
+  for (const auto& c : f.game->constraints) names.push_back(c.name);
+  h5.set_attribute(rows_path, "constraints", names);
+}
+
 void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   const FalconResult& r = *f.result;
   const std::vector<std::string> columns = {
@@ -101,30 +131,8 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
     h5.set_attribute("/solver/nash_gap", "players", players);
   }
 
-  // Shared-constraint multipliers (one vector for all players: the v-NE's).
-  std::vector<double> values;
-  std::vector<std::array<double, 3>> rows;
-  for (const auto& b : f.blocks) {
-    if (f.game->constraints[b.constraint].owner) continue;
-    for (int j = 0; j < b.dim; ++j) {
-      values.push_back(r.inequality_multipliers(b.first_row + j));
-      rows.push_back({static_cast<double>(b.constraint), static_cast<double>(b.knot),
-                      static_cast<double>(b.kind)});
-    }
-  }
-  Eigen::VectorXd mult = Eigen::Map<const Eigen::VectorXd>(values.data(), values.size());
-  Eigen::MatrixXd index(static_cast<Eigen::Index>(rows.size()), 3);
-  for (std::size_t j = 0; j < rows.size(); ++j)
-    index.row(static_cast<Eigen::Index>(j)) << rows[j][0], rows[j][1], rows[j][2];
-  h5.write_vector("/solver/shared_multipliers", mult);
-  h5.write_matrix("/solver/shared_multiplier_rows", index);
-  h5.set_attribute(
-      "/solver/shared_multiplier_rows", "columns",
-      std::vector<std::string>{"constraint", "knot",
-                               "kind (0 at a knot, 1 between knots, 2 integral over the horizon)"});
-  std::vector<std::string> names;
-  for (const auto& c : f.game->constraints) names.push_back(c.name);
-  h5.set_attribute("/solver/shared_multiplier_rows", "constraints", names);
+  write_multipliers(h5, f, /*shared=*/true, "/solver/shared_multipliers");
+  write_multipliers(h5, f, /*shared=*/false, "/solver/private_multipliers");
 }
 
 }  // namespace

@@ -46,6 +46,7 @@ class Hdf5Reader {
   Eigen::MatrixXd read_matrix(const std::string& path) const;  // 1-D reads as a column
   std::string string_attribute(const std::string& object, const std::string& name) const;
   std::int64_t int_attribute(const std::string& object, const std::string& name) const;
+  double double_attribute(const std::string& object, const std::string& name) const;
   std::vector<std::string> string_list_attribute(const std::string& object,
                                                  const std::string& name) const;
 
