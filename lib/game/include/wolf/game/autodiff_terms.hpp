@@ -13,6 +13,7 @@
 // AutoDiff needs Eigen/Core first.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <unsupported/Eigen/AutoDiff>
 #include <utility>
 
@@ -20,10 +21,16 @@
 
 namespace wolf {
 
-using AdScalar = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+// Derivative vectors live on the stack (no allocation per operation): up to
+// kMaxAdDim stage variables, i.e. four spacecraft players.
+inline constexpr int kMaxAdDim = 72;
+using AdDerivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAdDim, 1>;
+using AdScalar = Eigen::AutoDiffScalar<AdDerivatives>;
 using AdVector = Eigen::Matrix<AdScalar, Eigen::Dynamic, 1>;
 
 inline AdVector make_ad(const VecRef& w) {
+  if (w.size() > kMaxAdDim)
+    throw std::invalid_argument("automatic differentiation supports at most 72 stage variables");
   AdVector a(w.size());
   for (Eigen::Index i = 0; i < w.size(); ++i)
     a(i) = AdScalar(w(i), static_cast<int>(w.size()), static_cast<int>(i));
