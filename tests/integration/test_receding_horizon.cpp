@@ -81,3 +81,32 @@ TEST_F(RecedingHorizon, IntervalsMustBeWholeKnots) {
 
 }  // namespace
 }  // namespace wolf
+
+namespace wolf {
+namespace {
+
+// /metrics/constraints: the keep-out's worst margin is the smallest
+// separation on the recorded truth minus the radius.
+TEST(ConstraintAccounting, KeepOutMarginOnTheTruthSamples) {
+  const std::string source = WOLF_SOURCE_DIR;
+  const ScenarioSpec scenario = load_scenario(source + "/scenarios/crossing_game.yaml", {});
+  const ConfigSpec config = load_config(std::nullopt, {parse_override("output.dt_s=0.01", 1)});
+  const auto dir = std::filesystem::temp_directory_path() / "wolf_constraint_accounting";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "run.h5").string();
+  run_falcon(scenario, config, {path, 0});
+  const Hdf5Reader h5(path);
+  const Eigen::MatrixXd a = h5.read_matrix("/agents/a/truth/x"),
+                        b = h5.read_matrix("/agents/b/truth/x");
+  const double min_separation = (a.leftCols(2) - b.leftCols(2)).rowwise().norm().minCoeff();
+  const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
+  ASSERT_EQ(table.rows(), 1);
+  EXPECT_NEAR(table(0, 0), min_separation - 1.0, 1e-12);
+  EXPECT_EQ(table(0, 1), table(0, 0) < 0.0 ? 1.0 : 0.0);
+  EXPECT_EQ(h5.string_list_attribute("/metrics/constraints", "constraints"),
+            std::vector<std::string>{"keep_out_a_b"});
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace wolf

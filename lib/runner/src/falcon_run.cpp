@@ -7,6 +7,7 @@
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/runner/build_game.hpp"
+#include "wolf/runner/constraint_metrics.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/runner/space_games.hpp"
@@ -212,7 +213,8 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                    options.seed, "falcon", wall_time_s, &falcon};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    metrics_summary = write_game_metrics(h5, scenario, models, game.layout, truth, truth_states);
+    metrics_summary = write_game_metrics(h5, scenario, models, game.layout, truth, truth_states) +
+                      write_constraint_metrics(h5, account_constraints(game, truth));
   };
   write_run_file(options.output_path, record);
   char tail[256];
@@ -302,7 +304,8 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
     metrics_summary =
-        write_game_metrics(h5, scenario, prepared.models, base.layout, truth, truth_states);
+        write_game_metrics(h5, scenario, prepared.models, base.layout, truth, truth_states) +
+        write_constraint_metrics(h5, account_constraints(base, truth));
   };
   write_run_file(options.output_path, record);
   std::vector<double> times, iterations;

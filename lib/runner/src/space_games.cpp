@@ -6,7 +6,14 @@
 namespace wolf {
 namespace {
 
-// Stage vector of truth sample k (plant input u + d).
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
+  return buffer;
+}
+
+}  // namespace
+
 Eigen::VectorXd truth_stage(const JointLayout& L, const TruthResult& truth, Eigen::Index k) {
   std::vector<Eigen::VectorXd> x, u;
   for (const auto& a : truth.agents) {
@@ -17,14 +24,6 @@ Eigen::VectorXd truth_stage(const JointLayout& L, const TruthResult& truth, Eige
   joint_stage_vector(L, x, u, w);
   return w;
 }
-
-std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
-  char buffer[256];
-  std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
-  return buffer;
-}
-
-}  // namespace
 
 void joint_stage_vector(const JointLayout& L, const std::vector<Eigen::VectorXd>& x,
                         const std::vector<Eigen::VectorXd>& u, Eigen::VectorXd& w) {

@@ -37,6 +37,9 @@ void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& model
 void joint_stage_vector(const JointLayout& layout, const std::vector<Eigen::VectorXd>& x,
                         const std::vector<Eigen::VectorXd>& u, Eigen::VectorXd& w);
 
+// Joint stage vector of truth sample k, with the plant input u + d.
+Eigen::VectorXd truth_stage(const JointLayout& layout, const TruthResult& truth, Eigen::Index k);
+
 // The jammer's detection intensity Lambda, Lambda' = the model's rate.
 class DetectionIntensity final : public CoupledState {
  public:
