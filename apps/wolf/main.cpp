@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     const LoadedInput in = load(run_in);
     if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
     wolf::check_output_writable(output);
-    const wolf::RunOptions options{output, seed};
+    const wolf::RunOptions options{output, seed, /*progress=*/!quiet};
     const wolf::RunReport report =
         mode == "falcon"      ? wolf::run_falcon(in.scenario, in.config, options)
         : mode == "falcon-rh" ? wolf::run_receding_horizon(in.scenario, in.config, options)

@@ -295,7 +295,16 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
       column += c->layout().size();
     }
     previous = plan;
+    if (options.progress) {
+      std::vector<double> times;
+      for (const auto& s : steps) times.push_back(s.wall_time_s);
+      std::fprintf(stderr, "\r  t = %.0f / %.0f s, %zu steps, median step %.3f s",
+                   game.time(fly_intervals), scenario.duration_s, steps.size(),
+                   percentile(times, 0.5));
+      std::fflush(stderr);
+    }
   }
+  if (options.progress) std::fprintf(stderr, "\n");
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -21,6 +21,7 @@ namespace wolf {
 struct RunOptions {
   std::string output_path;
   std::uint64_t seed = 0;
+  bool progress = false;  // a progress line on stderr during receding-horizon runs
 };
 
 struct RunReport {
