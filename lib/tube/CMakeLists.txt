@@ -1,0 +1,3 @@
+add_library(wolf_tube src/tightening.cpp)
+target_include_directories(wolf_tube PUBLIC include)
+target_link_libraries(wolf_tube PUBLIC wolf_core)
