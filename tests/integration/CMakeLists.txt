@@ -21,3 +21,8 @@ add_executable(test_receding_horizon test_receding_horizon.cpp)
 target_link_libraries(test_receding_horizon PRIVATE wolf_runner GTest::gtest_main)
 target_compile_definitions(test_receding_horizon PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_receding_horizon DISCOVERY_TIMEOUT 60)
+
+# Regression runs of every shipped scenario against tests/regression/*.h5
+# (regenerate with scripts/regression.sh --update).
+add_test(NAME regression_golden_files
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regression.sh $<TARGET_FILE:wolf>)
