@@ -43,7 +43,8 @@ game:
     g_min: 0.01                   # side-lobe floor, -20 dB
     target_beamwidth_deg: 60.0    # wide telemetry/command antenna
     jammer_beamwidth_deg: 30.0    # directional jamming antenna
-    target_boresight_B: [1.0, 0.0, 0.0]
+    target_boresight_B: [-1.0, 0.0, 0.0]  # antenna on the -x face: the pass then needs attitudes
+                                          # within +-86 deg of N, inside |sigma| <= 1 (planning)
     jammer_boresight_B: [1.0, 0.0, 0.0]
     sigma_r_dB: 20.0              # unjammed link margin S0/N0
     d_eq_m: 300.0                 # jamming power equals the signal's at 300 m, both on boresight
@@ -74,7 +75,7 @@ agents:
     initial_state:
       r_DC_H_m: [0.0, 0.0, 0.0]     # on the chief's orbit
       v_DC_H_m_s: [0.0, 0.0, 0.0]
-      sigma_BN: [0.0, 0.0, 0.4378]  # body x towards the station at t = 0 (94.6 deg about N z)
+      sigma_BN: [0.0, 0.0, -0.3909] # body -x towards the station at t = 0 (-85.4 deg about N z)
       omega_BN_B_rad_s: [0.0, 0.0, 0.005]  # roughly the line-of-sight rate of the pass
     cost:
       - type: control_effort        # 0.5 u' diag(w) u per second

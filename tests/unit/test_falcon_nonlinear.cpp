@@ -281,7 +281,8 @@ TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
     EXPECT_DOUBLE_EQ(it.trust_radius, radius);  // shrinks after every failure
     radius /= settings.scvx.alpha1;
   }
-  EXPECT_NE(r.message.find("iteration limit"), std::string::npos);
+  EXPECT_NE(r.message.find("no step accepted; last: subproblem max_iterations"), std::string::npos)
+      << r.message;
 }
 
 TEST(Scvx, AcceptanceRatioAndTrustRegion) {

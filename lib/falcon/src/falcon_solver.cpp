@@ -1,5 +1,6 @@
 #include "wolf/falcon/falcon_solver.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -174,9 +175,16 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   result.trajectory = reference;
   result.final_infeasibility = evaluator_.infeasibility(reference);
   result.total_time_s = seconds_since(start);
-  if (result.status == FalconStatus::kMaxIterations)
+  const bool none_accepted = std::none_of(result.log.begin(), result.log.end(),
+                                          [](const IterationRecord& r) { return r.accepted; });
+  if (result.status == FalconStatus::kMaxIterations && none_accepted && !result.log.empty()) {
+    result.message = "no step accepted; last: " + result.log.back().event +
+                     " (an initial guess outside a hard constraint, e.g. |sigma| <= 1, makes "
+                     "every subproblem infeasible)";
+  } else if (result.status == FalconStatus::kMaxIterations) {
     result.message = "iteration limit reached (infeasibility " +
                      std::to_string(result.final_infeasibility) + ")";
+  }
   return result;
 }
 
