@@ -188,6 +188,16 @@ void ConvexSubproblem::walk_hessian(double obj_factor, const Vec* lambda, Emit&&
     emit(zeta_var(r), zeta_var(r), obj_factor * w);
 }
 
+// Trust region |z - center|_j <= r scale_j intersected with the box; where the
+// two do not meet, the variable is fixed at the center projected on the box.
+void ConvexSubproblem::trust_box(const Vec& center, const Vec& scale, const Vec& lower,
+                                 const Vec& upper, VecOut lo, VecOut hi) const {
+  lo = lower.cwiseMax(center - radius_ * scale);
+  hi = upper.cwiseMin(center + radius_ * scale);
+  for (Eigen::Index j = 0; j < lo.size(); ++j)
+    if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(center(j), lower(j), upper(j));
+}
+
 void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const {
   xl.setConstant(-kInf);
   xu.setConstant(kInf);
@@ -196,24 +206,12 @@ void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const 
     const int n = layout_.n(i), m = layout_.m(i);
     xl.segment(x_var(i, 0), n) = p.x0;
     xu.segment(x_var(i, 0), n) = p.x0;
-    for (int k = 1; k <= K_; ++k) {
-      const Eigen::VectorXd& xbar = reference_.X[i].col(k);
-      Eigen::VectorXd lo = p.x_lower.cwiseMax(xbar - radius_ * p.state_scale);
-      Eigen::VectorXd hi = p.x_upper.cwiseMin(xbar + radius_ * p.state_scale);
-      for (int j = 0; j < n; ++j)
-        if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(xbar(j), p.x_lower(j), p.x_upper(j));
-      xl.segment(x_var(i, k), n) = lo;
-      xu.segment(x_var(i, k), n) = hi;
-    }
-    for (int k = 0; k < K_; ++k) {
-      const Eigen::VectorXd& ubar = reference_.U[i].col(k);
-      Eigen::VectorXd lo = p.u_lower.cwiseMax(ubar - radius_ * p.control_scale);
-      Eigen::VectorXd hi = p.u_upper.cwiseMin(ubar + radius_ * p.control_scale);
-      for (int j = 0; j < m; ++j)
-        if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(ubar(j), p.u_lower(j), p.u_upper(j));
-      xl.segment(u_var(i, k), m) = lo;
-      xu.segment(u_var(i, k), m) = hi;
-    }
+    for (int k = 1; k <= K_; ++k)
+      trust_box(reference_.X[i].col(k), p.state_scale, p.x_lower, p.x_upper,
+                xl.segment(x_var(i, k), n), xu.segment(x_var(i, k), n));
+    for (int k = 0; k < K_; ++k)
+      trust_box(reference_.U[i].col(k), p.control_scale, p.u_lower, p.u_upper,
+                xl.segment(u_var(i, k), m), xu.segment(u_var(i, k), m));
   }
   xl.tail(evaluator_.inequality_rows()).setZero();
 

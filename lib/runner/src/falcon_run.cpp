@@ -153,18 +153,31 @@ double percentile(std::vector<double> v, double q) {
   return v[lo] + (pos - lo) * (v[hi] - v[lo]);
 }
 
+// Wall times and SCP iteration counts of the steps, for their statistics.
+struct StepStatistics {
+  std::vector<double> times, iterations;
+  int fallbacks = 0;
+  explicit StepStatistics(const std::vector<StepRecord>& steps) {
+    for (const auto& s : steps) {
+      times.push_back(s.wall_time_s);
+      iterations.push_back(s.scp_iterations);
+      fallbacks += s.fallback ? 1 : 0;
+    }
+  }
+};
+
 void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   const std::vector<std::string> columns = {"t_s",         "scp_iterations", "ipopt_iterations",
                                             "wall_time_s", "status",         "fallback"};
   Eigen::MatrixXd m(static_cast<Eigen::Index>(steps.size()), columns.size());
-  std::vector<double> times, iterations;
   for (std::size_t j = 0; j < steps.size(); ++j) {
     const StepRecord& s = steps[j];
     m.row(static_cast<Eigen::Index>(j)) << s.t_s, s.scp_iterations, s.ipopt_iterations,
         s.wall_time_s, static_cast<double>(s.status), s.fallback ? 1.0 : 0.0;
-    times.push_back(s.wall_time_s);
-    iterations.push_back(s.scp_iterations);
   }
+  const StepStatistics stats(steps);
+  const std::vector<double>& times = stats.times;
+  const std::vector<double>& iterations = stats.iterations;
   h5.write_matrix("/solver/steps", m);
   h5.set_attribute("/solver/steps", "columns", columns);
   h5.set_attribute("/solver/steps", "status_names",
@@ -296,8 +309,7 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
     }
     previous = plan;
     if (options.progress) {
-      std::vector<double> times;
-      for (const auto& s : steps) times.push_back(s.wall_time_s);
+      const std::vector<double> times = StepStatistics(steps).times;
       std::fprintf(stderr, "\r  t = %.0f / %.0f s, %zu steps, median step %.3f s",
                    game.time(fly_intervals), scenario.duration_s, steps.size(),
                    percentile(times, 0.5));
@@ -317,19 +329,13 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
         write_constraint_metrics(h5, account_constraints(base, truth));
   };
   write_run_file(options.output_path, record);
-  std::vector<double> times, iterations;
-  int fallbacks = 0;
-  for (const auto& s : steps) {
-    times.push_back(s.wall_time_s);
-    iterations.push_back(s.scp_iterations);
-    fallbacks += s.fallback ? 1 : 0;
-  }
+  const StepStatistics stats(steps);
   char line[512];
   std::snprintf(line, sizeof line,
                 "falcon-rh: %zu steps (look-ahead %.1f s, replan every %.1f s), median %.0f SCP "
                 "iterations, step time median %.3f s, p90 %.3f s, %d fallbacks\n",
-                steps.size(), rh.horizon_s, rh.replan_interval_s, percentile(iterations, 0.5),
-                percentile(times, 0.5), percentile(times, 0.9), fallbacks);
+                steps.size(), rh.horizon_s, rh.replan_interval_s, percentile(stats.iterations, 0.5),
+                percentile(stats.times, 0.5), percentile(stats.times, 0.9), stats.fallbacks);
   const std::string summary = "scenario " + scenario.name + " (mode falcon-rh)\n" + line +
                               truth_summary(built, truth) + metrics_summary + "wrote " +
                               options.output_path + "\n";

@@ -81,6 +81,8 @@ class ConvexSubproblem final : public SparseNlp {
   int xi_var(int i, int k) const { return u_var(i, k) + layout_.m(i); }
   int zeta_var(int row) const { return zeta_offset_ + row; }
   double model_increment(const Vec& z) const;  // L(z) - sum_i J_i(reference)
+  void trust_box(const Vec& center, const Vec& scale, const Vec& lower, const Vec& upper, VecOut lo,
+                 VecOut hi) const;
   // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K).
   Eigen::VectorXd step(const Vec& z, int i, int k) const;
   int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
