@@ -50,7 +50,8 @@ game:
     disk_normal_B: [1.0, 0.0, 0.0]
     eps_ray: 1.0e-3               # regularises rays parallel to the disk
     delta_lambda_m: 0.5           # sigmoid width of "disk in front of the point" [m]
-    delta_R_m: 2.5                # edge softness: sigmoid in (R_B^2 - rho^2) / delta_R^2; wide enough that a shaded wing still feels the way out
+    delta_R_m: 1.2                # edge softness: sigmoid in (R_B^2 - rho^2) / delta_R^2; 9 / 1.44 = 6.25
+                                  # at the centre, so a centred array is fully shaded (kappa 0.998)
     wing_inner_m: 0.5             # wings from 0.5 m to 1.5 m off the body, 1 m wide
     wing_length_m: 1.0
     wing_width_m: 1.0

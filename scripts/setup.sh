@@ -9,7 +9,7 @@ packages=(
   g++ cmake pkg-config clang-format
   libeigen3-dev coinor-libipopt-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libhdf5-dev hdf5-tools libgtest-dev libbenchmark-dev
-  python3-numpy python3-h5py python3-matplotlib
+  python3-numpy python3-h5py python3-matplotlib python3-yaml
 )
 
 missing=()

@@ -26,3 +26,5 @@ gtest_discover_tests(test_receding_horizon DISCOVERY_TIMEOUT 60)
 # (regenerate with scripts/regression.sh --update).
 add_test(NAME regression_golden_files
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regression.sh $<TARGET_FILE:wolf>)
+
+add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${PROJECT_SOURCE_DIR})
