@@ -30,10 +30,12 @@ void add_input_options(CLI::App& cmd, InputOptions& in) {
   cmd.add_option("--config", in.config,
                  "Config YAML file (how it is computed); defaults are those of "
                  "configs/default.yaml");
-  cmd.add_option("--set", in.sets,
-                 "Override a value before validation: key.path=value (YAML value). Paths whose "
-                 "first key is a config section (integrator, output) go to the config, others to "
-                 "the scenario; list elements by index (agents[0]) or name (agents.inspector)");
+  cmd.add_option(
+      "--set", in.sets,
+      "Override a value before validation: key.path=value (YAML value). Paths whose "
+      "first key is a config section (integrator, output, falcon, receding_horizon) go to "
+      "the config, others to "
+      "the scenario; list elements by index (agents[0]) or name (agents.inspector)");
 }
 
 struct LoadedInput {
