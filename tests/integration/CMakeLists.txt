@@ -28,3 +28,7 @@ add_test(NAME regression_golden_files
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/regression.sh $<TARGET_FILE:wolf>)
 
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${PROJECT_SOURCE_DIR})
+
+add_test(NAME montecarlo_campaigns
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_montecarlo.sh $<TARGET_FILE:wolf>
+                 ${PROJECT_SOURCE_DIR})
