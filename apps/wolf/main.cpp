@@ -13,6 +13,7 @@
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/runner/summarize.hpp"
 
 namespace {
 
@@ -101,6 +102,14 @@ int main(int argc, char** argv) {
       app.add_subcommand("validate", "Check a scenario and config; print every located error");
   add_input_options(*validate, validate_in);
 
+  std::vector<std::string> summarize_inputs;
+  bool json = false;
+  CLI::App* summarize = app.add_subcommand(
+      "summarize", "Statistics per mode of result files or campaign manifests (CSV)");
+  summarize->add_option("INPUTS", summarize_inputs, "Result files (.h5) or manifests (.csv)")
+      ->required();
+  summarize->add_flag("--json", json, "Machine-readable output");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -115,6 +124,12 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (summarize->parsed()) {
+      const auto summaries = wolf::summarize_runs(summarize_inputs);
+      std::cout << (json ? wolf::format_summary_json(summaries)
+                         : wolf::format_summary_text(summaries));
+      return 0;
+    }
     if (validate->parsed()) {
       const LoadedInput in = load(validate_in);
       std::cout << validate_in.scenario << ": valid (" << in.scenario.agents.size() << " agents, "

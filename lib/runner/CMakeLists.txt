@@ -1,5 +1,5 @@
 add_library(wolf_runner src/build_agents.cpp src/build_game.cpp src/run_file.cpp
                         src/propagate_run.cpp src/falcon_run.cpp src/space_games.cpp
-                        src/constraint_metrics.cpp)
+                        src/constraint_metrics.cpp src/summarize.cpp)
 target_include_directories(wolf_runner PUBLIC include)
 target_link_libraries(wolf_runner PUBLIC wolf_io wolf_sim wolf_dynamics wolf_falcon)

@@ -54,6 +54,15 @@ for i in range(6):
         assert f.attrs["complete"] == 1
 PY
 
+# The campaign's summary reads the manifest.
+"$wolf" summarize "$work/b/manifest.csv" >"$work/summary.txt" || fail "summarize"
+grep -q "mode falcon: 6 runs, 0 failed" "$work/summary.txt" || fail "summary: $(cat "$work/summary.txt")"
+"$wolf" summarize --json "$work/a/manifest.csv" | /usr/bin/python3 -c "
+import json, sys
+d = json.load(sys.stdin)
+assert d['modes'][0]['mode'] == 'propagate' and d['modes'][0]['runs'] == 4, d
+" || fail "summarize --json"
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures Monte Carlo check(s) failed"
   exit 1

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "wolf/core/error.hpp"
+#include "wolf/core/statistics.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/runner/build_game.hpp"
@@ -143,15 +144,6 @@ struct StepRecord {
   FalconStatus status;
   bool fallback;
 };
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double pos = q * (v.size() - 1);
-  const auto lo = static_cast<std::size_t>(pos);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - lo) * (v[hi] - v[lo]);
-}
 
 // Wall times and SCP iteration counts of the steps, for their statistics.
 struct StepStatistics {

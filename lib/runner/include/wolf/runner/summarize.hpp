@@ -1,0 +1,33 @@
+#pragma once
+// `wolf summarize`: statistics of many result files (a campaign), per mode.
+// Inputs are result files or manifests (scripts/montecarlo.sh's CSV: a run
+// counts as failed unless its status is ok and its file is complete).
+#include <string>
+#include <vector>
+
+#include "wolf/core/statistics.hpp"
+
+namespace wolf {
+
+struct ModeSummary {
+  std::string mode;
+  int runs = 0;                        // including failures
+  int failures = 0;                    // failed, missing or incomplete runs
+  int accounted = 0;                   // completed runs with constraint accounting
+  int violations = 0;                  // of those, runs that violated any constraint
+  Interval violation_ci{0.0, 0.0};     // 95 % Wilson interval of the violation rate
+  std::vector<double> scp_iterations;  // per solve (per step in falcon-rh)
+  std::vector<double> step_times_s;    // per solve (per step in falcon-rh)
+  // Game metrics, one value per completed run.
+  std::vector<double> sinr_min_dB, sinr_mean_dB, final_p_det;
+  std::vector<double> safe_mode_time_s, final_soc, mean_panel_gain;
+  int safe_mode_runs = 0;
+};
+
+// Throws InputError for an input that is neither a readable manifest nor a file name.
+std::vector<ModeSummary> summarize_runs(const std::vector<std::string>& inputs);
+
+std::string format_summary_text(const std::vector<ModeSummary>& summaries);
+std::string format_summary_json(const std::vector<ModeSummary>& summaries);
+
+}  // namespace wolf

@@ -1,0 +1,98 @@
+// `wolf summarize` statistics against hand-computed values on synthetic
+// result files and a manifest with a failed run.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "wolf/core/error.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/runner/summarize.hpp"
+
+namespace wolf {
+namespace {
+
+class Summarize : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / "wolf_summarize_test";
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // A falcon run: constraint table with the given violation flag, SCP
+  // iterations and solve time, and a jamming SINR profile.
+  std::string falcon_file(int index, bool violated, int iterations, double time_s,
+                          const Eigen::VectorXd& sinr_dB, double p_det_final) {
+    const std::string path = (dir_ / ("run_" + std::to_string(index) + ".h5")).string();
+    Hdf5Writer h5(path);
+    h5.set_attribute("/", "mode", std::string("falcon"));
+    h5.set_attribute("/", "complete", static_cast<std::int64_t>(1));
+    Eigen::MatrixXd table(2, 3);
+    table << 5.0, 0.0, NAN, (violated ? -0.2 : 0.1), (violated ? 1.0 : 0.0), 12.0;
+    h5.write_matrix("/metrics/constraints", table);
+    h5.create_group("/solver/summary");
+    h5.set_attribute("/solver/summary", "iterations", static_cast<std::int64_t>(iterations));
+    h5.set_attribute("/solver/summary", "total_time_s", time_s);
+    h5.write_vector("/metrics/jamming/sinr_dB", sinr_dB);
+    Eigen::VectorXd p(sinr_dB.size());
+    p.setLinSpaced(0.0, p_det_final);
+    h5.write_vector("/metrics/jamming/p_det", p);
+    h5.close();
+    return path;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(Summarize, StatisticsMatchHandComputedValues) {
+  const std::string a = falcon_file(0, true, 10, 1.0, Eigen::Vector3d(2.0, 4.0, 6.0), 0.1);
+  const std::string b = falcon_file(1, false, 20, 3.0, Eigen::Vector3d(1.0, 1.0, 1.0), 0.2);
+  const std::string c = falcon_file(2, false, 30, 2.0, Eigen::Vector3d(5.0, 9.0, 10.0), 0.3);
+  const std::string manifest = (dir_ / "manifest.csv").string();
+  std::ofstream(manifest) << "index,seed,mode,status,path,wall_time_s\n"
+                          << "0,7,falcon,ok," << a << ",1.0\n"
+                          << "1,8,falcon,ok," << b << ",1.0\n"
+                          << "2,9,falcon,ok," << c << ",1.0\n"
+                          << "3,10,falcon,failed," << (dir_ / "run_3.h5").string() << ",0.5\n";
+  const std::vector<ModeSummary> s = summarize_runs({manifest});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].mode, "falcon");
+  EXPECT_EQ(s[0].runs, 4);
+  EXPECT_EQ(s[0].failures, 1);
+  EXPECT_EQ(s[0].accounted, 3);
+  EXPECT_EQ(s[0].violations, 1);
+  // Wilson 95 % for 1 of 3: centre (p + z^2/2n) / (1 + z^2/n), by hand 0.0615 .. 0.7923.
+  EXPECT_NEAR(s[0].violation_ci.low, 0.0615, 5e-4);
+  EXPECT_NEAR(s[0].violation_ci.high, 0.7923, 5e-4);
+  EXPECT_DOUBLE_EQ(percentile(s[0].scp_iterations, 0.5), 20.0);
+  EXPECT_DOUBLE_EQ(percentile(s[0].scp_iterations, 0.9), 28.0);  // 20 + 0.8 (30 - 20)
+  EXPECT_DOUBLE_EQ(percentile(s[0].step_times_s, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(percentile(s[0].sinr_min_dB, 0.5), 2.0);   // mins 2, 1, 5
+  EXPECT_DOUBLE_EQ(percentile(s[0].sinr_mean_dB, 0.5), 4.0);  // means 4, 1, 8
+  EXPECT_DOUBLE_EQ(percentile(s[0].final_p_det, 0.5), 0.2);
+  const std::string json = format_summary_json(s);
+  EXPECT_NE(json.find("\"violations\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"failures\": 1"), std::string::npos) << json;
+  EXPECT_NE(format_summary_text(s).find("1 of 3 (33.3 %"), std::string::npos);
+}
+
+TEST_F(Summarize, MissingInputIsAnInputError) {
+  EXPECT_THROW(summarize_runs({(dir_ / "none.h5").string()}), InputError);
+  const std::string bad = (dir_ / "bad.csv").string();
+  std::ofstream(bad) << "not,a,manifest\n";
+  EXPECT_THROW(summarize_runs({bad}), InputError);
+}
+
+TEST(Statistics, PercentileAndWilsonEdgeCases) {
+  EXPECT_DOUBLE_EQ(percentile({3.0, 1.0, 2.0}, 0.5), 2.0);
+  EXPECT_DOUBLE_EQ(percentile({1.0, 2.0}, 0.25), 1.25);
+  EXPECT_TRUE(std::isnan(percentile({}, 0.5)));
+  const Interval none = wilson_interval(0, 50);
+  EXPECT_NEAR(none.low, 0.0, 1e-15);     // zero up to roundoff
+  EXPECT_NEAR(none.high, 0.0714, 5e-4);  // 0 of 50: z^2 / (n + z^2)
+  EXPECT_THROW(wilson_interval(1, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wolf
