@@ -15,7 +15,10 @@ namespace {
 class Summarize : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "wolf_summarize_test";
+    // One folder per test: ctest runs the tests of this file in parallel.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wolf_summarize_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
