@@ -25,23 +25,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Defects and inequality values of a trajectory (nonlinear).
-void nonlinear_residuals(GameEvaluator& ev, const GameTrajectory& z,
-                         std::vector<Eigen::MatrixXd>& defects, Eigen::VectorXd& h) {
-  const Game& game = ev.game();
-  defects.resize(game.players.size());
-  for (int i = 0; i < game.layout.players(); ++i) {
-    defects[i].resize(game.layout.n(i), game.intervals);
-    Eigen::VectorXd g(game.layout.n(i));
-    for (int k = 0; k < game.intervals; ++k) {
-      ev.defect(i, z, k, g);
-      defects[i].col(k) = g;
-    }
-  }
-  h.resize(ev.inequality_rows());
-  for (const auto& b : ev.blocks()) ev.block_value(b, z, h.segment(b.first_row, b.dim));
-}
-
 bool all_finite(const GameTrajectory& z) {
   for (const auto& X : z.X)
     if (!X.allFinite()) return false;
@@ -61,15 +44,17 @@ FalconSolver::FalconSolver(const Game& game, const FalconSettings& settings)
   subproblem_.set_proximal_weight(settings.proximal_weight);
 }
 
-double FalconSolver::merit(const GameTrajectory& candidate, const GameTrajectory& reference,
-                           const PenaltyState& penalty) {
+FalconSolver::Merit FalconSolver::merit(const GameTrajectory& candidate,
+                                        const GameTrajectory& reference,
+                                        const PenaltyState& penalty) {
   double J = 0.0;
   for (int i = 0; i < game_.layout.players(); ++i)
     J += evaluator_.unilateral_cost(i, candidate, reference);
   std::vector<Eigen::MatrixXd> defects;
   Eigen::VectorXd h;
-  nonlinear_residuals(evaluator_, candidate, defects, h);
-  return J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h);
+  evaluator_.residuals(candidate, defects, h);
+  return {J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h),
+          residual_norm(defects, h)};
 }
 
 FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
@@ -122,14 +107,16 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     } else {
       candidate = subproblem_.trajectory(sol.x);
       const double L = subproblem_.model_value(sol.x);
-      const double J_new = all_finite(candidate) ? merit(candidate, reference, penalty) : NAN;
+      const Merit m =
+          all_finite(candidate) ? merit(candidate, reference, penalty) : Merit{NAN, NAN};
+      const double J_new = m.value;
       rec.actual_reduction = J_ref - J_new;
       rec.predicted_reduction = J_ref - L;
       if (!std::isfinite(J_new)) {
         rec.event = "non-finite merit at the candidate";
       } else {
         rec.ratio = acceptance_ratio(rec.actual_reduction, rec.predicted_reduction, J_ref);
-        rec.infeasibility = evaluator_.infeasibility(candidate);
+        rec.infeasibility = m.infeasibility;  // from the residuals the merit just used
         // SCvx* stops on the candidate before the ratio test: once the merit
         // no longer changes, the ratio only measures the subproblem's noise.
         converged = std::abs(rec.actual_reduction) <= s.eps_opt && rec.infeasibility <= s.eps_feas;
@@ -173,7 +160,9 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     result.iterations = it;
   }
   result.trajectory = reference;
-  result.final_infeasibility = evaluator_.infeasibility(reference);
+  // The subproblem is linearised at the final reference: reuse its residuals.
+  result.final_infeasibility =
+      residual_norm(subproblem_.reference_defects(), subproblem_.reference_inequalities());
   result.total_time_s = seconds_since(start);
   const bool none_accepted = std::none_of(result.log.begin(), result.log.end(),
                                           [](const IterationRecord& r) { return r.accepted; });

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wolf/falcon/scvx.hpp"
+
 namespace wolf {
 
 std::vector<InequalityBlock> inequality_blocks(const Game& game) {
@@ -222,22 +224,26 @@ void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& 
   }
 }
 
-double GameEvaluator::infeasibility(const GameTrajectory& z) {
-  double sum = 0.0;
+void GameEvaluator::residuals(const GameTrajectory& z, std::vector<Eigen::MatrixXd>& defects,
+                              Eigen::VectorXd& h) {
+  defects.resize(game_.players.size());
   for (int i = 0; i < game_.layout.players(); ++i) {
+    defects[i].resize(game_.layout.n(i), game_.intervals);
     Eigen::VectorXd g(game_.layout.n(i));
     for (int k = 0; k < game_.intervals; ++k) {
       defect(i, z, k, g);
-      sum += g.squaredNorm();
+      defects[i].col(k) = g;
     }
   }
-  Eigen::VectorXd c;  // not the scratch c_: block_value uses it internally
-  for (const auto& b : blocks_) {
-    c.resize(b.dim);
-    block_value(b, z, c);
-    sum += c.cwiseMax(0.0).squaredNorm();
-  }
-  return std::sqrt(sum);
+  h.resize(rows_);
+  for (const auto& b : blocks_) block_value(b, z, h.segment(b.first_row, b.dim));
+}
+
+double GameEvaluator::infeasibility(const GameTrajectory& z) {
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  residuals(z, defects, h);
+  return residual_norm(defects, h);
 }
 
 }  // namespace wolf

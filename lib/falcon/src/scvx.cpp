@@ -25,6 +25,13 @@ void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& m
   w = std::min(s.beta * w, s.w_max);
 }
 
+double residual_norm(const std::vector<Eigen::MatrixXd>& defects,
+                     const Eigen::VectorXd& inequalities) {
+  double sum = inequalities.cwiseMax(0.0).squaredNorm();
+  for (const auto& g : defects) sum += g.squaredNorm();
+  return std::sqrt(sum);
+}
+
 double penalty_value(const std::vector<Eigen::MatrixXd>& lambda, const Eigen::VectorXd& mu,
                      double w, const std::vector<Eigen::MatrixXd>& defects,
                      const Eigen::VectorXd& inequalities) {

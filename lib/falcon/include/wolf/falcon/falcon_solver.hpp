@@ -70,8 +70,12 @@ class FalconSolver {
   const GameEvaluator& evaluator() const { return evaluator_; }
 
  private:
-  double merit(const GameTrajectory& candidate, const GameTrajectory& reference,
-               const PenaltyState& penalty);
+  struct Merit {
+    double value;          // J(candidate)
+    double infeasibility;  // chi of the same residuals
+  };
+  Merit merit(const GameTrajectory& candidate, const GameTrajectory& reference,
+              const PenaltyState& penalty);
 
   const Game& game_;
   FalconSettings settings_;

@@ -54,7 +54,10 @@ class GameEvaluator {
   void block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c);
   void block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut J);
 
-  // |[g; h+]|_2 over all defects and inequality rows (SCvx* chi).
+  // Every dynamics defect (per player: n_i x K) and inequality row value.
+  void residuals(const GameTrajectory& z, std::vector<Eigen::MatrixXd>& defects,
+                 Eigen::VectorXd& h);
+  // |[g; h+]|_2 of those residuals (SCvx* chi).
   double infeasibility(const GameTrajectory& z);
 
  private:

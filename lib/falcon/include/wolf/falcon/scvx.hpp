@@ -56,6 +56,10 @@ void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& m
                         const std::vector<Eigen::MatrixXd>& defects,
                         const Eigen::VectorXd& inequalities, const ScvxSettings& s);
 
+// chi = |[g; h+]|_2 over all dynamics defects and inequality rows.
+double residual_norm(const std::vector<Eigen::MatrixXd>& defects,
+                     const Eigen::VectorXd& inequalities);
+
 // P(g, h) = lambda'g + (w/2)|g|^2 + mu'h+ + (w/2)|h+|^2.
 double penalty_value(const std::vector<Eigen::MatrixXd>& lambda, const Eigen::VectorXd& mu,
                      double w, const std::vector<Eigen::MatrixXd>& defects,
