@@ -47,9 +47,13 @@ class SquareWave final : public Disturbance {
   double period_;
 };
 
-// Largest |s| / Phi over the run.
-double worst_layer_ratio(const ControlLaw& law, const Disturbance& d,
-                         const SlidingModeController& s_of) {
+// Largest |s| / Phi over the run, and s at the end.
+struct LayerRun {
+  double worst_ratio;
+  double final_s;
+};
+
+LayerRun fly_layer(const ControlLaw& law, const Disturbance& d, const SlidingModeController& s_of) {
   const LinearModel model = make_double_integrator(1);
   Eigen::VectorXd x0(2);
   x0 << kP0 + 0.25, kV0 + 0.05;  // s0 = 0.05 + 0.8 * 0.25 = 0.25 < Phi0
@@ -57,12 +61,12 @@ double worst_layer_ratio(const ControlLaw& law, const Disturbance& d,
   settings.rtol = settings.atol = 1e-10;
   const TruthResult r = simulate_truth({{&model, &law, &d, x0}}, 0.0, 30.0, 0.01, settings);
   EXPECT_EQ(r.status, SimStatus::kSuccess);
-  double worst = 0.0;
-  for (Eigen::Index k = 0; k < r.t_s.size(); ++k)
-    worst = std::max(
-        worst, std::abs(s_of.sliding_variable(r.t_s(k), r.agents[0].x.row(k).transpose())(0)) /
-                   phi(r.t_s(k)));
-  return worst;
+  double worst = 0.0, s = 0.0;
+  for (Eigen::Index k = 0; k < r.t_s.size(); ++k) {
+    s = s_of.sliding_variable(r.t_s(k), r.agents[0].x.row(k).transpose())(0);
+    worst = std::max(worst, std::abs(s) / phi(r.t_s(k)));
+  }
+  return {worst, s};
 }
 
 class ConstantPush final : public Disturbance {
@@ -75,12 +79,14 @@ TEST(SlidingMode, BoundaryLayerIsInvariantUnderBoundedDisturbances) {
   const SlidingModeController controller(model, 0, 1, 1, kLambda, reference());
   const ConstantPush push;
   const SquareWave wave(0.7);
-  EXPECT_LT(worst_layer_ratio(controller, push, controller), 1.0);
-  EXPECT_LT(worst_layer_ratio(controller, wave, controller), 1.0);
+  const LayerRun pushed = fly_layer(controller, push, controller);
+  EXPECT_LT(pushed.worst_ratio, 1.0);
+  EXPECT_LT(fly_layer(controller, wave, controller).worst_ratio, 1.0);
   // Inside the layer s' = d - alpha s: the push settles at s = D / alpha.
-  const double steady = kD / kAlpha;
-  EXPECT_NEAR(worst_layer_ratio(controller, push, controller), 0.25 / kPhi0, 0.02);
-  EXPECT_LT(steady, phi(30.0));
+  // The worst ratio is the start's, s0 / Phi0; afterwards s' = d - alpha s
+  // settles at D / alpha (e^{-15} of the initial error left at 30 s).
+  EXPECT_NEAR(pushed.worst_ratio, 0.25 / kPhi0, 0.02);
+  EXPECT_NEAR(pushed.final_s, kD / kAlpha, 1e-6);
 }
 
 TEST(SlidingMode, WithoutTheControllerTheErrorLeavesTheLayer) {
@@ -88,7 +94,7 @@ TEST(SlidingMode, WithoutTheControllerTheErrorLeavesTheLayer) {
   const SlidingModeController controller(model, 0, 1, 1, kLambda, reference());
   const PiecewiseConstantControl nominal_only(1, {{0.0, 40.0, Eigen::VectorXd::Constant(1, kA)}});
   const ConstantPush push;
-  EXPECT_GT(worst_layer_ratio(nominal_only, push, controller), 10.0);
+  EXPECT_GT(fly_layer(nominal_only, push, controller).worst_ratio, 10.0);
 }
 
 }  // namespace
