@@ -181,6 +181,14 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.set_attribute("/solver/summary", "median_scp_iterations", percentile(iterations, 0.5));
 }
 
+// The game metrics and the constraint accounting of a run; returns their summary lines.
+std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
+                              const PreparedGame& prepared, const TruthResult& truth,
+                              const GameTruthStates& states) {
+  return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
+         write_constraint_metrics(h5, account_constraints(prepared.game, truth));
+}
+
 }  // namespace
 
 RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
@@ -214,12 +222,11 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   FalconRecord falcon{&game, &result, &gaps, inequality_blocks(game)};
-  RunRecord record{&scenario,    &config,  &built,      &truth,
-                   options.seed, "falcon", wall_time_s, &falcon};
+  RunRecord record{&scenario, &config,     &built,  &truth, options.seed,
+                   "falcon",  wall_time_s, &falcon, {}};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    metrics_summary = write_game_metrics(h5, scenario, models, game.layout, truth, truth_states) +
-                      write_constraint_metrics(h5, account_constraints(game, truth));
+    metrics_summary = write_run_metrics(h5, scenario, prepared, truth, truth_states);
   };
   write_run_file(options.output_path, record);
   char tail[256];
@@ -230,10 +237,6 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
       truth_summary(built, truth) + metrics_summary + "wrote " + options.output_path + tail;
   return {summary, wall_time_s};
 }
-
-}  // namespace wolf
-
-namespace wolf {
 
 RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                                const RunOptions& options) {
@@ -312,13 +315,12 @@ RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& c
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RunRecord record{&scenario, &config, &built, &truth, options.seed, "falcon-rh", wall_time_s};
+  RunRecord record{&scenario,   &config,     &built,  &truth, options.seed,
+                   "falcon-rh", wall_time_s, nullptr, {}};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
-    metrics_summary =
-        write_game_metrics(h5, scenario, prepared.models, base.layout, truth, truth_states) +
-        write_constraint_metrics(h5, account_constraints(base, truth));
+    metrics_summary = write_run_metrics(h5, scenario, prepared, truth, truth_states);
   };
   write_run_file(options.output_path, record);
   const StepStatistics stats(steps);

@@ -78,7 +78,8 @@ RunReport run_propagation(const ScenarioSpec& scenario, const ConfigSpec& config
   const TruthResult truth = fly(scenario, config, built, laws, options.seed);
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  RunRecord record{&scenario, &config, &built, &truth, options.seed, "propagate", wall_time_s};
+  RunRecord record{&scenario,   &config,     &built,  &truth, options.seed,
+                   "propagate", wall_time_s, nullptr, {}};
   write_run_file(options.output_path, record);
   const std::string summary = "scenario " + scenario.name + " (mode propagate): " +
                               format("%.1f s simulated\n", scenario.duration_s) +
