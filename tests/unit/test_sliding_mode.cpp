@@ -22,13 +22,29 @@ double phi(double t) {
   return ss + (kPhi0 - ss) * std::exp(-kAlpha * t);
 }
 
-SlidingReference reference() {
-  SlidingReference r;
-  r.state = [](double t, VecOut x) { x << kP0 + kV0 * t + 0.5 * kA * t * t, kV0 + kA * t; };
-  r.control = [](double, VecOut u) { u << kA; };
-  r.tube = [](double t, VecOut p) { p << phi(t); };
-  r.alpha = [](double) { return kAlpha; };
-  return r;
+// Nominal: constant acceleration kA from (kP0, kV0), tube Phi(t), alpha fixed.
+class Nominal final : public TubeReference {
+ public:
+  double sample(double t, VecOut x, VecOut u, VecOut p) const override {
+    x << kP0 + kV0 * t + 0.5 * kA * t * t, kV0 + kA * t;
+    u << kA;
+    p << phi(t);
+    return kAlpha;
+  }
+};
+
+SlidingPairs pair() {
+  SlidingPairs p;
+  p.position = {0};
+  p.velocity = {1};
+  p.lambda = Eigen::VectorXd::Constant(1, kLambda);
+  return p;
+}
+
+double sliding(const SlidingModeController& c, double t, const VecRef& x) {
+  Eigen::VectorXd s(1), p(1);
+  c.sliding_state(t, x, s, p);
+  return s(0);
 }
 
 class SquareWave final : public Disturbance {
@@ -63,7 +79,7 @@ LayerRun fly_layer(const ControlLaw& law, const Disturbance& d, const SlidingMod
   EXPECT_EQ(r.status, SimStatus::kSuccess);
   double worst = 0.0, s = 0.0;
   for (Eigen::Index k = 0; k < r.t_s.size(); ++k) {
-    s = s_of.sliding_variable(r.t_s(k), r.agents[0].x.row(k).transpose())(0);
+    s = sliding(s_of, r.t_s(k), r.agents[0].x.row(k).transpose());
     worst = std::max(worst, std::abs(s) / phi(r.t_s(k)));
   }
   return {worst, s};
@@ -76,7 +92,8 @@ class ConstantPush final : public Disturbance {
 
 TEST(SlidingMode, BoundaryLayerIsInvariantUnderBoundedDisturbances) {
   const LinearModel model = make_double_integrator(1);
-  const SlidingModeController controller(model, 0, 1, 1, kLambda, reference());
+  const Nominal nominal;
+  const SlidingModeController controller(model, pair(), nominal);
   const ConstantPush push;
   const SquareWave wave(0.7);
   const LayerRun pushed = fly_layer(controller, push, controller);
@@ -91,7 +108,8 @@ TEST(SlidingMode, BoundaryLayerIsInvariantUnderBoundedDisturbances) {
 
 TEST(SlidingMode, WithoutTheControllerTheErrorLeavesTheLayer) {
   const LinearModel model = make_double_integrator(1);
-  const SlidingModeController controller(model, 0, 1, 1, kLambda, reference());
+  const Nominal nominal;
+  const SlidingModeController controller(model, pair(), nominal);
   const PiecewiseConstantControl nominal_only(1, {{0.0, 40.0, Eigen::VectorXd::Constant(1, kA)}});
   const ConstantPush push;
   EXPECT_GT(fly_layer(nominal_only, push, controller).worst_ratio, 10.0);

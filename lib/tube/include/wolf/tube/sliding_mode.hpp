@@ -1,51 +1,59 @@
 #pragma once
-// Sliding-mode ancillary controller of dynamic tube MPC (the paper, after
-// Lopez, Slotine & How 2019), for agents whose state holds position and
-// velocity pairs (p_j, v_j = p_j') with a control-affine, invertible
-// acceleration a = a0(t, x) + B_a u.
+// Sliding-mode ancillary controller of dynamic tube MPC (the paper's
+// "Dynamic Tube Model Predictive Control", after Lopez, Slotine & How 2019),
+// evaluated on the true state inside the truth simulation.
 //
-// Per pair: s_j = v~_j + lambda p~_j, the error from the nominal x*(t). The
-// law applied on the true state is
-//   u = u* + B_a^-1 [ -(a0(x) - a0(x*)) - lambda v~ - (alpha Phi) sat(s / Phi) ],
-// so that inside the boundary layer s' = d - alpha s for a disturbance d in
-// the span of B_a: with the tube Phi' = -alpha Phi + D + eta the layer
-// |s_j| <= Phi_j is invariant for |d_j| <= D (no model error, Delta = 0).
-#include <functional>
+// Per sliding pair j (tube_model.hpp) s_j = v~_j + lambda_j p~_j, the error
+// from the nominal x*(t). With the pair rates p' = P(x) and the free
+// accelerations v' = a0(x) + B_a u (control-affine, B_a square, invertible
+// and constant), the law
+//   u = u* + B_a^-1 [ -(a0(x) - a0(x*)) - lambda o (P(x) - P(x*))
+//                     - alpha Phi o sat(s / Phi) ]
+// gives s' = B_a d - alpha Phi o sat(s / Phi) for a disturbance d added to
+// the control: inside the layer s' = B_a d - alpha s, and on its boundary
+// s' <= D - alpha Phi < Phi' (Phi' = -alpha Phi + D + eta, eta > 0), so the
+// layer |s_j| <= Phi_j is invariant (no model error).
 #include <vector>
 
 #include "wolf/dynamics/model.hpp"
 #include "wolf/sim/control_law.hpp"
+#include "wolf/tube/tube_model.hpp"
 
 namespace wolf {
 
-struct SlidingReference {
-  std::function<void(double t, VecOut x_star)> state;    // nominal state x*(t)
-  std::function<void(double t, VecOut u_star)> control;  // nominal control u*(t)
-  std::function<void(double t, VecOut phi)> tube;        // Phi_j(t) > 0 per pair
-  std::function<double(double t)> alpha;                 // cutoff frequency alpha(t) > 0
+// The nominal the controller tracks: state, control and tube at time t.
+class TubeReference {
+ public:
+  virtual ~TubeReference() = default;
+  // x_star (n), u_star (m), phi (pairs) assigned; returns alpha(t) > 0.
+  virtual double sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const = 0;
+  // Times where u* jumps (the plan's knots).
+  virtual std::vector<double> breakpoints() const { return {}; }
 };
 
 class SlidingModeController final : public ControlLaw {
  public:
-  // position_offset / velocity_offset: the pairs' blocks in the state; the
-  // acceleration's control matrix must be square (dim x m) and invertible.
-  SlidingModeController(const DynamicsModel& model, int position_offset, int velocity_offset,
-                        int dim, double lambda, SlidingReference reference);
+  // Throws std::invalid_argument unless there is one pair per control and
+  // B_a (the velocity rows of df/du) is invertible.
+  SlidingModeController(const DynamicsModel& model, SlidingPairs pairs,
+                        const TubeReference& reference);
 
   int control_dim() const override { return model_.control_dim(); }
   void control(double t, const VecRef& x, VecOut u) const override;
+  std::vector<double> breakpoints() const override { return reference_.breakpoints(); }
 
-  // s(t, x) for the pairs.
-  Eigen::VectorXd sliding_variable(double t, const VecRef& x) const;
+  // s(t, x) and Phi(t) for the pairs (the tube's utilisation is |s| / Phi).
+  void sliding_state(double t, const VecRef& x, VecOut s, VecOut phi) const;
 
  private:
-  void acceleration_free(double t, const VecRef& x, VecOut a) const;  // a0 = a(x, u = 0)
+  Eigen::VectorXd sliding_error(const VecRef& x) const;  // s against x_star_
+  // Pair rates P and free accelerations a0 = v'(x, u = 0).
+  void free_rates(double t, const VecRef& x, Eigen::VectorXd& p_rate, Eigen::VectorXd& a0) const;
 
   const DynamicsModel& model_;
-  int p_, v_, dim_;
-  double lambda_;
-  SlidingReference ref_;
-  Eigen::MatrixXd B_a_inv_;  // from the model's Jacobian at u = 0 (constant for control-affine)
+  SlidingPairs pairs_;
+  const TubeReference& reference_;
+  Eigen::MatrixXd B_a_inv_;
   mutable Eigen::VectorXd x_star_, u_star_, phi_, xdot_, zero_u_;
 };
 

@@ -1,0 +1,62 @@
+#pragma once
+// The constraints WOLF adds to a game whose players carry dynamic tubes
+// (tube_model.hpp): every constraint tightened by the paper's theorem
+// (tightening.hpp) with gamma read from the tube states, and the control
+// bounds tightened by the ancillary controller's worst correction.
+#include <memory>
+#include <vector>
+
+#include "wolf/game/game.hpp"
+#include "wolf/tube/tube_model.hpp"
+
+namespace wolf {
+
+// Where one player's blocks sit in the joint stage vector w.
+struct PlayerTube {
+  int x_offset = 0;      // the player's core state
+  int u_offset = 0;      // the player's core control
+  int phi_offset = 0;    // its Phi block
+  int alpha_offset = 0;  // its alpha
+  std::shared_ptr<const TubeBounds> bounds;
+};
+
+// Row r: c_r(w) + |grad c_r(w)|' gamma(w) + (H_max / 2) |gamma(w)|^2, the
+// gradient over every player's core states and applied controls. Its exact
+// Jacobian needs grad(|grad c_r|' gamma) = Hess c_r (sign(grad c_r) o gamma)
+// (gamma held), taken by a central difference of the inner Jacobian along
+// that direction; the rest is analytic.
+class TightenedConstraint final : public ConstraintFunction {
+ public:
+  TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
+                      std::vector<PlayerTube> tubes, double hessian_bound);
+  int dim() const override { return inner_->dim(); }
+  void value(double t, const VecRef& w, VecOut c) const override;
+  void jacobian(double t, const VecRef& w, MatOut J) const override;
+
+  // gamma over w (zero outside the core blocks) and d gamma / dw.
+  void deviation(const VecRef& w, Eigen::VectorXd& gamma, Eigen::MatrixXd* dgamma_dw) const;
+
+ private:
+  std::shared_ptr<const ConstraintFunction> inner_;
+  std::vector<PlayerTube> tubes_;
+  double hessian_bound_;
+};
+
+// Rows, one per control norm bound |u_b| <= max_b of the player:
+//   sqrt(|u_b|^2 + eps_b^2) + |du_b(Phi, alpha)| - max_b <= 0,
+// du the ancillary controller's worst correction, so that the applied
+// control u* + du stays within the bound. eps_b = 1e-3 max_b smooths the
+// origin, where the row is far from active.
+class AncillaryAuthority final : public ConstraintFunction {
+ public:
+  AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds);
+  int dim() const override { return static_cast<int>(bounds_.size()); }
+  void value(double t, const VecRef& w, VecOut c) const override;
+  void jacobian(double t, const VecRef& w, MatOut J) const override;
+
+ private:
+  PlayerTube tube_;
+  std::vector<NormBound> bounds_;  // offsets within the player's core control
+};
+
+}  // namespace wolf

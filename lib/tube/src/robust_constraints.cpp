@@ -1,0 +1,127 @@
+#include "wolf/tube/robust_constraints.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wolf {
+namespace {
+
+double sign(double x) {
+  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+}
+
+}  // namespace
+
+TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
+                                         std::vector<PlayerTube> tubes, double hessian_bound)
+    : inner_(std::move(inner)), tubes_(std::move(tubes)), hessian_bound_(hessian_bound) {
+  if (!(hessian_bound >= 0.0)) throw std::invalid_argument("H_max must be >= 0");
+}
+
+void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
+                                    Eigen::MatrixXd* dgamma_dw) const {
+  gamma = Eigen::VectorXd::Zero(w.size());
+  if (dgamma_dw) *dgamma_dw = Eigen::MatrixXd::Zero(w.size(), w.size());
+  for (const PlayerTube& p : tubes_) {
+    const TubeBounds& b = *p.bounds;
+    const int n = b.state_dim(), m = b.control_dim(), q = b.pairs();
+    const Eigen::VectorXd phi = w.segment(p.phi_offset, q);
+    const double alpha = w(p.alpha_offset);
+    Eigen::VectorXd g(n + m);
+    b.deviation(phi, alpha, g);
+    gamma.segment(p.x_offset, n) = g.head(n);
+    gamma.segment(p.u_offset, m) = g.tail(m);
+    if (!dgamma_dw) continue;
+    Eigen::MatrixXd dg(n + m, q + 1);
+    b.deviation_jacobian(phi, alpha, dg);
+    for (const auto& [row, rows, from] :
+         {std::tuple{p.x_offset, n, 0}, std::tuple{p.u_offset, m, n}}) {
+      dgamma_dw->block(row, p.phi_offset, rows, q) = dg.block(from, 0, rows, q);
+      dgamma_dw->block(row, p.alpha_offset, rows, 1) = dg.block(from, q, rows, 1);
+    }
+  }
+}
+
+void TightenedConstraint::value(double t, const VecRef& w, VecOut c) const {
+  const int d = dim();
+  Eigen::MatrixXd J(d, w.size());
+  inner_->value(t, w, c);
+  inner_->jacobian(t, w, J);
+  Eigen::VectorXd gamma;
+  deviation(w, gamma, nullptr);
+  c += J.cwiseAbs() * gamma;
+  c.array() += 0.5 * hessian_bound_ * gamma.squaredNorm();
+}
+
+void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
+  const int d = dim();
+  const Eigen::Index nw = w.size();
+  Eigen::MatrixXd J_inner(d, nw), J_plus(d, nw), J_minus(d, nw), dgamma;
+  Eigen::VectorXd gamma;
+  inner_->jacobian(t, w, J_inner);
+  deviation(w, gamma, &dgamma);
+  for (int r = 0; r < d; ++r) {
+    const Eigen::VectorXd direction =
+        J_inner.row(r).unaryExpr(&sign).transpose().cwiseProduct(gamma);
+    Eigen::RowVectorXd curvature = Eigen::RowVectorXd::Zero(nw);
+    const double size = direction.lpNorm<Eigen::Infinity>();
+    if (size > 0.0) {
+      // Central difference of grad c_r along the direction; the step moves w
+      // by ~1e-6 of its scale.
+      const double h = 1e-6 * std::max(1.0, w.lpNorm<Eigen::Infinity>()) / size;
+      inner_->jacobian(t, w + h * direction, J_plus);
+      inner_->jacobian(t, w - h * direction, J_minus);
+      curvature = (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
+    }
+    J.row(r) = J_inner.row(r) + curvature + J_inner.row(r).cwiseAbs() * dgamma +
+               hessian_bound_ * gamma.transpose() * dgamma;
+  }
+}
+
+AncillaryAuthority::AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds)
+    : tube_(std::move(tube)), bounds_(std::move(control_bounds)) {
+  for (const NormBound& b : bounds_)
+    if (!(b.max > 0.0) || b.offset + b.size > tube_.bounds->control_dim())
+      throw std::invalid_argument("authority bound outside the player's controls");
+}
+
+void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
+  const TubeBounds& tb = *tube_.bounds;
+  Eigen::VectorXd du(tb.control_dim());
+  tb.correction(w.segment(tube_.phi_offset, tb.pairs()), w(tube_.alpha_offset), du);
+  for (std::size_t r = 0; r < bounds_.size(); ++r) {
+    const NormBound& b = bounds_[r];
+    const double eps = 1e-3 * b.max;
+    const double u2 = w.segment(tube_.u_offset + b.offset, b.size).squaredNorm();
+    c(static_cast<Eigen::Index>(r)) =
+        std::sqrt(u2 + eps * eps) + du.segment(b.offset, b.size).norm() - b.max;
+  }
+}
+
+void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
+  const TubeBounds& tb = *tube_.bounds;
+  const int q = tb.pairs();
+  const Eigen::VectorXd phi = w.segment(tube_.phi_offset, q);
+  const double alpha = w(tube_.alpha_offset);
+  Eigen::VectorXd du(tb.control_dim());
+  Eigen::MatrixXd ddu(tb.control_dim(), q + 1);
+  tb.correction(phi, alpha, du);
+  tb.correction_jacobian(phi, alpha, ddu);
+  J.setZero();
+  for (std::size_t r = 0; r < bounds_.size(); ++r) {
+    const NormBound& b = bounds_[r];
+    const auto row = static_cast<Eigen::Index>(r);
+    const double eps = 1e-3 * b.max;
+    const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
+    J.block(row, tube_.u_offset + b.offset, 1, b.size) =
+        u.transpose() / std::sqrt(u.squaredNorm() + eps * eps);
+    const Eigen::VectorXd du_b = du.segment(b.offset, b.size);
+    const double norm = du_b.norm();
+    if (norm == 0.0) continue;
+    const Eigen::RowVectorXd d_norm = du_b.transpose() * ddu.middleRows(b.offset, b.size) / norm;
+    J.block(row, tube_.phi_offset, 1, q) = d_norm.head(q);
+    J(row, tube_.alpha_offset) = d_norm(q);
+  }
+}
+
+}  // namespace wolf

@@ -1,0 +1,253 @@
+// Dynamic tubes as planning states: the tube model's Jacobians, the error and
+// correction bounds against the sliding controller itself (sampled states in
+// the boundary layer), and the WOLF constraints (tightened keep-out,
+// ancillary authority): Jacobians against central differences, and the
+// tightened keep-out's robustness against sampled deviations.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../support/finite_difference.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/game/keep_out.hpp"
+#include "wolf/tube/robust_constraints.hpp"
+#include "wolf/tube/sliding_mode.hpp"
+#include "wolf/tube/tightening.hpp"
+
+namespace wolf {
+namespace {
+
+constexpr double kLambdaT = 0.5, kLambdaR = 0.5;
+
+ChiefOrbit leo_chief() {
+  KeplerElements e;
+  e.semi_major_axis_m = 6878137.0;
+  e.eccentricity = 0.001;
+  e.inclination_rad = 0.9;
+  return ChiefOrbit(e);
+}
+
+std::shared_ptr<const DynamicsModel> spacecraft(const ChiefOrbit& chief) {
+  SpacecraftParameters p;
+  p.mass_kg = 100.0;
+  p.inertia_kg_m2 = Eigen::Vector3d(10.0, 12.0, 8.0).asDiagonal();
+  return make_spacecraft_model(chief, p);
+}
+
+TubeParameters tube_parameters() {
+  TubeParameters t;
+  t.disturbance_bound = (Eigen::VectorXd(6) << 3e-4, 3e-4, 3e-4, 4e-4, 4e-4, 4e-4).finished();
+  t.model_error_bound = Eigen::VectorXd::Constant(6, 1e-5);
+  t.eta = Eigen::VectorXd::Constant(6, 1e-5);
+  t.alpha_min = 0.05;
+  t.alpha_max = 0.5;
+  t.v_max = 0.01;
+  return t;
+}
+
+VectorLayout phi_layout() {
+  return VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
+}
+
+Eigen::VectorXd spacecraft_state() {
+  Eigen::VectorXd x(12);
+  x << 40.0, -25.0, 10.0, 0.02, -0.01, 0.005, 0.1, -0.2, 0.05, 1e-3, -2e-3, 5e-4;
+  return x;
+}
+
+TEST(TubeModel, JacobiansMatchCentralDifferences) {
+  const ChiefOrbit chief = leo_chief();
+  const TubeModel model(spacecraft(chief), tube_parameters(), phi_layout());
+  ASSERT_EQ(model.state_dim(), 19);
+  ASSERT_EQ(model.control_dim(), 7);
+  Eigen::VectorXd x(19), u(7);
+  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2;
+  u << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.004;
+  Eigen::MatrixXd A(19, 19), B(19, 7);
+  model.jacobians(100.0, x, u, A, B);
+  auto f_x = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd d(19);
+    model.dynamics(100.0, y, u, d);
+    return d;
+  };
+  auto f_u = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd d(19);
+    model.dynamics(100.0, x, v, d);
+    return d;
+  };
+  EXPECT_LE(test::worst_excess(A, test::central_difference(f_x, x), 1e-10, 1e-6), 0.0);
+  EXPECT_LE(test::worst_excess(B, test::central_difference(f_u, u), 1e-10, 1e-6), 0.0);
+  // Phi' = -alpha Phi + Delta + D + eta, alpha' = v.
+  Eigen::VectorXd xdot(19);
+  model.dynamics(0.0, x, u, xdot);
+  EXPECT_NEAR(xdot(12), -0.2 * 2e-3 + 1e-5 + 3e-4 + 1e-5, 1e-15);
+  EXPECT_DOUBLE_EQ(xdot(18), 0.004);
+}
+
+// A fixed nominal (state, control, tube) for the controller.
+class FixedNominal final : public TubeReference {
+ public:
+  FixedNominal(Eigen::VectorXd x, Eigen::VectorXd u, Eigen::VectorXd phi, double alpha)
+      : x_(std::move(x)), u_(std::move(u)), phi_(std::move(phi)), alpha_(alpha) {}
+  double sample(double, VecOut x, VecOut u, VecOut phi) const override {
+    x = x_;
+    u = u_;
+    phi = phi_;
+    return alpha_;
+  }
+
+ private:
+  Eigen::VectorXd x_, u_, phi_;
+  double alpha_;
+};
+
+TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
+  const ChiefOrbit chief = leo_chief();
+  const auto model = spacecraft(chief);
+  const SlidingPairs pairs = spacecraft_pairs(kLambdaT, kLambdaR);
+  const Eigen::VectorXd x_star = spacecraft_state();
+  const TubeBounds bounds(*model, pairs, x_star, 1.5, Eigen::VectorXd::Zero(6));
+  Eigen::VectorXd phi(6);
+  phi << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const double alpha : {0.05, 0.2, 0.5}) {
+    const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
+    const SlidingModeController controller(*model, pairs, nominal);
+    Eigen::VectorXd du_bound(6), gamma(18);
+    bounds.correction(phi, alpha, du_bound);
+    bounds.deviation(phi, alpha, gamma);
+    double worst_ratio = 0.0;
+    for (int trial = 0; trial < 2000; ++trial) {
+      // A state in the layer: |s_j| <= Phi_j and |p~_j| <= Phi_j / lambda_j.
+      Eigen::VectorXd x = x_star;
+      for (int j = 0; j < 6; ++j) {
+        const double s = phi(j) * unit(rng);
+        const double p_err = phi(j) / pairs.lambda(j) * unit(rng);
+        x(pairs.position[j]) += p_err;
+        x(pairs.velocity[j]) += s - pairs.lambda(j) * p_err;
+      }
+      const Eigen::VectorXd err = (x - x_star).cwiseAbs();
+      ASSERT_LE(((err - gamma.head(12)).array()).maxCoeff(), 1e-15);
+      Eigen::VectorXd u(6);
+      controller.control(0.0, x, u);
+      worst_ratio = std::max(worst_ratio, u.cwiseAbs().cwiseQuotient(du_bound).maxCoeff());
+    }
+    EXPECT_LE(worst_ratio, 1.0) << "alpha " << alpha;
+    // Not vacuous: the bound is within a factor of a few of what is reached.
+    EXPECT_GT(worst_ratio, 0.25) << "alpha " << alpha;
+  }
+}
+
+TEST(TubeBounds, DerivativesMatchCentralDifferences) {
+  const ChiefOrbit chief = leo_chief();
+  const auto model = spacecraft(chief);
+  const TubeBounds bounds(*model, spacecraft_pairs(kLambdaT, kLambdaR), spacecraft_state(), 1.5,
+                          Eigen::VectorXd::Constant(6, 0.01));
+  Eigen::VectorXd z(7);
+  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2;
+  auto gamma_of = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd g(18);
+    bounds.deviation(y.head(6), y(6), g);
+    return g;
+  };
+  Eigen::MatrixXd J(18, 7);
+  bounds.deviation_jacobian(z.head(6), z(6), J);
+  EXPECT_LE(test::worst_excess(J, test::central_difference(gamma_of, z, 1e-4), 1e-9, 1e-6), 0.0);
+}
+
+// Two tube spacecraft and the keep-out between them, on the joint stage vector.
+struct TwoPlayers {
+  ChiefOrbit chief = leo_chief();
+  std::vector<Player> players;
+  JointLayout layout;
+  std::vector<PlayerTube> tubes;
+  TwoPlayers() {
+    for (int i = 0; i < 2; ++i) {
+      Player p;
+      p.model = std::make_shared<TubeModel>(spacecraft(chief), tube_parameters(), phi_layout());
+      players.push_back(p);
+    }
+    layout = JointLayout(players);
+    for (int i = 0; i < 2; ++i)
+      tubes.push_back({layout.x_offset(i), layout.w_u_offset(i), layout.x_offset(i) + 12,
+                       layout.x_offset(i) + 18,
+                       std::make_shared<TubeBounds>(
+                           *spacecraft(chief), spacecraft_pairs(kLambdaT, kLambdaR),
+                           spacecraft_state(), 1.5, Eigen::VectorXd::Constant(6, 0.01))});
+  }
+  Eigen::VectorXd stage(const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) const {
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(layout.nw());
+    for (int i = 0; i < 2; ++i) {
+      const int x = layout.x_offset(i);
+      w.segment(x, 12) = spacecraft_state();
+      w.segment<3>(x) = i == 0 ? r_a : r_b;
+      w.segment(x + 12, 6) << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
+      w(x + 18) = 0.1 + 0.05 * i;
+      w.segment(layout.w_u_offset(i), 7) << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.0;
+    }
+    return w;
+  }
+};
+
+TEST(RobustConstraints, JacobiansMatchCentralDifferences) {
+  const TwoPlayers g;
+  const auto keep_out = std::make_shared<KeepOutConstraint>(g.layout, 0, 0, 1, 0, 3, 5.0);
+  const TightenedConstraint tightened(keep_out, g.tubes, keep_out_hessian_bound(2.5));
+  const AncillaryAuthority authority(g.tubes[0], {{0, 3, 1.0}, {3, 3, 0.1}});
+  const Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
+  for (const ConstraintFunction* c :
+       std::initializer_list<const ConstraintFunction*>{&tightened, &authority}) {
+    Eigen::MatrixXd J(c->dim(), w.size());
+    c->jacobian(0.0, w, J);
+    auto value = [&](const Eigen::VectorXd& y) {
+      Eigen::VectorXd v(c->dim());
+      c->value(0.0, y, v);
+      return v;
+    };
+    EXPECT_LE(test::worst_excess(J, test::central_difference(value, w), 1e-7, 1e-5), 0.0)
+        << J << "\n\n"
+        << test::central_difference(value, w);
+  }
+}
+
+TEST(RobustConstraints, TightenedKeepOutHoldsForEverySampledDeviation) {
+  const TwoPlayers g;
+  constexpr double kRadius = 5.0;
+  const auto keep_out = std::make_shared<KeepOutConstraint>(g.layout, 0, 0, 1, 0, 3, kRadius);
+  const double H_max = keep_out_hessian_bound(kRadius / 2.0);
+  const TightenedConstraint tightened(keep_out, g.tubes, H_max);
+  // Place b on the tightened boundary along a direction off the axes.
+  const Eigen::Vector3d r_a(10.0, 3.0, -2.0), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
+  auto tight_at = [&](double d) {
+    Eigen::VectorXd c(1);
+    tightened.value(0.0, g.stage(r_a, r_a + d * dir), c);
+    return c(0);
+  };
+  double lo = kRadius, hi = 2.0 * kRadius;
+  for (int i = 0; i < 60; ++i) (tight_at(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+  const Eigen::VectorXd w = g.stage(r_a, r_a + hi * dir);
+  Eigen::VectorXd gamma;
+  tightened.deviation(w, gamma, nullptr);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst = -1e9;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Eigen::VectorXd dw(w.size());
+    for (Eigen::Index j = 0; j < dw.size(); ++j)
+      dw(j) = gamma(j) * (trial % 2 ? unit(rng) : (unit(rng) > 0 ? 1.0 : -1.0));
+    Eigen::VectorXd c(1);
+    keep_out->value(0.0, w + dw, c);
+    worst = std::max(worst, c(0));
+  }
+  EXPECT_LE(worst, 0.0);
+  // The keep-out is concave (c = r - |d|), so its linear term is exact up to
+  // curvature: the gradient's corner reaches the boundary less the Hessian
+  // term (H_max / 2) |gamma|^2, which sums over every component of psi
+  // (states and controls of both players) as the theorem does.
+  const double hessian_term = 0.5 * H_max * gamma.squaredNorm();
+  EXPECT_NEAR(worst, -hessian_term, 1e-2) << "Hessian term " << hessian_term;
+}
+
+}  // namespace
+}  // namespace wolf
