@@ -72,3 +72,43 @@ receding_horizon:
   # fallback in /solver/steps).
   horizon_s: 30.0            # the paper's look-ahead
   replan_interval_s: 10.0
+
+wolf:
+  # --mode wolf (the default for scenarios with a game): the receding-horizon
+  # loop above on WOLF's tube game. Every player gets per sliding pair j
+  # (position-like p_j with velocity-like v_j: r with v, sigma_BN with
+  # omega_BN_B) a boundary layer |s_j| <= Phi_j, s_j = v~_j + lambda p~_j,
+  # planned with the trajectory: Phi' = -alpha Phi + D(u*) + eta, alpha' = v.
+  # D bounds the truth disturbance (scenario 'disturbance': a fraction of the
+  # applied control). The sliding-mode ancillary controller keeps the true
+  # error in the layer; gamma = Phi / alpha bounds the position-like errors
+  # (2 Phi the velocity-like ones), and every constraint is tightened by
+  #   C + |grad C|' gamma + (1/2) sum_j h_j gamma_j^2 <= 0,
+  # the control bounds by the controller's worst correction.
+  lambda_translation_1_s: 0.1   # sliding slopes [1/s]
+  lambda_rotation_1_s: 0.1
+  # Cutoff frequency bounds [1/s]: alpha_max must not exceed the lambdas
+  # (gamma = Phi / alpha is then an upper bound) and alpha_max * game.dt_s
+  # must not exceed 1 (the tube's RK4 step stays accurate).
+  alpha_min_1_s: 0.01
+  alpha_max_1_s: 0.1
+  alpha_initial_1_s: 0.1        # at the first plan; later plans carry it on
+  v_max_1_s2: 1.0e-3            # |alpha'| bound
+  # Layer width at the start of every plan (the error is zero there, each
+  # plan starting at the measured state) [m/s, rad/s]; at least eta / alpha_max.
+  phi_initial_translation_m_s: 1.0e-4
+  phi_initial_rotation_rad_s: 1.0e-4
+  # eta: the layer's attraction margin [m/s^2, rad/s^2] (> 0: strict invariance).
+  eta_translation_m_s2: 1.0e-6
+  eta_rotation_rad_s2: 1.0e-6
+  v_weight: 1.0                 # cost 0.5 v_weight v^2 per second on the tube control
+  # The controller's correction bound uses the pair dynamics' Jacobian at each
+  # agent's initial state, times this margin (>= 1) for its variation.
+  coupling_margin: 1.5
+  # Hessian bounds per constraint name: a number (H_max on every component,
+  # the paper's theorem) or a map of PLAYER.BLOCK: h with 'other' for the
+  # rest (a diagonal bound diag(h) >= Hess C). Keep-outs have a computed
+  # bound (2 / (radius / 2), valid while each position bound stays below a
+  # quarter of the radius); every other constraint needs an entry here
+  # (configs/space_games.yaml has the jamming game's detection budget).
+  hessian_bounds: {}

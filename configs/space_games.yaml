@@ -10,3 +10,23 @@ falcon:
   # feasible from the start.
   w_init: 1.0e4
   max_iterations: 300
+
+wolf:
+  hessian_bounds:
+    # Diagonal bound diag(h) >= Hess of the jammer's detection rate (per
+    # second) around the nominal, by Gershgorin row sums, valid while the
+    # separation stays above 100 m (the jamming game is played at 290-410 m:
+    # /metrics/jamming/range_m shows it); every block the rate does not read is 0.
+    # rate = k_rf d_ref^2 g_JT / d^2 + k_thr |F / m|_eps (scenarios/jamming.yaml)
+    detection_budget:
+      # k_thr / (m^2 eps_a) = 1 / (1e4 * 1e-4): the smoothed thrust norm's curvature.
+      jammer.thrust_H_N: 1.0
+      # Gain curvature |g_theta_theta| <= 1.74 beta (beta = 20.6 for 30 deg)
+      # times 16 (theta ~ 4 |sigma|) times k_rf d_ref^2 / d^2 = 0.01 at 100 m,
+      # plus the pointing-range cross terms: 6.5, rounded up.
+      jammer.sigma_BN: 10.0
+      # Range and line-of-sight curvature (6 k d_ref^2 / d^4 + |g_tt| / d^2)
+      # plus the cross terms with the jammer's attitude: 0.5, rounded up.
+      jammer.r_DC_H_m: 1.0
+      target.r_DC_H_m: 1.0
+      other: 0.0

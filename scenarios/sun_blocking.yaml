@@ -29,7 +29,7 @@ chief:
   true_anomaly_deg: 0.0
 
 game:
-  dt_s: 30.0                      # 95 intervals; dodges take minutes at mN-level thrust
+  dt_s: 10.0                      # the 30 s look-ahead in 3 knots; alpha_max dt <= 1 for the tubes
   continuous_time_eps: 1.0e-3
   continuous_time_substeps: 2
   constraints:

@@ -79,11 +79,11 @@ int main(int argc, char** argv) {
   std::string output;
   std::uint64_t seed = 0;
   bool quiet = false;
-  std::string mode = "propagate";
+  std::string mode;
   CLI::App* run = app.add_subcommand(
       "run",
-      "Run a scenario: propagate every agent's scripted controls through the truth "
-      "simulation and write an HDF5 result file");
+      "Run a scenario (a game with WOLF by default, scripted controls otherwise) through the "
+      "truth simulation and write an HDF5 result file");
   add_input_options(*run, run_in);
   run->add_option("-o,--output", output, "Result file (HDF5); default: <scenario stem>.h5");
   run->add_option("--seed", seed,
@@ -91,11 +91,13 @@ int main(int argc, char** argv) {
                   "(default 0)");
   run->add_flag("--quiet", quiet, "Print nothing but errors");
   run->add_option("--mode", mode,
-                  "propagate: fly the scripted schedules (default); falcon: solve the scenario's "
-                  "game once over its duration (open-loop generalized Nash equilibrium) and fly "
-                  "the plan; falcon-rh: solve it in a receding-horizon loop from the measured "
-                  "truth state (config section receding_horizon)")
-      ->check(CLI::IsMember({"propagate", "falcon", "falcon-rh"}));
+                  "wolf (default for scenarios with a game): receding-horizon FALCON with "
+                  "dynamic tubes, tightened constraints and the sliding-mode ancillary "
+                  "controller (config sections receding_horizon, wolf); falcon: solve the game "
+                  "once over its duration (open-loop generalized Nash equilibrium) and fly the "
+                  "plan; falcon-rh: the receding-horizon loop without tubes or feedback; "
+                  "propagate (default without a game): fly the scripted schedules")
+      ->check(CLI::IsMember({"propagate", "falcon", "falcon-rh", "wolf"}));
 
   InputOptions validate_in;
   CLI::App* validate =
@@ -140,9 +142,11 @@ int main(int argc, char** argv) {
     if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
     wolf::check_output_writable(output);
     const wolf::RunOptions options{output, seed, /*progress=*/!quiet};
+    if (mode.empty()) mode = in.scenario.game ? "wolf" : "propagate";
     const wolf::RunReport report =
         mode == "falcon"      ? wolf::run_falcon(in.scenario, in.config, options)
         : mode == "falcon-rh" ? wolf::run_receding_horizon(in.scenario, in.config, options)
+        : mode == "wolf"      ? wolf::run_wolf(in.scenario, in.config, options)
                               : wolf::run_propagation(in.scenario, in.config, options);
     if (!quiet) std::cout << report.summary;
     return 0;

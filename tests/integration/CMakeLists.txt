@@ -32,3 +32,8 @@ add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${PRO
 add_test(NAME montecarlo_campaigns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_montecarlo.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
+
+add_executable(test_wolf_run test_wolf_run.cpp)
+target_link_libraries(test_wolf_run PRIVATE wolf_runner GTest::gtest_main)
+target_compile_definitions(test_wolf_run PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_wolf_run DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -54,7 +54,7 @@ TEST_F(RecedingHorizon, ReproducesTheSingleSolveWhereTheHorizonsCoincide) {
   for (Eigen::Index j = 0; j < steps.rows(); ++j) {
     EXPECT_DOUBLE_EQ(steps(j, 0), static_cast<double>(j));  // replan times
     EXPECT_EQ(steps(j, 4), 0.0);                            // converged
-    EXPECT_EQ(steps(j, 5), 0.0);                            // no fallback
+    EXPECT_EQ(steps(j, 6), 0.0);                            // no fallback
   }
   EXPECT_EQ(a.string_attribute("/", "mode"), "falcon-rh");
 }

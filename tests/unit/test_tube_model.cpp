@@ -34,9 +34,21 @@ std::shared_ptr<const DynamicsModel> spacecraft(const ChiefOrbit& chief) {
   return make_spacecraft_model(chief, p);
 }
 
+Eigen::VectorXd spacecraft_state() {
+  Eigen::VectorXd x(12);
+  x << 40.0, -25.0, 10.0, 0.02, -0.01, 0.005, 0.1, -0.2, 0.05, 1e-3, -2e-3, 5e-4;
+  return x;
+}
+
+const std::vector<NormBound> kBlocks = {{0, 3, 1.0}, {3, 3, 0.1}};  // thrust, torque
+
+std::shared_ptr<const TubeBounds> tube_bounds(const DynamicsModel& core, double fraction) {
+  return std::make_shared<TubeBounds>(core, spacecraft_pairs(kLambdaT, kLambdaR),
+                                      spacecraft_state(), 1.5, kBlocks, fraction);
+}
+
 TubeParameters tube_parameters() {
   TubeParameters t;
-  t.disturbance_bound = (Eigen::VectorXd(6) << 3e-4, 3e-4, 3e-4, 4e-4, 4e-4, 4e-4).finished();
   t.model_error_bound = Eigen::VectorXd::Constant(6, 1e-5);
   t.eta = Eigen::VectorXd::Constant(6, 1e-5);
   t.alpha_min = 0.05;
@@ -49,15 +61,10 @@ VectorLayout phi_layout() {
   return VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
 }
 
-Eigen::VectorXd spacecraft_state() {
-  Eigen::VectorXd x(12);
-  x << 40.0, -25.0, 10.0, 0.02, -0.01, 0.005, 0.1, -0.2, 0.05, 1e-3, -2e-3, 5e-4;
-  return x;
-}
-
 TEST(TubeModel, JacobiansMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
-  const TubeModel model(spacecraft(chief), tube_parameters(), phi_layout());
+  const auto core = spacecraft(chief);
+  const TubeModel model(core, tube_bounds(*core, 0.03), tube_parameters(), phi_layout());
   ASSERT_EQ(model.state_dim(), 19);
   ASSERT_EQ(model.control_dim(), 7);
   Eigen::VectorXd x(19), u(7);
@@ -77,10 +84,13 @@ TEST(TubeModel, JacobiansMatchCentralDifferences) {
   };
   EXPECT_LE(test::worst_excess(A, test::central_difference(f_x, x), 1e-10, 1e-6), 0.0);
   EXPECT_LE(test::worst_excess(B, test::central_difference(f_u, u), 1e-10, 1e-6), 0.0);
-  // Phi' = -alpha Phi + Delta + D + eta, alpha' = v.
-  Eigen::VectorXd xdot(19);
+  // Phi' = -alpha Phi + Delta + D + eta, alpha' = v; D of a translational
+  // pair: 3 % of (|F*| + |dF|) over the mass.
+  Eigen::VectorXd xdot(19), D(6), du(6);
   model.dynamics(0.0, x, u, xdot);
-  EXPECT_NEAR(xdot(12), -0.2 * 2e-3 + 1e-5 + 3e-4 + 1e-5, 1e-15);
+  model.bounds().correction(x.segment(12, 6), 0.2, du);
+  const double applied_N = std::sqrt(u.head(3).squaredNorm() + 0.05 * 0.05) + du.head(3).norm();
+  EXPECT_NEAR(xdot(12), -0.2 * 2e-3 + 1e-5 + 0.03 * applied_N / 100.0 + 1e-5, 1e-15);
   EXPECT_DOUBLE_EQ(xdot(18), 0.004);
 }
 
@@ -106,7 +116,7 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
   const auto model = spacecraft(chief);
   const SlidingPairs pairs = spacecraft_pairs(kLambdaT, kLambdaR);
   const Eigen::VectorXd x_star = spacecraft_state();
-  const TubeBounds bounds(*model, pairs, x_star, 1.5, Eigen::VectorXd::Zero(6));
+  const TubeBounds bounds(*model, pairs, x_star, 1.5, kBlocks, 0.0);
   Eigen::VectorXd phi(6);
   phi << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
   std::mt19937_64 rng(7);
@@ -116,7 +126,7 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
     const SlidingModeController controller(*model, pairs, nominal);
     Eigen::VectorXd du_bound(6), gamma(18);
     bounds.correction(phi, alpha, du_bound);
-    bounds.deviation(phi, alpha, gamma);
+    bounds.deviation(phi, alpha, Eigen::VectorXd::Zero(6), gamma);
     double worst_ratio = 0.0;
     for (int trial = 0; trial < 2000; ++trial) {
       // A state in the layer: |s_j| <= Phi_j and |p~_j| <= Phi_j / lambda_j.
@@ -142,18 +152,24 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
 TEST(TubeBounds, DerivativesMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
   const auto model = spacecraft(chief);
-  const TubeBounds bounds(*model, spacecraft_pairs(kLambdaT, kLambdaR), spacecraft_state(), 1.5,
-                          Eigen::VectorXd::Constant(6, 0.01));
-  Eigen::VectorXd z(7);
-  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2;
+  const auto bounds = tube_bounds(*model, 0.03);
+  Eigen::VectorXd z(13);  // [Phi; alpha; u*]
+  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2, 0.3, -0.2, 0.1, 0.01, -0.02, 0.03;
   auto gamma_of = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd g(18);
-    bounds.deviation(y.head(6), y(6), g);
+    bounds->deviation(y.head(6), y(6), y.tail(6), g);
     return g;
   };
-  Eigen::MatrixXd J(18, 7);
-  bounds.deviation_jacobian(z.head(6), z(6), J);
-  EXPECT_LE(test::worst_excess(J, test::central_difference(gamma_of, z, 1e-4), 1e-9, 1e-6), 0.0);
+  auto D_of = [&](const Eigen::VectorXd& y) {
+    Eigen::VectorXd D(6);
+    bounds->disturbance(y.head(6), y(6), y.tail(6), D);
+    return D;
+  };
+  Eigen::MatrixXd J(18, 13), JD(6, 13);
+  bounds->deviation_jacobian(z.head(6), z(6), z.tail(6), J);
+  bounds->disturbance_jacobian(z.head(6), z(6), z.tail(6), JD);
+  EXPECT_LE(test::worst_excess(J, test::central_difference(gamma_of, z), 1e-9, 1e-6), 0.0);
+  EXPECT_LE(test::worst_excess(JD, test::central_difference(D_of, z), 1e-11, 1e-6), 0.0);
 }
 
 // Two tube spacecraft and the keep-out between them, on the joint stage vector.
@@ -163,18 +179,17 @@ struct TwoPlayers {
   JointLayout layout;
   std::vector<PlayerTube> tubes;
   TwoPlayers() {
+    const auto core = spacecraft(chief);
+    const auto bounds = tube_bounds(*core, 0.03);
     for (int i = 0; i < 2; ++i) {
       Player p;
-      p.model = std::make_shared<TubeModel>(spacecraft(chief), tube_parameters(), phi_layout());
+      p.model = std::make_shared<TubeModel>(core, bounds, tube_parameters(), phi_layout());
       players.push_back(p);
     }
     layout = JointLayout(players);
     for (int i = 0; i < 2; ++i)
       tubes.push_back({layout.x_offset(i), layout.w_u_offset(i), layout.x_offset(i) + 12,
-                       layout.x_offset(i) + 18,
-                       std::make_shared<TubeBounds>(
-                           *spacecraft(chief), spacecraft_pairs(kLambdaT, kLambdaR),
-                           spacecraft_state(), 1.5, Eigen::VectorXd::Constant(6, 0.01))});
+                       layout.x_offset(i) + 18, bounds});
   }
   Eigen::VectorXd stage(const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) const {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(layout.nw());
@@ -193,7 +208,8 @@ struct TwoPlayers {
 TEST(RobustConstraints, JacobiansMatchCentralDifferences) {
   const TwoPlayers g;
   const auto keep_out = std::make_shared<KeepOutConstraint>(g.layout, 0, 0, 1, 0, 3, 5.0);
-  const TightenedConstraint tightened(keep_out, g.tubes, keep_out_hessian_bound(2.5));
+  const TightenedConstraint tightened(
+      keep_out, g.tubes, Eigen::VectorXd::Constant(g.layout.nw(), keep_out_hessian_bound(2.5)));
   const AncillaryAuthority authority(g.tubes[0], {{0, 3, 1.0}, {3, 3, 0.1}});
   const Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
   for (const ConstraintFunction* c :
@@ -216,7 +232,8 @@ TEST(RobustConstraints, TightenedKeepOutHoldsForEverySampledDeviation) {
   constexpr double kRadius = 5.0;
   const auto keep_out = std::make_shared<KeepOutConstraint>(g.layout, 0, 0, 1, 0, 3, kRadius);
   const double H_max = keep_out_hessian_bound(kRadius / 2.0);
-  const TightenedConstraint tightened(keep_out, g.tubes, H_max);
+  const TightenedConstraint tightened(keep_out, g.tubes,
+                                      Eigen::VectorXd::Constant(g.layout.nw(), H_max));
   // Place b on the tightened boundary along a direction off the axes.
   const Eigen::Vector3d r_a(10.0, 3.0, -2.0), dir = Eigen::Vector3d(1.0, 2.0, -0.5).normalized();
   auto tight_at = [&](double d) {
@@ -247,6 +264,62 @@ TEST(RobustConstraints, TightenedKeepOutHoldsForEverySampledDeviation) {
   // (states and controls of both players) as the theorem does.
   const double hessian_term = 0.5 * H_max * gamma.squaredNorm();
   EXPECT_NEAR(worst, -hessian_term, 1e-2) << "Hessian term " << hessian_term;
+}
+
+// c(w) = a w_i^2 + w_j - b: all its curvature in component i (the first
+// player's x-velocity), none in j (its thrust).
+class CurvedInOneComponent final : public ConstraintFunction {
+ public:
+  CurvedInOneComponent(int i, int j, double a, double b) : i_(i), j_(j), a_(a), b_(b) {}
+  int dim() const override { return 1; }
+  void value(double, const VecRef& w, VecOut c) const override {
+    c(0) = a_ * w(i_) * w(i_) + w(j_) - b_;
+  }
+  void jacobian(double, const VecRef& w, MatOut J) const override {
+    J.setZero();
+    J(0, i_) = 2.0 * a_ * w(i_);
+    J(0, j_) = 1.0;
+  }
+
+ private:
+  int i_, j_;
+  double a_, b_;
+};
+
+// The diagonal form of the theorem: h_i = 2a on the curved component and 0
+// elsewhere guarantees robustness; half of it does not.
+TEST(RobustConstraints, DiagonalHessianBoundGuaranteesRobustnessAndTooSmallFails) {
+  const TwoPlayers g;
+  const int i = g.layout.x_offset(0) + 3, j = g.layout.w_u_offset(0);
+  constexpr double kA = 50.0;
+  auto worst_sampled = [&](double h_i) {
+    Eigen::VectorXd h = Eigen::VectorXd::Zero(g.layout.nw());
+    h(i) = h_i;
+    Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
+    w(i) = 0.0;  // the linear term vanishes: only the Hessian term covers v~
+    // b puts the nominal on the tightened boundary.
+    Eigen::VectorXd c(1);
+    TightenedConstraint(std::make_shared<CurvedInOneComponent>(i, j, kA, 0.0), g.tubes, h)
+        .value(0.0, w, c);
+    const auto inner = std::make_shared<CurvedInOneComponent>(i, j, kA, c(0));
+    Eigen::VectorXd gamma;
+    TightenedConstraint(inner, g.tubes, h).deviation(w, gamma, nullptr);
+    double worst = -1e9;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (int trial = 0; trial < 4000; ++trial) {
+      Eigen::VectorXd dw(w.size());
+      for (Eigen::Index k = 0; k < dw.size(); ++k) dw(k) = gamma(k) * unit(rng);
+      dw(i) = gamma(i) * (trial % 2 ? 1.0 : -1.0);
+      if (trial % 4 < 2) dw(j) = gamma(j);  // the linear term's worst corner
+      Eigen::VectorXd v(1);
+      inner->value(0.0, w + dw, v);
+      worst = std::max(worst, v(0));
+    }
+    return worst;
+  };
+  EXPECT_LE(worst_sampled(2.0 * kA), 1e-12);
+  EXPECT_GT(worst_sampled(kA), 0.0);
 }
 
 }  // namespace

@@ -125,18 +125,22 @@ std::vector<int> GameEvaluator::block_knots(const InequalityBlock& b) const {
   return knots;
 }
 
+// sum over the intervals of the integral of c, minus the bound: the same
+// RK4-stage quadrature as the truth's continuous integral sees, not a
+// rectangle rule at the knots.
 void GameEvaluator::integral(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
                              MatOut* J) {
   const Constraint& con = game_.constraints[b.constraint];
   const int nw = game_.layout.nw();
   out.setConstant(-con.integral_bound);
+  if (J) J->setZero();
   for (int k = 0; k < game_.intervals; ++k) {
-    z.stage_vector(game_.layout, k, w_);
-    con.function->value(game_.time(k), w_, c_.head(b.dim));
-    out += game_.dt_s * c_.head(b.dim);
-    if (!J) continue;
-    con.function->jacobian(game_.time(k), w_, Jc_.topRows(b.dim));
-    J->middleCols(k * nw, nw) = game_.dt_s * Jc_.topRows(b.dim);
+    if (!J) {
+      interval_integral(con, b.dim, z, k, /*cubic_penalty=*/false, out, nullptr);
+      continue;
+    }
+    MatOut Jk = J->middleCols(k * nw, nw);
+    interval_integral(con, b.dim, z, k, /*cubic_penalty=*/false, out, &Jk);
   }
 }
 
@@ -170,22 +174,26 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
 }
 
 // Increment of y' = max(0, c)^3 over [t_k, t_k+1], minus eps (so the row
-// reads "<= 0"): S RK4 sub-steps of every player under the held control, the
-// cubic penalty integrated with the stage weights of each sub-step, and the
-// sensitivities chained through the sub-steps.
+// reads "<= 0").
 void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
                                 MatOut* J) {
+  out.setConstant(-game_.continuous_time_eps);
+  if (J) J->setZero();
+  interval_integral(game_.constraints[b.constraint], b.dim, z, b.knot, /*cubic_penalty=*/true, out,
+                    J);
+}
+
+void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTrajectory& z, int k,
+                                      bool cubic_penalty, VecOut out, MatOut* J) {
   const JointLayout& L = game_.layout;
-  const auto& f = *game_.constraints[b.constraint].function;
-  const int k = b.knot, d = b.dim, np = L.players(), S = game_.continuous_time_substeps;
+  const auto& f = *con.function;
+  const int np = L.players(), S = game_.continuous_time_substeps;
   const double h = game_.dt_s / S;
   for (int p = 0; p < np; ++p) {
     sub_x_[p] = z.X[p].col(k);
     sub_dx_[p].setIdentity();
     sub_du_[p].setZero();
   }
-  out.setConstant(-game_.continuous_time_eps);
-  if (J) J->setZero();
   z.stage_vector(L, k, w_);  // controls are held over the interval
   for (int j = 0; j < S; ++j) {
     const double t_sub = game_.time(k) + j * h;
@@ -205,8 +213,8 @@ void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& 
       if (J) f.jacobian(ts, w_, Jc_.topRows(d));
       for (int r = 0; r < d; ++r) {
         const double pos = std::max(0.0, c_(r));
-        out(r) += weight * pos * pos * pos;
-        const double dq = 3.0 * pos * pos * weight;
+        out(r) += weight * (cubic_penalty ? pos * pos * pos : c_(r));
+        const double dq = weight * (cubic_penalty ? 3.0 * pos * pos : 1.0);
         if (!J || dq == 0.0) continue;
         for (int p = 0; p < np; ++p) {
           const int xo = L.x_offset(p), uo = L.w_u_offset(p), n = L.n(p), m = L.m(p);

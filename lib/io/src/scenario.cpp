@@ -269,6 +269,7 @@ JammingSpec read_jamming(MapReader r, const std::vector<AgentSpec>& agents) {
   p.thruster_rate_per_m_s2_s = d.number("thruster_rate_per_m_s2_s", non_negative());
   p.eps_accel_m_s2 = d.number("eps_accel_m_s2", 1e-4, positive());
   p.detection_bound = d.number("p_bar", in_range(1e-9, 1.0 - 1e-9));
+  j.reserve_rate_per_s = d.number("reserve_rate_per_s", 0.0, non_negative());
   d.finish();
   if (p.jammer >= 0) p.jammer_mass_kg = agents[p.jammer].spacecraft.mass_kg;
   r.finish();
@@ -424,7 +425,7 @@ ScenarioSpec read_scenario(YamlDocument doc) {
 
 const std::vector<std::string>& config_sections() {
   static const std::vector<std::string> sections = {"integrator", "output", "falcon",
-                                                    "receding_horizon"};
+                                                    "receding_horizon", "wolf"};
   return sections;
 }
 
@@ -506,6 +507,70 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     rh.replan_interval_s = r.number("replan_interval_s", rh.replan_interval_s, positive());
     if (rh.replan_interval_s > rh.horizon_s)
       r.error("replan_interval_s", "must not exceed horizon_s");
+    r.finish();
+  }
+  {
+    MapReader r = root.map("wolf", /*optional=*/true);
+    WolfConfig& w = spec.wolf;
+    w.lambda_translation_1_s =
+        r.number("lambda_translation_1_s", w.lambda_translation_1_s, positive());
+    w.lambda_rotation_1_s = r.number("lambda_rotation_1_s", w.lambda_rotation_1_s, positive());
+    w.alpha_min_1_s = r.number("alpha_min_1_s", w.alpha_min_1_s, positive());
+    w.alpha_max_1_s = r.number("alpha_max_1_s", w.alpha_max_1_s, positive());
+    w.alpha_initial_1_s = r.number("alpha_initial_1_s", w.alpha_initial_1_s, positive());
+    if (!(w.alpha_min_1_s <= w.alpha_initial_1_s && w.alpha_initial_1_s <= w.alpha_max_1_s))
+      r.error("alpha_initial_1_s", "need alpha_min_1_s <= alpha_initial_1_s <= alpha_max_1_s");
+    // gamma = Phi / alpha bounds the position error only while alpha <= lambda.
+    if (w.alpha_max_1_s > std::min(w.lambda_translation_1_s, w.lambda_rotation_1_s))
+      r.error("alpha_max_1_s",
+              "must not exceed the sliding slopes lambda_*_1_s (gamma = Phi / alpha bounds the "
+              "position error only while alpha <= lambda)");
+    w.v_max_1_s2 = r.number("v_max_1_s2", w.v_max_1_s2, positive());
+    w.phi_initial_translation_m_s =
+        r.number("phi_initial_translation_m_s", w.phi_initial_translation_m_s, positive());
+    w.phi_initial_rotation_rad_s =
+        r.number("phi_initial_rotation_rad_s", w.phi_initial_rotation_rad_s, positive());
+    w.eta_translation_m_s2 = r.number("eta_translation_m_s2", w.eta_translation_m_s2, positive());
+    w.eta_rotation_rad_s2 = r.number("eta_rotation_rad_s2", w.eta_rotation_rad_s2, positive());
+    if (w.phi_initial_translation_m_s < w.eta_translation_m_s2 / w.alpha_max_1_s)
+      r.error("phi_initial_translation_m_s",
+              "must be at least eta_translation_m_s2 / alpha_max_1_s (the layer's floor)");
+    if (w.phi_initial_rotation_rad_s < w.eta_rotation_rad_s2 / w.alpha_max_1_s)
+      r.error("phi_initial_rotation_rad_s",
+              "must be at least eta_rotation_rad_s2 / alpha_max_1_s (the layer's floor)");
+    w.v_weight = r.number("v_weight", w.v_weight, positive());
+    w.coupling_margin = r.number("coupling_margin", w.coupling_margin, in_range(1.0, 100.0));
+    if (r.has("hessian_bounds")) {
+      MapReader h = r.map("hessian_bounds");
+      if (h.node().IsMap())
+        for (const auto& entry : h.node()) {
+          const std::string name = entry.first.as<std::string>();
+          HessianBoundSpec& b = w.hessian_bounds[name];
+          b.path = h.child_path(name);
+          if (!entry.second.IsMap()) {
+            b.other = h.number(name, non_negative());
+            continue;
+          }
+          MapReader blocks = h.map(name);
+          for (const auto& block : entry.second) {
+            const std::string key = block.first.as<std::string>();
+            const double value = blocks.number(key, non_negative());
+            if (key == "other") {
+              b.other = value;
+            } else if (key.find('.') == std::string::npos) {
+              blocks.error(key, "expected PLAYER.BLOCK (e.g. jammer.sigma_BN) or other");
+            } else {
+              b.blocks[key] = value;
+            }
+          }
+          if (!entry.second["other"])
+            blocks.error_here("needs 'other': the bound on every block not listed");
+          blocks.finish();
+        }
+      h.finish();
+    } else {
+      r.allow("hessian_bounds");
+    }
     r.finish();
   }
   root.finish();

@@ -21,9 +21,38 @@ int position_dim(const AgentSpec& a) {
   return a.model == ModelKind::kSpacecraft ? 3 : a.dim;
 }
 
+// A joint-state matrix or vector of the scenario's players, placed into the
+// (possibly augmented) joint layout; augmented components are zero.
+std::vector<int> joint_state_index(const JointLayout& scenario, const JointLayout& game) {
+  std::vector<int> index;
+  for (int i = 0; i < scenario.players(); ++i)
+    for (int j = 0; j < scenario.n(i); ++j) index.push_back(game.x_offset(i) + j);
+  return index;
+}
+
+Eigen::MatrixXd place(const Eigen::MatrixXd& M, const std::vector<int>& index, int n) {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index r = 0; r < M.rows(); ++r)
+    for (Eigen::Index c = 0; c < M.cols(); ++c) P(index[r], index[c]) = M(r, c);
+  return P;
+}
+
+Eigen::VectorXd place(const Eigen::VectorXd& v, const std::vector<int>& index, int n) {
+  Eigen::VectorXd P = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index r = 0; r < v.size(); ++r) P(index[r]) = v(r);
+  return P;
+}
+
+Eigen::MatrixXd place_control(const Eigen::MatrixXd& R, int m) {
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(m, m);
+  P.topLeftCorner(R.rows(), R.cols()) = R;
+  return P;
+}
+
 }  // namespace
 
-Game build_game(const ScenarioSpec& spec, const BuiltScenario& built) {
+Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
+                const PlayerAugmentation& augment) {
   std::vector<Diagnostic> errors;
   auto error = [&](const std::string& path, const std::string& message) {
     errors.push_back({spec.file, 0, 0, path, message});
@@ -64,11 +93,19 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built) {
   }
   if (!errors.empty()) throw InputError(errors);
 
+  const JointLayout scenario_layout(game.players);
+  if (augment) augment(game.players);
   const JointLayout layout(game.players);
-  for (std::size_t i = 0; i < spec.agents.size(); ++i)
-    for (const auto& q : spec.agents[i].costs)
-      game.players[i].costs.push_back(
-          std::make_shared<QuadraticCost>(layout, static_cast<int>(i), q.Q, q.R, q.Qf, q.x_ref));
+  const std::vector<int> index = joint_state_index(scenario_layout, layout);
+  for (std::size_t i = 0; i < spec.agents.size(); ++i) {
+    const int m = layout.m(static_cast<int>(i));
+    for (const auto& q : spec.agents[i].costs) {
+      const Eigen::VectorXd x_ref = place(q.x_ref, index, layout.nx());
+      game.players[i].costs.push_back(std::make_shared<QuadraticCost>(
+          layout, static_cast<int>(i), place(q.Q, index, layout.nx()), place_control(q.R, m),
+          place(q.Qf, index, layout.nx()), x_ref));
+    }
+  }
   for (std::size_t c = 0; c < spec.game->keep_out.size(); ++c) {
     const KeepOutSpec& k = spec.game->keep_out[c];
     Constraint con;

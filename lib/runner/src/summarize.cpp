@@ -1,5 +1,6 @@
 #include "wolf/runner/summarize.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,6 +58,9 @@ void add_run(std::map<std::string, ModeSummary>& by_mode, const RunEntry& entry)
       const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
       if (table.rows() > 0 && table.col(1).maxCoeff() > 0.0) ++s.violations;
     }
+    if (h5.exists("/metrics/tube/worst_utilisation"))
+      s.worst_tube_utilisation.push_back(
+          h5.read_matrix("/metrics/tube/worst_utilisation").maxCoeff());
     if (h5.exists("/solver/steps")) {
       const Eigen::MatrixXd steps = h5.read_matrix("/solver/steps");
       for (Eigen::Index k = 0; k < steps.rows(); ++k) {
@@ -137,7 +141,14 @@ std::string format_summary_text(const std::vector<ModeSummary>& summaries) {
               number(100.0 * s.violation_ci.low, "%.1f") + " .. " +
               number(100.0 * s.violation_ci.high, "%.1f") + " %)\n";
     }
-    text += "  tube utilisation: n/a (no tube states in these runs)\n";
+    if (s.worst_tube_utilisation.empty()) {
+      text += "  tube utilisation: n/a (no tube states in these runs)\n";
+    } else {
+      const auto& u = s.worst_tube_utilisation;
+      text += "  tube utilisation (worst per run): worst " +
+              number(*std::max_element(u.begin(), u.end())) + ", median " +
+              number(percentile(u, 0.5)) + "\n";
+    }
     if (!s.scp_iterations.empty())
       text += "  SCP iterations: median " + number(percentile(s.scp_iterations, 0.5)) + ", p90 " +
               number(percentile(s.scp_iterations, 0.9)) + "\n";
@@ -166,23 +177,33 @@ std::string format_summary_json(const std::vector<ModeSummary>& summaries) {
       return "{\"median\": " + number(percentile(v, 0.5), "%.17g") +
              ", \"p90\": " + number(percentile(v, 0.9), "%.17g") + "}";
     };
-    json += std::string(j ? ", " : "") + "{\"mode\": \"" + s.mode +
-            "\", \"runs\": " + std::to_string(s.runs) +
-            ", \"failures\": " + std::to_string(s.failures) +
-            ", \"accounted\": " + std::to_string(s.accounted) +
-            ", \"violations\": " + std::to_string(s.violations) + ", \"violation_rate\": " +
-            number(s.accounted ? double(s.violations) / s.accounted : NAN, "%.17g") +
-            ", \"violation_ci95\": [" + number(s.accounted ? s.violation_ci.low : NAN, "%.17g") +
-            ", " + number(s.accounted ? s.violation_ci.high : NAN, "%.17g") + "]" +
-            ", \"tube_utilisation\": null" + ", \"scp_iterations\": " + stat(s.scp_iterations) +
-            ", \"solve_time_s\": " + stat(s.step_times_s) +
-            ", \"sinr_min_dB\": " + stat(s.sinr_min_dB) +
-            ", \"sinr_mean_dB\": " + stat(s.sinr_mean_dB) +
-            ", \"final_p_det\": " + stat(s.final_p_det) +
-            ", \"safe_mode_runs\": " + std::to_string(s.safe_mode_runs) +
-            ", \"safe_mode_time_s\": " + stat(s.safe_mode_time_s) +
-            ", \"final_state_of_charge\": " + stat(s.final_soc) +
-            ", \"panel_gain\": " + stat(s.mean_panel_gain) + "}";
+    json +=
+        std::string(j ? ", " : "") + "{\"mode\": \"" + s.mode +
+        "\", \"runs\": " + std::to_string(s.runs) +
+        ", \"failures\": " + std::to_string(s.failures) +
+        ", \"accounted\": " + std::to_string(s.accounted) +
+        ", \"violations\": " + std::to_string(s.violations) + ", \"violation_rate\": " +
+        number(s.accounted ? double(s.violations) / s.accounted : NAN, "%.17g") +
+        ", \"violation_ci95\": [" + number(s.accounted ? s.violation_ci.low : NAN, "%.17g") + ", " +
+        number(s.accounted ? s.violation_ci.high : NAN, "%.17g") + "]" +
+        ", \"tube_utilisation\": " +
+        (s.worst_tube_utilisation.empty()
+             ? std::string("null")
+             : "{\"worst\": " +
+                   number(*std::max_element(s.worst_tube_utilisation.begin(),
+                                            s.worst_tube_utilisation.end()),
+                          "%.17g") +
+                   ", \"median\": " + number(percentile(s.worst_tube_utilisation, 0.5), "%.17g") +
+                   "}") +
+        ", \"scp_iterations\": " + stat(s.scp_iterations) +
+        ", \"solve_time_s\": " + stat(s.step_times_s) +
+        ", \"sinr_min_dB\": " + stat(s.sinr_min_dB) +
+        ", \"sinr_mean_dB\": " + stat(s.sinr_mean_dB) +
+        ", \"final_p_det\": " + stat(s.final_p_det) +
+        ", \"safe_mode_runs\": " + std::to_string(s.safe_mode_runs) +
+        ", \"safe_mode_time_s\": " + stat(s.safe_mode_time_s) +
+        ", \"final_state_of_charge\": " + stat(s.final_soc) +
+        ", \"panel_gain\": " + stat(s.mean_panel_gain) + "}";
   }
   return json + "]}\n";
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 namespace wolf {
 namespace {
@@ -13,9 +14,13 @@ double sign(double x) {
 }  // namespace
 
 TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
-                                         std::vector<PlayerTube> tubes, double hessian_bound)
-    : inner_(std::move(inner)), tubes_(std::move(tubes)), hessian_bound_(hessian_bound) {
-  if (!(hessian_bound >= 0.0)) throw std::invalid_argument("H_max must be >= 0");
+                                         std::vector<PlayerTube> tubes,
+                                         Eigen::VectorXd hessian_diagonal)
+    : inner_(std::move(inner)),
+      tubes_(std::move(tubes)),
+      hessian_diagonal_(std::move(hessian_diagonal)) {
+  if (!(hessian_diagonal_.array() >= 0.0).all())
+    throw std::invalid_argument("Hessian bounds must be >= 0");
 }
 
 void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
@@ -27,17 +32,19 @@ void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
     const int n = b.state_dim(), m = b.control_dim(), q = b.pairs();
     const Eigen::VectorXd phi = w.segment(p.phi_offset, q);
     const double alpha = w(p.alpha_offset);
+    const Eigen::VectorXd u_star = w.segment(p.u_offset, m);
     Eigen::VectorXd g(n + m);
-    b.deviation(phi, alpha, g);
+    b.deviation(phi, alpha, u_star, g);
     gamma.segment(p.x_offset, n) = g.head(n);
     gamma.segment(p.u_offset, m) = g.tail(m);
     if (!dgamma_dw) continue;
-    Eigen::MatrixXd dg(n + m, q + 1);
-    b.deviation_jacobian(phi, alpha, dg);
+    Eigen::MatrixXd dg(n + m, q + 1 + m);
+    b.deviation_jacobian(phi, alpha, u_star, dg);
     for (const auto& [row, rows, from] :
          {std::tuple{p.x_offset, n, 0}, std::tuple{p.u_offset, m, n}}) {
       dgamma_dw->block(row, p.phi_offset, rows, q) = dg.block(from, 0, rows, q);
       dgamma_dw->block(row, p.alpha_offset, rows, 1) = dg.block(from, q, rows, 1);
+      dgamma_dw->block(row, p.u_offset, rows, m) = dg.block(from, q + 1, rows, m);
     }
   }
 }
@@ -50,7 +57,7 @@ void TightenedConstraint::value(double t, const VecRef& w, VecOut c) const {
   Eigen::VectorXd gamma;
   deviation(w, gamma, nullptr);
   c += J.cwiseAbs() * gamma;
-  c.array() += 0.5 * hessian_bound_ * gamma.squaredNorm();
+  c.array() += 0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2());
 }
 
 void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
@@ -74,7 +81,7 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
       curvature = (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
     }
     J.row(r) = J_inner.row(r) + curvature + J_inner.row(r).cwiseAbs() * dgamma +
-               hessian_bound_ * gamma.transpose() * dgamma;
+               hessian_diagonal_.cwiseProduct(gamma).transpose() * dgamma;
   }
 }
 

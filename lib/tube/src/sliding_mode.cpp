@@ -39,6 +39,18 @@ void SlidingModeController::free_rates(double t, const VecRef& x, Eigen::VectorX
   }
 }
 
+const Eigen::VectorXd& SlidingModeController::aligned(const VecRef& x) const {
+  x_aligned_ = x;
+  const int o = pairs_.mrp_offset;
+  if (o < 0) return x_aligned_;
+  const Eigen::Vector3d sigma = x.segment<3>(o), sigma_star = x_star_.segment<3>(o);
+  const double s2 = sigma.squaredNorm();
+  if (s2 == 0.0) return x_aligned_;
+  const Eigen::Vector3d shadow = -sigma / s2;
+  if ((shadow - sigma_star).norm() < (sigma - sigma_star).norm()) x_aligned_.segment<3>(o) = shadow;
+  return x_aligned_;
+}
+
 Eigen::VectorXd SlidingModeController::sliding_error(const VecRef& x) const {
   Eigen::VectorXd s(pairs_.size());
   for (int j = 0; j < pairs_.size(); ++j) {
@@ -50,15 +62,16 @@ Eigen::VectorXd SlidingModeController::sliding_error(const VecRef& x) const {
 
 void SlidingModeController::sliding_state(double t, const VecRef& x, VecOut s, VecOut phi) const {
   reference_.sample(t, x_star_, u_star_, phi);
-  s = sliding_error(x);
+  s = sliding_error(aligned(x));
 }
 
 void SlidingModeController::control(double t, const VecRef& x, VecOut u) const {
   const int q = pairs_.size();
   const double alpha = reference_.sample(t, x_star_, u_star_, phi_);
-  const Eigen::VectorXd s = sliding_error(x);
+  const Eigen::VectorXd& xa = aligned(x);
+  const Eigen::VectorXd s = sliding_error(xa);
   Eigen::VectorXd p_rate, a0, p_rate_star, a0_star;
-  free_rates(t, x, p_rate, a0);
+  free_rates(t, xa, p_rate, a0);
   free_rates(t, x_star_, p_rate_star, a0_star);
   Eigen::VectorXd correction = -(a0 - a0_star) - pairs_.lambda.cwiseProduct(p_rate - p_rate_star);
   for (int j = 0; j < q; ++j)

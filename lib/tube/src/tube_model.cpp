@@ -4,6 +4,14 @@
 #include <stdexcept>
 
 namespace wolf {
+namespace {
+
+// The smooth |u_b| = sqrt(|u_b|^2 + (kSmoothing max_b)^2) >= |u_b| of the
+// disturbance bound: its curvature 1 / (kSmoothing max_b) at u = 0 stays
+// within what a trust-region step of the controls resolves.
+constexpr double kSmoothing = 0.05;
+
+}  // namespace
 
 SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation) {
   SlidingPairs p;
@@ -12,15 +20,16 @@ SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation)
   p.lambda.resize(6);
   p.lambda << Eigen::Vector3d::Constant(lambda_translation),
       Eigen::Vector3d::Constant(lambda_rotation);
+  p.mrp_offset = 6;
   return p;
 }
 
-TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core, TubeParameters params,
+TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core,
+                     std::shared_ptr<const TubeBounds> bounds, TubeParameters params,
                      const VectorLayout& phi_layout)
-    : core_(std::move(core)), params_(std::move(params)) {
+    : core_(std::move(core)), bounds_(std::move(bounds)), params_(std::move(params)) {
   const int p = static_cast<int>(params_.eta.size());
-  if (phi_layout.size() != p || params_.disturbance_bound.size() != p ||
-      params_.model_error_bound.size() != p)
+  if (phi_layout.size() != p || params_.model_error_bound.size() != p || bounds_->pairs() != p)
     throw std::invalid_argument("tube parameters need one value per sliding pair");
   if (!(params_.alpha_min > 0.0 && params_.alpha_max >= params_.alpha_min && params_.v_max > 0.0))
     throw std::invalid_argument("tube needs 0 < alpha_min <= alpha_max and v_max > 0");
@@ -35,8 +44,9 @@ void TubeModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot
   const int n = core_->state_dim(), m = core_->control_dim(), p = pairs();
   core_->dynamics(t, x.head(n), u.head(m), xdot.head(n));
   const double alpha = x(alpha_offset());
-  xdot.segment(n, p) = -alpha * x.segment(n, p) + params_.model_error_bound +
-                       params_.disturbance_bound + params_.eta;
+  Eigen::VectorXd D(p);
+  bounds_->disturbance(x.segment(n, p), alpha, u.head(m), D);
+  xdot.segment(n, p) = -alpha * x.segment(n, p) + params_.model_error_bound + D + params_.eta;
   xdot(alpha_offset()) = u(v_offset());
 }
 
@@ -46,23 +56,39 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
   B.setZero();
   core_->jacobians(t, x.head(n), u.head(m), A.topLeftCorner(n, n), B.topLeftCorner(n, m));
   const double alpha = x(alpha_offset());
-  A.block(n, n, p, p).diagonal().setConstant(-alpha);
-  A.block(n, alpha_offset(), p, 1) = -x.segment(n, p);
+  Eigen::MatrixXd dD(p, p + 1 + m);
+  bounds_->disturbance_jacobian(x.segment(n, p), alpha, u.head(m), dD);
+  A.block(n, n, p, p + 1) = dD.leftCols(p + 1);
+  A.block(n, n, p, p).diagonal().array() -= alpha;
+  A.block(n, alpha_offset(), p, 1) -= x.segment(n, p);
+  B.block(n, 0, p, m) = dD.rightCols(m);
   B(alpha_offset(), v_offset()) = 1.0;
 }
 
 TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs, const VecRef& x_reference,
-                       double coupling_margin, Eigen::VectorXd control_disturbance_bound)
+                       double coupling_margin, std::vector<NormBound> control_blocks,
+                       double disturbance_fraction)
     : n_(core.state_dim()),
       m_(core.control_dim()),
       pairs_(std::move(pairs)),
-      control_disturbance_(std::move(control_disturbance_bound)) {
+      blocks_(std::move(control_blocks)),
+      block_of_(static_cast<std::size_t>(m_), -1),
+      fraction_(disturbance_fraction) {
   const int p = pairs_.size();
   if (p != m_ || static_cast<int>(pairs_.velocity.size()) != p || pairs_.lambda.size() != p)
     throw std::invalid_argument("sliding control needs one pair per control");
   if (!(coupling_margin >= 1.0)) throw std::invalid_argument("coupling margin must be >= 1");
-  if (control_disturbance_.size() != m_)
-    throw std::invalid_argument("control disturbance bound needs one value per control");
+  if (!(fraction_ >= 0.0 && fraction_ < 1.0))
+    throw std::invalid_argument("disturbance fraction must be in [0, 1)");
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const NormBound& block = blocks_[b];
+    if (!(block.max > 0.0) || block.offset < 0 || block.offset + block.size > m_)
+      throw std::invalid_argument("control block outside the controls");
+    for (int k = block.offset; k < block.offset + block.size; ++k)
+      block_of_[static_cast<std::size_t>(k)] = static_cast<int>(b);
+  }
+  for (int b : block_of_)
+    if (b < 0) throw std::invalid_argument("every control needs a norm-bounded block");
   Eigen::MatrixXd A(n_, n_), B(n_, m_);
   core.jacobians(0.0, x_reference, Eigen::VectorXd::Zero(m_), A, B);
   auto block = [&](const std::vector<int>& rows, const std::vector<int>& cols) {
@@ -80,6 +106,7 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs, const VecR
   Eigen::FullPivLU<Eigen::MatrixXd> lu(B_a);
   if (!lu.isInvertible()) throw std::invalid_argument("acceleration control matrix is singular");
   B_inv_abs_ = lu.inverse().cwiseAbs();
+  B_abs_ = B_a.cwiseAbs();
 }
 
 void TubeBounds::correction(const VecRef& phi, double alpha, VecOut du) const {
@@ -97,17 +124,66 @@ void TubeBounds::correction_jacobian(const VecRef& phi, double alpha, MatOut J) 
   J = B_inv_abs_ * dc;
 }
 
-void TubeBounds::deviation(const VecRef& phi, double alpha, VecOut gamma) const {
+void TubeBounds::applied_norms(const VecRef& phi, double alpha, const VecRef& u_star,
+                               Eigen::VectorXd& a, Eigen::MatrixXd* J) const {
+  const int p = pairs();
+  Eigen::VectorXd du(m_);
+  correction(phi, alpha, du);
+  Eigen::MatrixXd ddu;
+  if (J) {
+    ddu.resize(m_, p + 1);
+    correction_jacobian(phi, alpha, ddu);
+    *J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks_.size()), p + 1 + m_);
+  }
+  a.resize(static_cast<Eigen::Index>(blocks_.size()));
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const NormBound& block = blocks_[b];
+    const auto row = static_cast<Eigen::Index>(b);
+    const double eps = kSmoothing * block.max;
+    const Eigen::VectorXd u = u_star.segment(block.offset, block.size);
+    const Eigen::VectorXd du_b = du.segment(block.offset, block.size);
+    const double u_norm = std::sqrt(u.squaredNorm() + eps * eps), du_norm = du_b.norm();
+    a(row) = u_norm + du_norm;
+    if (!J) continue;
+    J->block(row, p + 1 + block.offset, 1, block.size) = u.transpose() / u_norm;
+    if (du_norm > 0.0)
+      J->block(row, 0, 1, p + 1) =
+          du_b.transpose() * ddu.middleRows(block.offset, block.size) / du_norm;
+  }
+}
+
+void TubeBounds::disturbance(const VecRef& phi, double alpha, const VecRef& u_star,
+                             VecOut D) const {
+  Eigen::VectorXd a;
+  applied_norms(phi, alpha, u_star, a, nullptr);
+  D.setZero();
+  for (int k = 0; k < m_; ++k) D += fraction_ * B_abs_.col(k) * a(block_of_[k]);
+}
+
+void TubeBounds::disturbance_jacobian(const VecRef& phi, double alpha, const VecRef& u_star,
+                                      MatOut J) const {
+  Eigen::VectorXd a;
+  Eigen::MatrixXd Ja;
+  applied_norms(phi, alpha, u_star, a, &Ja);
+  J.setZero();
+  for (int k = 0; k < m_; ++k) J += fraction_ * B_abs_.col(k) * Ja.row(block_of_[k]);
+}
+
+void TubeBounds::deviation(const VecRef& phi, double alpha, const VecRef& u_star,
+                           VecOut gamma) const {
   gamma.setZero();
   for (int j = 0; j < pairs(); ++j) {
     gamma(pairs_.position[j]) = phi(j) / alpha;
     gamma(pairs_.velocity[j]) = 2.0 * phi(j);
   }
+  Eigen::VectorXd a;
+  applied_norms(phi, alpha, u_star, a, nullptr);
   correction(phi, alpha, gamma.tail(m_));
-  gamma.tail(m_) += control_disturbance_;
+  for (int k = 0; k < m_; ++k) gamma(n_ + k) += fraction_ * a(block_of_[k]);
 }
 
-void TubeBounds::deviation_jacobian(const VecRef& phi, double alpha, MatOut J) const {
+void TubeBounds::deviation_jacobian(const VecRef& phi, double alpha, const VecRef& u_star,
+                                    MatOut J) const {
   const int p = pairs();
   J.setZero();
   for (int j = 0; j < p; ++j) {
@@ -115,7 +191,11 @@ void TubeBounds::deviation_jacobian(const VecRef& phi, double alpha, MatOut J) c
     J(pairs_.position[j], p) = -phi(j) / (alpha * alpha);
     J(pairs_.velocity[j], j) = 2.0;
   }
-  correction_jacobian(phi, alpha, J.bottomRows(m_));
+  correction_jacobian(phi, alpha, J.block(n_, 0, m_, p + 1));
+  Eigen::VectorXd a;
+  Eigen::MatrixXd Ja;
+  applied_norms(phi, alpha, u_star, a, &Ja);
+  for (int k = 0; k < m_; ++k) J.row(n_ + k) += fraction_ * Ja.row(block_of_[k]);
 }
 
 }  // namespace wolf

@@ -63,6 +63,12 @@ class GameEvaluator {
  private:
   void accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
   void integral(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
+  // Adds the integral over [t_k, t_k+1] of q(c(t, w(t))) (q(c) = max(0, c)^3
+  // with cubic_penalty, else c) to `out`, and its Jacobian in w_k to *J:
+  // RK4 stages of game.continuous_time_substeps sub-steps of every player
+  // under the held controls, sensitivities chained through the sub-steps.
+  void interval_integral(const Constraint& con, int dim, const GameTrajectory& z, int k,
+                         bool cubic_penalty, VecOut out, MatOut* J);
 
   const Game& game_;
   std::vector<InequalityBlock> blocks_;

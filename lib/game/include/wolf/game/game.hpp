@@ -50,8 +50,10 @@ class ConstraintFunction {
 
 struct Constraint {
   // kPath: c(t_k, w_k) <= 0 at knots 1..K; kTerminal: at K only;
-  // kIntegral: sum_{k<K} dt c(t_k, w_k) <= integral_bound (one row per
-  // component, reading the whole trajectory, e.g. a detection budget).
+  // kIntegral: integral over [t_0, t_K] of c(t, w(t)) <= integral_bound (one
+  // row per component, reading the whole trajectory, e.g. a detection
+  // budget), by the RK4-stage quadrature of continuous_time_substeps
+  // sub-steps per interval under the held controls.
   enum class Timing { kPath, kTerminal, kIntegral };
   std::string name;
   std::shared_ptr<const ConstraintFunction> function;

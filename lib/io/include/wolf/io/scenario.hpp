@@ -5,6 +5,7 @@
 // the structures below are plain data with SI units. Key names and defaults
 // are documented in scenarios/formation_demo.yaml and configs/default.yaml.
 #include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -62,6 +63,10 @@ struct JammingSpec {
   JammingParameters params;  // player indices filled from the names
   GroundStation station;
   double sinr_weight = 1.0;  // cost per unit SINR per second
+  // Receding-horizon modes: detection intensity per second kept in reserve
+  // for the game beyond each look-ahead (a short horizon cannot see the
+  // intercept it will not be able to avoid later).
+  double reserve_rate_per_s = 0.0;
 };
 
 struct BatterySpec {
@@ -114,12 +119,37 @@ struct RecedingHorizonConfig {
   double replan_interval_s = 10.0;  // the plan is flown this long before the next solve
 };
 
+// A bound for the tightening (robust_constraints.hpp): either one H_max for
+// every component (the paper) or a diagonal bound per block of the joint
+// stage vector ("player.block", e.g. "jammer.sigma_BN") with `other` for the
+// rest.
+struct HessianBoundSpec {
+  std::map<std::string, double> blocks;
+  double other = 0.0;
+  std::string path;  // its location in the config, for errors
+};
+
+// --mode wolf: the dynamic tubes (the paper's user parameters) and the
+// tightening. See configs/default.yaml for each key's meaning.
+struct WolfConfig {
+  double lambda_translation_1_s = 0.1;  // sliding slopes
+  double lambda_rotation_1_s = 0.1;
+  double alpha_min_1_s = 0.01, alpha_max_1_s = 0.1, alpha_initial_1_s = 0.1;
+  double v_max_1_s2 = 1e-3;
+  double phi_initial_translation_m_s = 1e-4, phi_initial_rotation_rad_s = 1e-4;
+  double eta_translation_m_s2 = 1e-6, eta_rotation_rad_s2 = 1e-6;
+  double v_weight = 1.0;  // cost per (1/s^2)^2 per second on the tube control v
+  double coupling_margin = 1.5;
+  std::map<std::string, HessianBoundSpec> hessian_bounds;  // per constraint name
+};
+
 struct ConfigSpec {
   std::string file;  // empty when the built-in defaults are used
   IntegratorSettings integrator;
   double output_dt_s = 1.0;
   FalconConfig falcon;
   RecedingHorizonConfig receding_horizon;
+  WolfConfig wolf;
   std::string effective_yaml;
 };
 

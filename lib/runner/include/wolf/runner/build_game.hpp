@@ -2,14 +2,23 @@
 // Turns a validated scenario with a `game` section into a FALCON game:
 // players from the built agents (models, initial states, hard convex bounds,
 // trust-region scales), their cost terms, and the shared constraints.
+#include <functional>
+#include <vector>
+
 #include "wolf/game/game.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
 
 namespace wolf {
 
+// Applied to the players before the joint layout is built: WOLF appends the
+// tube states and controls to every player (runner/tube_game.hpp). The
+// scenario's quadratic costs keep reading the players' own states.
+using PlayerAugmentation = std::function<void(std::vector<Player>& players)>;
+
 // Throws InputError when the scenario cannot be played as a game (no game
 // section, a player without cost, scripted schedules, mismatched keep-out).
-Game build_game(const ScenarioSpec& spec, const BuiltScenario& built);
+Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
+                const PlayerAugmentation& augment = {});
 
 }  // namespace wolf

@@ -6,7 +6,11 @@
 // - falcon-rh: FALCON in a receding-horizon loop: every replanning interval
 //   the truth state is measured, the game is solved over the look-ahead from
 //   it (warm-started from the previous plan shifted in time), and the plan is
-//   flown until the next replan (the paper's second baseline).
+//   flown until the next replan (the paper's second baseline);
+// - wolf: the same loop on WOLF's tube game (tube_game.hpp: dynamic tubes,
+//   tightened constraints and control bounds), each agent's sliding-mode
+//   ancillary controller tracking the current plan inside the truth
+//   simulation; the tube utilisation is written to /metrics/tube.
 // Both write the result file atomically and return a short text summary.
 #include <cstdint>
 #include <string>
@@ -37,6 +41,8 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                      const RunOptions& options);
 RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                                const RunOptions& options);
+RunReport run_wolf(const ScenarioSpec& scenario, const ConfigSpec& config,
+                   const RunOptions& options);
 
 // Shared by the modes: fly the agents under `laws` (one per agent) through the
 // truth simulation over the scenario's duration; throws RunError on failure.

@@ -11,13 +11,14 @@ namespace wolf {
 
 struct ModeSummary {
   std::string mode;
-  int runs = 0;                        // including failures
-  int failures = 0;                    // failed, missing or incomplete runs
-  int accounted = 0;                   // completed runs with constraint accounting
-  int violations = 0;                  // of those, runs that violated any constraint
-  Interval violation_ci{0.0, 0.0};     // 95 % Wilson interval of the violation rate
-  std::vector<double> scp_iterations;  // per solve (per step in falcon-rh)
-  std::vector<double> step_times_s;    // per solve (per step in falcon-rh)
+  int runs = 0;                                // including failures
+  int failures = 0;                            // failed, missing or incomplete runs
+  int accounted = 0;                           // completed runs with constraint accounting
+  int violations = 0;                          // of those, runs that violated any constraint
+  Interval violation_ci{0.0, 0.0};             // 95 % Wilson interval of the violation rate
+  std::vector<double> scp_iterations;          // per solve (per step in falcon-rh)
+  std::vector<double> step_times_s;            // per solve (per step in falcon-rh)
+  std::vector<double> worst_tube_utilisation;  // per wolf run: worst over agents and time
   // Game metrics, one value per completed run.
   std::vector<double> sinr_min_dB, sinr_mean_dB, final_p_det;
   std::vector<double> safe_mode_time_s, final_soc, mean_panel_gain;

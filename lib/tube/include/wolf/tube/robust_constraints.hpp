@@ -20,15 +20,22 @@ struct PlayerTube {
   std::shared_ptr<const TubeBounds> bounds;
 };
 
-// Row r: c_r(w) + |grad c_r(w)|' gamma(w) + (H_max / 2) |gamma(w)|^2, the
-// gradient over every player's core states and applied controls. Its exact
+// Row r: c_r(w) + |grad c_r(w)|' gamma(w) + (1/2) sum_j h_j gamma_j(w)^2, the
+// gradient over every player's core states and applied controls. With every
+// h_j = H_max this is the paper's theorem. A diagonal h with diag(h) >=
+// Hess c_r over the region (e.g. Gershgorin row sums of the Hessian's
+// magnitudes) gives the same guarantee by the same Taylor argument,
+//   c(psi* + d) <= c + grad c' d + (1/2) d' diag(h) d,
+// and is much less conservative for constraints whose curvature sits in a
+// few components (a detection rate that is sharp in pointing, mild in thrust).
+// Its exact
 // Jacobian needs grad(|grad c_r|' gamma) = Hess c_r (sign(grad c_r) o gamma)
 // (gamma held), taken by a central difference of the inner Jacobian along
 // that direction; the rest is analytic.
 class TightenedConstraint final : public ConstraintFunction {
  public:
   TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
-                      std::vector<PlayerTube> tubes, double hessian_bound);
+                      std::vector<PlayerTube> tubes, Eigen::VectorXd hessian_diagonal);
   int dim() const override { return inner_->dim(); }
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
@@ -39,7 +46,7 @@ class TightenedConstraint final : public ConstraintFunction {
  private:
   std::shared_ptr<const ConstraintFunction> inner_;
   std::vector<PlayerTube> tubes_;
-  double hessian_bound_;
+  Eigen::VectorXd hessian_diagonal_;  // h over w (zero where gamma is zero)
 };
 
 // Rows, one per control norm bound |u_b| <= max_b of the player:

@@ -47,6 +47,8 @@ class SlidingModeController final : public ControlLaw {
 
  private:
   Eigen::VectorXd sliding_error(const VecRef& x) const;  // s against x_star_
+  // x with its MRP (if any) in the set nearer x_star_'s.
+  const Eigen::VectorXd& aligned(const VecRef& x) const;
   // Pair rates P and free accelerations a0 = v'(x, u = 0).
   void free_rates(double t, const VecRef& x, Eigen::VectorXd& p_rate, Eigen::VectorXd& a0) const;
 
@@ -54,7 +56,7 @@ class SlidingModeController final : public ControlLaw {
   SlidingPairs pairs_;
   const TubeReference& reference_;
   Eigen::MatrixXd B_a_inv_;
-  mutable Eigen::VectorXd x_star_, u_star_, phi_, xdot_, zero_u_;
+  mutable Eigen::VectorXd x_star_, u_star_, phi_, xdot_, zero_u_, x_aligned_;
 };
 
 }  // namespace wolf

@@ -1,0 +1,44 @@
+#pragma once
+// What the game modes (falcon, falcon-rh, wolf) share: the prepared game,
+// the FALCON settings of the config, the flown laws and the run metrics.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+#include "wolf/runner/space_games.hpp"
+#include "wolf/runner/tube_game.hpp"
+#include "wolf/sim/control_law.hpp"
+
+namespace wolf {
+
+// A scenario's game with its space-game terms, ready to solve.
+struct PreparedGame {
+  BuiltScenario built;
+  Game game;
+  SpaceGameModels models;
+};
+
+// The scenario's game; with `tubes`, WOLF's planning game (tube_game.hpp).
+PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config = nullptr,
+                          TubeGame* tubes = nullptr);
+
+FalconSettings falcon_settings(const FalconConfig& config);
+
+// Zero-order hold of the plan's controls on [t_k, t_k+1).
+PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U);
+
+// The laws flown by the truth simulation: the given ones, the safe-mode agent's gated.
+std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& laws,
+                                          const GameTruthStates& states,
+                                          std::vector<std::unique_ptr<SafeModeGate>>& gates);
+
+// The game metrics and the constraint accounting of a run; returns their summary lines.
+std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
+                              const PreparedGame& prepared, const TruthResult& truth,
+                              const GameTruthStates& states);
+
+}  // namespace wolf

@@ -1,0 +1,40 @@
+#pragma once
+// WOLF's planning game (the paper's Problem "Receding-Horizon, Dynamic-Tube
+// PDGNEP"): the scenario's game with a dynamic tube on every player
+// (tube_model.hpp: Phi and alpha states, v control, alpha and v boxes), every
+// constraint tightened by the paper's theorem, the control bounds tightened
+// by the ancillary controller's worst correction, and a small cost on v.
+#include <memory>
+#include <vector>
+
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/build_agents.hpp"
+#include "wolf/runner/build_game.hpp"
+#include "wolf/tube/robust_constraints.hpp"
+#include "wolf/tube/tube_model.hpp"
+
+namespace wolf {
+
+struct TubeGame {
+  std::vector<std::shared_ptr<const TubeModel>> models;  // per player
+  std::vector<Eigen::VectorXd> phi_initial;              // Phi at the start of every plan
+  std::vector<PlayerTube> views;                         // filled by make_robust
+
+  // [Phi_0; alpha]: player i's tube state at the start of a plan.
+  Eigen::VectorXd initial_state(int player, double alpha) const;
+};
+
+// The augmentation build_game applies to the players; fills `tubes.models`.
+// Throws InputError for agents WOLF cannot track (linear models, no control
+// norm bound).
+PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltScenario& built,
+                                     const ConfigSpec& config, TubeGame& tubes);
+
+// Tightens every constraint of `game` (built with the augmentation), adds the
+// authority rows and the tube-control costs. H_max: computed for keep-outs
+// (keep_out_hessian_bound at half the radius, valid while each player's
+// position bound stays below a quarter of it), else wolf.hessian_bounds.NAME
+// of the config; a constraint with neither is an InputError.
+void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes);
+
+}  // namespace wolf

@@ -1,0 +1,58 @@
+#include "wolf/runner/game_run.hpp"
+
+#include "wolf/runner/build_game.hpp"
+#include "wolf/runner/constraint_metrics.hpp"
+
+namespace wolf {
+
+PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config, TubeGame* tubes) {
+  PreparedGame p;
+  p.built = build_scenario(scenario);
+  p.game = build_game(
+      scenario, p.built,
+      tubes ? tube_augmentation(scenario, p.built, *config, *tubes) : PlayerAugmentation{});
+  p.models = make_space_game_models(scenario, p.built, p.game.layout);
+  add_space_game_terms(scenario, p.models, p.game);
+  p.game.finalize();
+  if (tubes) make_robust(p.game, *config, *tubes);
+  return p;
+}
+
+FalconSettings falcon_settings(const FalconConfig& c) {
+  FalconSettings s;
+  s.scvx = c.scvx;
+  s.ipopt.tol = c.ipopt_tol;
+  s.ipopt.max_iter = c.ipopt_max_iter;
+  s.ipopt.mehrotra = c.ipopt_mehrotra;
+  s.proximal_weight = c.proximal_weight;
+  return s;
+}
+
+PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U) {
+  std::vector<PiecewiseConstantControl::Segment> segments;
+  for (int k = 0; k < game.intervals; ++k)
+    segments.push_back({game.time(k), game.time(k + 1), U.col(k)});
+  return PiecewiseConstantControl(static_cast<int>(U.rows()), std::move(segments));
+}
+
+std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& laws,
+                                          const GameTruthStates& states,
+                                          std::vector<std::unique_ptr<SafeModeGate>>& gates) {
+  std::vector<const ControlLaw*> flown = laws;
+  for (std::size_t i = 0; i < laws.size(); ++i) {
+    if (states.safe_mode_agent() == static_cast<int>(i)) {
+      gates.push_back(std::make_unique<SafeModeGate>(*laws[i], states.safe_mode()));
+      flown[i] = gates.back().get();
+    }
+  }
+  return flown;
+}
+
+std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
+                              const PreparedGame& prepared, const TruthResult& truth,
+                              const GameTruthStates& states) {
+  return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
+         write_constraint_metrics(h5, account_constraints(prepared.game, truth));
+}
+
+}  // namespace wolf

@@ -1,0 +1,357 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "wolf/core/error.hpp"
+#include "wolf/core/statistics.hpp"
+#include "wolf/dynamics/rk4.hpp"
+#include "wolf/runner/game_run.hpp"
+#include "wolf/runner/run_file.hpp"
+#include "wolf/runner/run_modes.hpp"
+#include "wolf/tube/plan_reference.hpp"
+#include "wolf/tube/sliding_mode.hpp"
+
+namespace wolf {
+namespace {
+
+int whole_intervals(double span_s, double dt_s, const std::string& key, const std::string& file) {
+  const double n = span_s / dt_s;
+  if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || n < 0.5)
+    throw InputError({{file, 0, 0, key, "must be a whole number of game.dt_s intervals"}});
+  return static_cast<int>(std::lround(n));
+}
+
+// The warm start of a step: the previous plan's controls shifted by `shift`
+// knots (the last one held beyond its end), rolled out from the measured
+// states through the game's RK4 map, so that it is dynamically feasible.
+GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Game& game) {
+  GameTrajectory z;
+  const int K = game.intervals;
+  for (std::size_t i = 0; i < previous.X.size(); ++i) {
+    const Player& p = game.players[i];
+    const Eigen::MatrixXd& U = previous.U[i];
+    Eigen::MatrixXd Xs(p.model->state_dim(), K + 1), Us(U.rows(), K);
+    for (int k = 0; k < K; ++k) Us.col(k) = U.col(std::min<Eigen::Index>(k + shift, U.cols() - 1));
+    Rk4Discretization rk4(*p.model);
+    Xs.col(0) = p.x0;
+    for (int k = 0; k < K; ++k)
+      rk4.step(game.time(k), game.dt_s, Xs.col(k), Us.col(k), Xs.col(k + 1));
+    z.X.push_back(std::move(Xs));
+    z.U.push_back(std::move(Us));
+  }
+  return z;
+}
+
+// Appends `segment` to `all`. The sample at the junction is taken from the
+// segment (inputs are right-continuous: the new plan's value from then on).
+void append_truth(TruthResult& all, const TruthResult& segment) {
+  if (all.t_s.size() == 0) {
+    all = segment;
+    return;
+  }
+  const Eigen::Index K0 = all.t_s.size() - 1, add = segment.t_s.size();
+  auto grow = [&](Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    a.conservativeResize(K0 + add, Eigen::NoChange);
+    a.bottomRows(add) = b;
+  };
+  all.t_s.conservativeResize(K0 + add);
+  all.t_s.tail(add) = segment.t_s;
+  for (std::size_t i = 0; i < all.agents.size(); ++i) {
+    grow(all.agents[i].x, segment.agents[i].x);
+    grow(all.agents[i].u, segment.agents[i].u);
+    grow(all.agents[i].d, segment.agents[i].d);
+  }
+  grow(all.coupled, segment.coupled);
+  all.steps += segment.steps;
+  all.events += segment.events;
+  all.coupled_events.insert(all.coupled_events.end(), segment.coupled_events.begin(),
+                            segment.coupled_events.end());
+  all.t_reached_s = segment.t_reached_s;
+}
+
+struct StepRecord {
+  double t_s;
+  int scp_iterations, ipopt_iterations;
+  double wall_time_s;
+  FalconStatus status;
+  double infeasibility;  // of the plan the solver returned
+  bool fallback;
+};
+
+// Wall times and SCP iteration counts of the steps, for their statistics.
+struct StepStatistics {
+  std::vector<double> times, iterations;
+  int fallbacks = 0;
+  explicit StepStatistics(const std::vector<StepRecord>& steps) {
+    for (const auto& s : steps) {
+      times.push_back(s.wall_time_s);
+      iterations.push_back(s.scp_iterations);
+      fallbacks += s.fallback ? 1 : 0;
+    }
+  }
+};
+
+void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
+  const std::vector<std::string> columns = {"t_s",         "scp_iterations", "ipopt_iterations",
+                                            "wall_time_s", "status",         "infeasibility",
+                                            "fallback"};
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(steps.size()), columns.size());
+  for (std::size_t j = 0; j < steps.size(); ++j) {
+    const StepRecord& s = steps[j];
+    m.row(static_cast<Eigen::Index>(j)) << s.t_s, s.scp_iterations, s.ipopt_iterations,
+        s.wall_time_s, static_cast<double>(s.status), s.infeasibility, s.fallback ? 1.0 : 0.0;
+  }
+  const StepStatistics stats(steps);
+  const std::vector<double>& times = stats.times;
+  const std::vector<double>& iterations = stats.iterations;
+  h5.write_matrix("/solver/steps", m);
+  h5.set_attribute("/solver/steps", "columns", columns);
+  h5.set_attribute("/solver/steps", "status_names",
+                   std::vector<std::string>{"converged", "max_iterations", "failed"});
+  h5.create_group("/solver/summary");
+  h5.set_attribute("/solver/summary", "steps", static_cast<std::int64_t>(steps.size()));
+  h5.set_attribute("/solver/summary", "median_step_time_s", percentile(times, 0.5));
+  h5.set_attribute("/solver/summary", "p90_step_time_s", percentile(times, 0.9));
+  h5.set_attribute("/solver/summary", "median_scp_iterations", percentile(iterations, 0.5));
+}
+
+// Appends the rows of a segment's matrix with the junction rule of append_truth.
+void append_rows(Eigen::MatrixXd& all, const Eigen::MatrixXd& segment) {
+  if (all.rows() == 0) {
+    all = segment;
+    return;
+  }
+  const Eigen::Index K0 = all.rows() - 1;
+  all.conservativeResize(K0 + segment.rows(), Eigen::NoChange);
+  all.bottomRows(segment.rows()) = segment;
+}
+
+// The tube's utilisation max_j |s_j| / Phi_j of each agent at the segment's
+// samples; NaN once the agent is disabled by a safe mode (it no longer tracks).
+Eigen::MatrixXd tube_utilisation(const std::vector<std::unique_ptr<SlidingModeController>>& c,
+                                 const TruthResult& segment, const GameTruthStates& states) {
+  Eigen::MatrixXd u(segment.t_s.size(), static_cast<Eigen::Index>(c.size()));
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const int q = static_cast<int>(c[i]->control_dim());
+    Eigen::VectorXd s(q), phi(q);
+    for (Eigen::Index k = 0; k < segment.t_s.size(); ++k) {
+      const double t = segment.t_s(k);
+      const auto& safe = states.safe_mode()->t_s;
+      if (states.safe_mode_agent() == static_cast<int>(i) && safe && t >= *safe) {
+        u(k, static_cast<Eigen::Index>(i)) = std::numeric_limits<double>::quiet_NaN();
+        continue;
+      }
+      c[i]->sliding_state(t, segment.agents[i].x.row(k).transpose(), s, phi);
+      u(k, static_cast<Eigen::Index>(i)) = s.cwiseAbs().cwiseQuotient(phi).maxCoeff();
+    }
+  }
+  return u;
+}
+
+// `utilisation` at the run's samples; `worst` per agent over every segment's
+// samples, including each segment's last (replaced at the junction by the
+// next plan's first, where the error is zero).
+std::string write_tube_metrics(Hdf5Writer& h5, const BuiltScenario& built,
+                               const Eigen::MatrixXd& utilisation, const Eigen::VectorXd& worst) {
+  std::vector<std::string> names;
+  for (const auto& a : built.agents) names.push_back(a.name);
+  h5.create_group("/metrics/tube");
+  h5.write_matrix("/metrics/tube/utilisation", utilisation);
+  h5.set_attribute("/metrics/tube/utilisation", "columns", names);
+  h5.set_attribute("/metrics/tube/utilisation", "description",
+                   std::string("max over sliding pairs of |s_j| / Phi_j: the true error's "
+                               "distance to the tube boundary (1 = on it); NaN once disabled"));
+  h5.write_matrix("/metrics/tube/worst_utilisation", worst.transpose());
+  h5.set_attribute("/metrics/tube/worst_utilisation", "columns", names);
+  std::string summary = "tube utilisation (worst, median over the samples):";
+  for (Eigen::Index i = 0; i < utilisation.cols(); ++i) {
+    std::vector<double> v;
+    for (Eigen::Index k = 0; k < utilisation.rows(); ++k)
+      if (!std::isnan(utilisation(k, i))) v.push_back(utilisation(k, i));
+    char part[160];
+    std::snprintf(part, sizeof part, " %s %.3f, %.3f;", names[static_cast<std::size_t>(i)].c_str(),
+                  worst(i), v.empty() ? 0.0 : percentile(v, 0.5));
+    summary += part;
+  }
+  h5.set_attribute("/metrics/tube", "worst_utilisation", worst.size() ? worst.maxCoeff() : 0.0);
+  summary.back() = '\n';
+  return summary;
+}
+
+// One replanning step's flown laws: the plan's zero-order hold (falcon-rh) or
+// each agent's sliding controller tracking it (wolf).
+struct StepLaws {
+  std::vector<PiecewiseConstantControl> holds;
+  std::vector<std::unique_ptr<PlanTubeReference>> references;
+  std::vector<std::unique_ptr<SlidingModeController>> controllers;
+  std::vector<const ControlLaw*> laws;
+};
+
+StepLaws step_laws(const Game& game, const GameTrajectory& plan, const BuiltScenario& built,
+                   const TubeGame* tubes) {
+  StepLaws s;
+  for (std::size_t i = 0; i < built.agents.size(); ++i) {
+    if (!tubes) {
+      s.holds.push_back(plan_law(game, plan.U[i]));
+      continue;
+    }
+    const TubeModel& model = *tubes->models[i];
+    s.references.push_back(
+        std::make_unique<PlanTubeReference>(model, plan.X[i], plan.U[i], game.t0_s, game.dt_s));
+    s.controllers.push_back(std::make_unique<SlidingModeController>(
+        *built.agents[i].model, model.bounds().sliding_pairs(), *s.references.back()));
+  }
+  for (const auto& h : s.holds) s.laws.push_back(&h);
+  for (const auto& c : s.controllers) s.laws.push_back(c.get());
+  return s;
+}
+
+// The receding-horizon loop of falcon-rh (tubes == nullptr) and wolf.
+RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
+                      const RunOptions& options, bool robust) {
+  const auto start = std::chrono::steady_clock::now();
+  const char* mode = robust ? "wolf" : "falcon-rh";
+  // The scenario's game serves the metrics, the accounting and the truth's
+  // coupled states; WOLF plans on its tube game.
+  const PreparedGame nominal = prepare_game(scenario);
+  TubeGame tube_game;
+  const PreparedGame planning =
+      robust ? prepare_game(scenario, &config, &tube_game) : PreparedGame{};
+  const TubeGame* tubes = robust ? &tube_game : nullptr;
+  const PreparedGame& planner = robust ? planning : nominal;
+  const BuiltScenario& built = nominal.built;
+  const Game& base = planner.game;
+  const RecedingHorizonConfig& rh = config.receding_horizon;
+  const int replan = whole_intervals(rh.replan_interval_s, base.dt_s,
+                                     "receding_horizon.replan_interval_s", config.file);
+  const int horizon =
+      whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.file);
+  const GameTruthStates truth_states(scenario, nominal.models, nominal.game.layout);
+  const FalconSettings settings = falcon_settings(config.falcon);
+
+  std::vector<Eigen::VectorXd> x_measured, coupled_values;
+  for (const auto& a : built.agents) x_measured.push_back(a.x0);
+  std::vector<double> alpha(built.agents.size(), config.wolf.alpha_initial_1_s);
+  TruthResult truth;
+  Eigen::MatrixXd utilisation;
+  Eigen::VectorXd worst_utilisation =
+      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(built.agents.size()));
+  std::vector<StepRecord> steps;
+  GameTrajectory previous;
+  for (int k0 = 0; k0 < base.intervals; k0 += replan) {
+    const auto step_start = std::chrono::steady_clock::now();
+    Game game = base;
+    game.t0_s = base.time(k0);
+    game.intervals = std::min(horizon, base.intervals - k0);
+    // Every plan starts at the measured state (and, with tubes, a fresh layer
+    // around it: the error is zero there) with the cutoff frequency carried on.
+    for (std::size_t i = 0; i < game.players.size(); ++i) {
+      Eigen::VectorXd x0 = x_measured[i];
+      if (tubes) {
+        const Eigen::VectorXd z = tubes->initial_state(static_cast<int>(i), alpha[i]);
+        x0.conservativeResize(x_measured[i].size() + z.size());
+        x0.tail(z.size()) = z;
+      }
+      game.players[i].x0 = x0;
+    }
+    // The jammer's detection budget left: what the truth has already spent
+    // (the detection intensity is the first coupled state) is gone, and a
+    // reserve is kept for the game beyond this look-ahead.
+    if (planner.models.jamming)
+      for (auto& c : game.constraints)
+        if (c.timing == Constraint::Timing::kIntegral && c.name == "detection_budget")
+          c.integral_bound = planner.models.jamming->intensity_bound() -
+                             (coupled_values.empty() ? 0.0 : coupled_values[0](0)) -
+                             scenario.game->jamming->reserve_rate_per_s *
+                                 (base.time(base.intervals) - game.time(game.intervals));
+    game.finalize();
+    const GameTrajectory guess =
+        previous.X.empty() ? zero_control_rollout(game) : shifted_plan(previous, replan, game);
+    FalconSolver solver(game, settings);
+    const FalconResult result = solver.solve(guess);
+    // A step whose solve fails flies the previous plan, shifted; one that
+    // stops at the iteration limit flies its last iterate (the SCP's best
+    // compromise, e.g. when a budget can no longer be met in full).
+    const bool fallback = result.status == FalconStatus::kFailed && !previous.X.empty();
+    const GameTrajectory plan = fallback ? guess : result.trajectory;
+    steps.push_back(
+        {game.t0_s, result.iterations, result.ipopt_iterations,
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count(),
+         result.status, result.final_infeasibility, fallback});
+
+    const int fly_intervals = std::min(replan, game.intervals);
+    const StepLaws laws = step_laws(game, plan, built, tubes);
+    std::vector<std::unique_ptr<SafeModeGate>> gates;
+    const TruthResult segment = fly_segment(
+        scenario, config, built, gated_laws(laws.laws, truth_states, gates), options.seed,
+        truth_states.states(), game.t0_s, game.time(fly_intervals), x_measured, coupled_values);
+    append_truth(truth, segment);
+    if (tubes) {
+      const Eigen::MatrixXd u = tube_utilisation(laws.controllers, segment, truth_states);
+      for (Eigen::Index i = 0; i < u.cols(); ++i)
+        for (Eigen::Index k = 0; k < u.rows(); ++k)
+          if (!std::isnan(u(k, i))) worst_utilisation(i) = std::max(worst_utilisation(i), u(k, i));
+      append_rows(utilisation, u);
+      for (std::size_t i = 0; i < alpha.size(); ++i)
+        alpha[i] = plan.X[i](tubes->models[i]->alpha_offset(), fly_intervals);
+    }
+    for (std::size_t i = 0; i < x_measured.size(); ++i)
+      x_measured[i] = segment.agents[i].x.bottomRows(1).transpose();
+    coupled_values.clear();
+    int column = 0;
+    for (const CoupledState* c : truth_states.states()) {
+      coupled_values.push_back(
+          segment.coupled.bottomRows(1).middleCols(column, c->layout().size()).transpose());
+      column += c->layout().size();
+    }
+    previous = plan;
+    if (options.progress) {
+      const std::vector<double> times = StepStatistics(steps).times;
+      std::fprintf(stderr, "\r  t = %.0f / %.0f s, %zu steps, median step %.3f s",
+                   game.time(fly_intervals), scenario.duration_s, steps.size(),
+                   percentile(times, 0.5));
+      std::fflush(stderr);
+    }
+  }
+  if (options.progress) std::fprintf(stderr, "\n");
+
+  const double wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  RunRecord record{&scenario, &config,     &built,  &truth, options.seed,
+                   mode,      wall_time_s, nullptr, {}};
+  std::string metrics_summary;
+  record.write_metrics = [&](Hdf5Writer& h5) {
+    write_steps(h5, steps);
+    metrics_summary = write_run_metrics(h5, scenario, nominal, truth, truth_states);
+    if (tubes) metrics_summary += write_tube_metrics(h5, built, utilisation, worst_utilisation);
+  };
+  write_run_file(options.output_path, record);
+  const StepStatistics stats(steps);
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "%s: %zu steps (look-ahead %.1f s, replan every %.1f s), median %.0f SCP "
+                "iterations, step time median %.3f s, p90 %.3f s, %d fallbacks\n",
+                mode, steps.size(), rh.horizon_s, rh.replan_interval_s,
+                percentile(stats.iterations, 0.5), percentile(stats.times, 0.5),
+                percentile(stats.times, 0.9), stats.fallbacks);
+  const std::string summary = "scenario " + scenario.name + " (mode " + mode + ")\n" + line +
+                              truth_summary(built, truth) + metrics_summary + "wrote " +
+                              options.output_path + "\n";
+  return {summary, wall_time_s};
+}
+
+}  // namespace
+
+RunReport run_receding_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
+                               const RunOptions& options) {
+  return run_horizon(scenario, config, options, /*robust=*/false);
+}
+
+RunReport run_wolf(const ScenarioSpec& scenario, const ConfigSpec& config,
+                   const RunOptions& options) {
+  return run_horizon(scenario, config, options, /*robust=*/true);
+}
+
+}  // namespace wolf

@@ -1,0 +1,203 @@
+#include "wolf/runner/tube_game.hpp"
+
+#include <limits>
+
+#include "wolf/core/error.hpp"
+#include "wolf/game/keep_out.hpp"
+#include "wolf/game/quadratic_cost.hpp"
+#include "wolf/tube/tightening.hpp"
+
+namespace wolf {
+namespace {
+
+// Sliding pairs and Phi names of an agent, or an error message.
+struct AgentPairs {
+  SlidingPairs pairs;
+  VectorLayout phi_layout;
+  Eigen::VectorXd eta, phi_initial;
+};
+
+AgentPairs agent_pairs(const AgentSpec& a, const WolfConfig& w) {
+  AgentPairs out;
+  if (a.model == ModelKind::kSpacecraft) {
+    out.pairs = spacecraft_pairs(w.lambda_translation_1_s, w.lambda_rotation_1_s);
+    out.phi_layout =
+        VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
+    out.eta.resize(6);
+    out.eta << Eigen::Vector3d::Constant(w.eta_translation_m_s2),
+        Eigen::Vector3d::Constant(w.eta_rotation_rad_s2);
+    out.phi_initial.resize(6);
+    out.phi_initial << Eigen::Vector3d::Constant(w.phi_initial_translation_m_s),
+        Eigen::Vector3d::Constant(w.phi_initial_rotation_rad_s);
+  } else {  // double integrator: positions then velocities
+    for (int j = 0; j < a.dim; ++j) {
+      out.pairs.position.push_back(j);
+      out.pairs.velocity.push_back(a.dim + j);
+    }
+    out.pairs.lambda = Eigen::VectorXd::Constant(a.dim, w.lambda_translation_1_s);
+    out.phi_layout = VectorLayout({{"phi_m_s", a.dim, "m/s"}});
+    out.eta = Eigen::VectorXd::Constant(a.dim, w.eta_translation_m_s2);
+    out.phi_initial = Eigen::VectorXd::Constant(a.dim, w.phi_initial_translation_m_s);
+  }
+  return out;
+}
+
+void append(Eigen::VectorXd& v, int core_size, double fill, const Eigen::VectorXd& tail) {
+  if (v.size() == 0) v = Eigen::VectorXd::Constant(core_size, fill);
+  Eigen::VectorXd out(v.size() + tail.size());
+  out << v, tail;
+  v = std::move(out);
+}
+
+// The diagonal Hessian bound over the joint stage vector from its spec.
+Eigen::VectorXd hessian_diagonal(const Game& game, const HessianBoundSpec& spec,
+                                 const std::string& file, std::vector<Diagnostic>& errors) {
+  const JointLayout& L = game.layout;
+  Eigen::VectorXd h = Eigen::VectorXd::Constant(L.nw(), spec.other);
+  for (const auto& [key, value] : spec.blocks) {
+    const std::string player = key.substr(0, key.find('.')), block = key.substr(key.find('.') + 1);
+    bool found = false;
+    for (int i = 0; i < L.players() && !found; ++i) {
+      if (game.players[static_cast<std::size_t>(i)].name != player) continue;
+      const DynamicsModel& model = *game.players[static_cast<std::size_t>(i)].model;
+      for (const auto& [layout, offset] : {std::pair{&model.state_layout(), L.x_offset(i)},
+                                           std::pair{&model.control_layout(), L.w_u_offset(i)}}) {
+        const int at = layout->offset_of(block);
+        if (at < 0) continue;
+        for (const VectorBlock& b : layout->blocks())
+          if (b.name == block) h.segment(offset + at, b.size).setConstant(value);
+        found = true;
+      }
+    }
+    if (!found)
+      errors.push_back(
+          {file, 0, 0, spec.path + "." + key,
+           "no player '" + player + "' with a state or control block '" + block + "'"});
+  }
+  return h;
+}
+
+}  // namespace
+
+Eigen::VectorXd TubeGame::initial_state(int player, double alpha) const {
+  const Eigen::VectorXd& phi = phi_initial[static_cast<std::size_t>(player)];
+  Eigen::VectorXd z(phi.size() + 1);
+  z << phi, alpha;
+  return z;
+}
+
+PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltScenario& built,
+                                     const ConfigSpec& config, TubeGame& tubes) {
+  std::vector<Diagnostic> errors;
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
+    const AgentSpec& a = scenario.agents[i];
+    const std::string path = "agents[" + std::to_string(i) + "]";
+    if (a.model == ModelKind::kLinear)
+      errors.push_back({scenario.file, 0, 0, path + ".model",
+                        "--mode wolf tracks spacecraft and double_integrator agents only"});
+    if (a.model == ModelKind::kDoubleIntegrator && !(a.accel_max_m_s2 > 0.0))
+      errors.push_back({scenario.file, 0, 0, path + ".accel_max_m_s2",
+                        "--mode wolf needs a control bound (the tubes tighten it)"});
+  }
+  // Phi' = -alpha Phi + ... is integrated by the game's RK4 step: alpha dt
+  // beyond 1 loses accuracy (and beyond 2.78 stability).
+  if (scenario.game && config.wolf.alpha_max_1_s * scenario.game->dt_s > 1.0)
+    errors.push_back({config.file, 0, 0, "wolf.alpha_max_1_s",
+                      "alpha_max_1_s * game.dt_s must not exceed 1 (the tube's RK4 step); "
+                      "lower alpha_max_1_s to at most " +
+                          std::to_string(1.0 / scenario.game->dt_s) + " or game.dt_s"});
+  if (!errors.empty()) throw InputError(errors);
+  const WolfConfig& w = config.wolf;
+  const double fraction = scenario.disturbance ? scenario.disturbance->fraction : 0.0;
+  return [&scenario, &built, &tubes, w, fraction](std::vector<Player>& players) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    tubes.models.clear();
+    tubes.phi_initial.clear();
+    for (std::size_t i = 0; i < players.size(); ++i) {
+      Player& p = players[i];
+      const AgentPairs ap = agent_pairs(scenario.agents[i], w);
+      const int n = p.model->state_dim(), m = p.model->control_dim(), q = ap.pairs.size();
+      auto bounds =
+          std::make_shared<const TubeBounds>(*built.agents[i].model, ap.pairs, p.x0,
+                                             w.coupling_margin, p.control_norm_bounds, fraction);
+      TubeParameters params;
+      params.model_error_bound = Eigen::VectorXd::Zero(q);
+      params.eta = ap.eta;
+      params.alpha_min = w.alpha_min_1_s;
+      params.alpha_max = w.alpha_max_1_s;
+      params.v_max = w.v_max_1_s2;
+      auto model = std::make_shared<const TubeModel>(p.model, bounds, params, ap.phi_layout);
+      Eigen::VectorXd x0(n + q + 1);
+      tubes.phi_initial.push_back(ap.phi_initial);
+      x0 << p.x0, tubes.initial_state(static_cast<int>(i), w.alpha_initial_1_s);
+      p.x0 = x0;
+      Eigen::VectorXd lo(q + 1), hi(q + 1), scale(q + 1);
+      // Phi never falls below eta / alpha_max along its dynamics; the box
+      // keeps a non-converged iterate from a zero-width layer too.
+      lo << ap.eta / w.alpha_max_1_s, w.alpha_min_1_s;
+      hi << Eigen::VectorXd::Constant(q, inf), w.alpha_max_1_s;
+      // Trust region: Phi in units of its largest steady value D / alpha_min
+      // (at full control) or its initial value, alpha of its range.
+      Eigen::VectorXd u_full = Eigen::VectorXd::Zero(m), D(q);
+      for (const NormBound& b : p.control_norm_bounds) u_full(b.offset) = b.max;
+      bounds->disturbance(Eigen::VectorXd::Zero(q), w.alpha_max_1_s, u_full, D);
+      scale << x0.segment(n, q).cwiseMax((D + ap.eta) / w.alpha_min_1_s),
+          w.alpha_max_1_s - w.alpha_min_1_s;
+      append(p.x_lower, n, -inf, lo);
+      append(p.x_upper, n, inf, hi);
+      append(p.state_scale, n, 1.0, scale);
+      append(p.u_lower, m, -inf, Eigen::VectorXd::Constant(1, -w.v_max_1_s2));
+      append(p.u_upper, m, inf, Eigen::VectorXd::Constant(1, w.v_max_1_s2));
+      p.model = model;
+      tubes.models.push_back(model);
+    }
+  };
+}
+
+void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
+  const JointLayout& L = game.layout;
+  tubes.views.clear();
+  for (int i = 0; i < L.players(); ++i) {
+    const TubeModel& model = *tubes.models[static_cast<std::size_t>(i)];
+    tubes.views.push_back({L.x_offset(i), L.w_u_offset(i), L.x_offset(i) + model.phi_offset(),
+                           L.x_offset(i) + model.alpha_offset(),
+                           std::shared_ptr<const TubeBounds>(tubes.models[i], &model.bounds())});
+  }
+  std::vector<Diagnostic> errors;
+  for (Constraint& c : game.constraints) {
+    Eigen::VectorXd h;
+    const auto* keep_out = dynamic_cast<const KeepOutConstraint*>(c.function.get());
+    const auto configured = config.wolf.hessian_bounds.find(c.name);
+    if (configured != config.wolf.hessian_bounds.end()) {
+      h = hessian_diagonal(game, configured->second, config.file, errors);
+    } else if (keep_out) {
+      h = Eigen::VectorXd::Constant(L.nw(), keep_out_hessian_bound(0.5 * keep_out->radius_m()));
+    } else {
+      errors.push_back({config.file, 0, 0, "wolf.hessian_bounds." + c.name,
+                        "constraint '" + c.name +
+                            "' needs a bound on its Hessian for the tightening (no computed "
+                            "bound for it)"});
+      continue;
+    }
+    c.function = std::make_shared<TightenedConstraint>(c.function, tubes.views, h);
+  }
+  if (!errors.empty()) throw InputError(errors);
+  for (int i = 0; i < L.players(); ++i) {
+    Player& p = game.players[static_cast<std::size_t>(i)];
+    Constraint authority;
+    authority.name = "ancillary_authority_" + p.name;
+    authority.function =
+        std::make_shared<AncillaryAuthority>(tubes.views[i], p.control_norm_bounds);
+    authority.owner = i;
+    game.constraints.push_back(std::move(authority));
+    // 0.5 v_weight v^2 per second keeps the cutoff frequency from drifting.
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(L.m(i), L.m(i));
+    R(tubes.models[i]->v_offset(), tubes.models[i]->v_offset()) = config.wolf.v_weight;
+    p.costs.push_back(std::make_shared<QuadraticCost>(L, i, Eigen::MatrixXd::Zero(L.nx(), L.nx()),
+                                                      R, Eigen::MatrixXd::Zero(L.nx(), L.nx()),
+                                                      Eigen::VectorXd::Zero(L.nx())));
+  }
+  game.finalize();
+}
+
+}  // namespace wolf

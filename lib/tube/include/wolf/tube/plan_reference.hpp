@@ -1,0 +1,31 @@
+#pragma once
+// The nominal a WOLF agent's sliding controller tracks: its plan (knots X of
+// the tube model's state, zero-order-hold controls U) evaluated between the
+// knots by one RK4 step of the planning model from the last knot, so x*(t),
+// Phi(t) and alpha(t) follow the planning dynamics (the solver's
+// discretisation) and x*' = f(x*, u*) holds to RK4 accuracy.
+#include <vector>
+
+#include "wolf/dynamics/rk4.hpp"
+#include "wolf/tube/sliding_mode.hpp"
+#include "wolf/tube/tube_model.hpp"
+
+namespace wolf {
+
+class PlanTubeReference final : public TubeReference {
+ public:
+  PlanTubeReference(const TubeModel& model, Eigen::MatrixXd X, Eigen::MatrixXd U, double t0_s,
+                    double dt_s);
+  double sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const override;
+  std::vector<double> breakpoints() const override;
+
+ private:
+  const TubeModel& model_;
+  Eigen::MatrixXd X_, U_;
+  double t0_s_, dt_s_;
+  mutable Rk4Discretization rk4_;
+  mutable Eigen::VectorXd x_;
+  mutable double t_cached_;
+};
+
+}  // namespace wolf

@@ -1,0 +1,45 @@
+#include "wolf/tube/plan_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wolf {
+
+PlanTubeReference::PlanTubeReference(const TubeModel& model, Eigen::MatrixXd X, Eigen::MatrixXd U,
+                                     double t0_s, double dt_s)
+    : model_(model),
+      X_(std::move(X)),
+      U_(std::move(U)),
+      t0_s_(t0_s),
+      dt_s_(dt_s),
+      rk4_(model),
+      x_(model.state_dim()),
+      t_cached_(std::numeric_limits<double>::quiet_NaN()) {}
+
+double PlanTubeReference::sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const {
+  const auto K = static_cast<int>(U_.cols());
+  const int k = std::clamp(static_cast<int>(std::floor((t - t0_s_) / dt_s_)), 0, K - 1);
+  if (t != t_cached_) {
+    const double tau = t - (t0_s_ + k * dt_s_);
+    if (tau == 0.0) {
+      x_ = X_.col(k);
+    } else {
+      rk4_.step(t0_s_ + k * dt_s_, tau, X_.col(k), U_.col(k), x_);
+    }
+    t_cached_ = t;
+  }
+  const int n = model_.core().state_dim(), m = model_.core().control_dim();
+  x_star = x_.head(n);
+  u_star = U_.col(k).head(m);
+  phi = x_.segment(model_.phi_offset(), model_.pairs());
+  return x_(model_.alpha_offset());
+}
+
+std::vector<double> PlanTubeReference::breakpoints() const {
+  std::vector<double> b;
+  for (Eigen::Index k = 1; k < U_.cols(); ++k) b.push_back(t0_s_ + k * dt_s_);
+  return b;
+}
+
+}  // namespace wolf

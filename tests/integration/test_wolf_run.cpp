@@ -1,0 +1,167 @@
+// --mode wolf end to end: the crossing double integrators under a worst-case
+// disturbance at the bound (3 % of the applied control, always on the
+// bound's sphere) keep the keep-out on the continuous truth and their true
+// error inside the tube; the boundary layer is used (not vacuous); every
+// step converges. Short runs of both space games in all three game modes
+// complete and write their metrics. Bad WOLF settings are located errors.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "wolf/core/error.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/scenario.hpp"
+#include "wolf/runner/run_modes.hpp"
+
+namespace wolf {
+namespace {
+
+class WolfRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wolf_mode_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::filesystem::path dir_;
+  const std::string source_ = WOLF_SOURCE_DIR;
+};
+
+std::vector<Override> overrides(const std::vector<std::string>& texts) {
+  std::vector<Override> out;
+  for (std::size_t i = 0; i < texts.size(); ++i)
+    out.push_back(parse_override(texts[i], static_cast<int>(i) + 1));
+  return out;
+}
+
+// The crossing game with a worst-case disturbance; tubes fast enough for its
+// 0.5 s knots (alpha dt <= 1), sampled densely for the utilisation. The
+// continuous-time keep-out tolerance is tightened too: eps bounds the
+// interval's integral of max(0, c)^3, and the default 1e-3 m^3 s lets the
+// nominal dip ~0.1 m into the (tightened) keep-out between knots.
+struct Crossing {
+  ScenarioSpec scenario;
+  ConfigSpec config;
+};
+
+Crossing crossing(const std::string& source) {
+  const auto o =
+      overrides({"disturbance.fraction_of_control=0.03", "disturbance.interval_s=0.5",
+                 "disturbance.process=worst_case", "receding_horizon.horizon_s=5",
+                 "receding_horizon.replan_interval_s=1", "output.dt_s=0.05",
+                 "wolf.lambda_translation_1_s=1.0", "wolf.lambda_rotation_1_s=1.0",
+                 "wolf.alpha_min_1_s=0.1", "wolf.alpha_max_1_s=1.0", "wolf.alpha_initial_1_s=1.0",
+                 "wolf.v_max_1_s2=0.1", "game.continuous_time_eps=1e-8"});
+  return {load_scenario(source + "/scenarios/crossing_game.yaml", o), load_config(std::nullopt, o)};
+}
+
+TEST_F(WolfRun, CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube) {
+  const Crossing c = crossing(source_);
+  run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
+  const Hdf5Reader h5(path("wolf.h5"));
+  EXPECT_EQ(h5.string_attribute("/", "mode"), "wolf");
+  const Eigen::MatrixXd steps = h5.read_matrix("/solver/steps");
+  ASSERT_EQ(steps.rows(), 10);
+  // The steps converge but for the last one or two (one or two intervals
+  // left: they stop at the iteration limit with infeasibility ~1e-4 and fly
+  // their last iterate); none falls back.
+  for (Eigen::Index j = 0; j < steps.rows(); ++j) {
+    if (j < 8) {
+      EXPECT_EQ(steps(j, 4), 0.0) << "step " << j;  // converged
+    }
+    EXPECT_LT(steps(j, 5), 1e-3) << "step " << j;  // infeasibility
+    EXPECT_EQ(steps(j, 6), 0.0) << "step " << j;   // no fallback
+  }
+  const Eigen::MatrixXd constraints = h5.read_matrix("/metrics/constraints");
+  ASSERT_EQ(constraints.rows(), 1);   // the keep-out
+  EXPECT_EQ(constraints(0, 1), 0.0);  // not violated on the truth
+  EXPECT_GT(constraints(0, 0), 0.0);  // worst margin
+  const Eigen::MatrixXd worst = h5.read_matrix("/metrics/tube/worst_utilisation");
+  ASSERT_EQ(worst.cols(), 2);
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    EXPECT_LT(worst(0, i), 1.0) << "agent " << i;  // inside the layer
+    EXPECT_GT(worst(0, i), 0.2) << "agent " << i;  // and the disturbance fills it
+  }
+  EXPECT_EQ(h5.read_matrix("/metrics/tube/utilisation").rows(),
+            h5.read_matrix("/agents/a/truth/t_s").size());
+}
+
+// The paper's comparison in miniature: under the same disturbance draws the
+// receding-horizon baseline (nominal constraints, no feedback) violates the
+// keep-out, WOLF does not.
+TEST_F(WolfRun, TheBaselineViolatesWhereWolfDoesNot) {
+  const Crossing c = crossing(source_);
+  run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
+  run_receding_horizon(c.scenario, c.config, {path("rh.h5"), 5});
+  const Hdf5Reader wolf(path("wolf.h5")), rh(path("rh.h5"));
+  EXPECT_EQ(wolf.read_matrix("/metrics/constraints")(0, 1), 0.0);
+  EXPECT_EQ(rh.read_matrix("/metrics/constraints")(0, 1), 1.0);
+  EXPECT_LT(rh.read_matrix("/metrics/constraints")(0, 0), 0.0);
+}
+
+TEST_F(WolfRun, AlphaTooFastForTheKnotsIsALocatedError) {
+  const auto o = overrides({"wolf.alpha_max_1_s=0.5", "wolf.alpha_initial_1_s=0.5",
+                            "wolf.lambda_translation_1_s=0.5", "wolf.lambda_rotation_1_s=0.5"});
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/jamming.yaml", o);
+  const ConfigSpec config = load_config(source_ + "/configs/space_games.yaml", o);
+  try {
+    run_wolf(scenario, config, {path("x.h5"), 0});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wolf.alpha_max_1_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("game.dt_s"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("x.h5")));
+}
+
+TEST_F(WolfRun, AConstraintWithoutAHessianBoundIsALocatedError) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/jamming.yaml", {});
+  const ConfigSpec config = load_config(std::nullopt, {});  // no wolf.hessian_bounds
+  try {
+    run_wolf(scenario, config, {path("x.h5"), 0});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wolf.hessian_bounds.detection_budget"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(WolfRun, AlphaAboveTheSlidingSlopeIsRejectedByTheConfig) {
+  EXPECT_THROW(load_config(std::nullopt, overrides({"wolf.alpha_max_1_s=0.2"})), InputError);
+}
+
+// Both space games over two minutes in every game mode: the runs complete and
+// write their game metrics; WOLF also its tube.
+TEST_F(WolfRun, SpaceGamesRunInEveryMode) {
+  struct Case {
+    std::string scenario;
+    std::vector<std::string> settings;
+    std::string metric;
+  };
+  const std::vector<Case> cases = {{"jamming", {"duration_s=120"}, "/metrics/jamming/p_det"},
+                                   {"sun_blocking",
+                                    {"duration_s=120", "game.dt_s=10", "falcon.max_iterations=40"},
+                                    "/metrics/sun_blocking/state_of_charge"}};
+  for (const Case& c : cases) {
+    const auto o = overrides(c.settings);
+    const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/" + c.scenario + ".yaml", o);
+    const ConfigSpec config = load_config(source_ + "/configs/space_games.yaml", o);
+    for (const std::string mode : {"falcon", "falcon-rh", "wolf"}) {
+      const std::string file = path(c.scenario + "_" + mode + ".h5");
+      if (mode == "falcon") run_falcon(scenario, config, {file, 2});
+      if (mode == "falcon-rh") run_receding_horizon(scenario, config, {file, 2});
+      if (mode == "wolf") run_wolf(scenario, config, {file, 2});
+      const Hdf5Reader h5(file);
+      EXPECT_EQ(h5.int_attribute("/", "complete"), 1) << c.scenario << " " << mode;
+      EXPECT_EQ(h5.read_matrix(c.metric).size(), 121) << c.scenario << " " << mode;
+      EXPECT_EQ(h5.exists("/metrics/tube/utilisation"), mode == "wolf")
+          << c.scenario << " " << mode;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace wolf
