@@ -3,11 +3,15 @@
 # each mode, one HDF5 file per run and a manifest (CSV).
 #
 #   scripts/montecarlo.sh -s SCENARIO.yaml -n RUNS -o OUTDIR [-m falcon,falcon-rh]
-#                         [-S MASTER_SEED] [-j JOBS] [-c CONFIG.yaml] [-w WOLF] [-- WOLF_ARGS...]
+#                         [-S MASTER_SEED] [-j JOBS] [-c CONFIG.yaml] [-w WOLF] [-b local|slurm]
+#                         [-- WOLF_ARGS...]
 #
 # Seeds: run i (0-based) of every mode uses seed = MASTER_SEED * 1000003 + i,
 # so each run can be reproduced alone with `wolf run ... --seed SEED`, and the
 # same (master seed, index) gives the same numbers in any order or campaign.
+# Backends (-b): local (default; -j parallel runs on this machine) or slurm
+# (an sbatch job array on the current cluster, one task per run; the script
+# waits for the array, then merges the manifest the same way).
 # Files: OUTDIR/<mode>/run_<i>.h5 (written atomically by wolf), a status line
 # per run in OUTDIR/<mode>/run_<i>.csv, and OUTDIR/manifest.csv with
 #   index,seed,mode,status,path,wall_time_s
@@ -16,7 +20,8 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 scenario="" runs=0 out="" modes="falcon" master=0 jobs=2 config="" wolf=build/apps/wolf/wolf
-while getopts "s:n:o:m:S:j:c:w:" opt; do
+backend=local
+while getopts "s:n:o:m:S:j:c:w:b:" opt; do
   case $opt in
     s) scenario=$OPTARG ;;
     n) runs=$OPTARG ;;
@@ -26,6 +31,7 @@ while getopts "s:n:o:m:S:j:c:w:" opt; do
     j) jobs=$OPTARG ;;
     c) config=$OPTARG ;;
     w) wolf=$OPTARG ;;
+    b) backend=$OPTARG ;;
     *) echo "usage: see the header of $0" >&2; exit 2 ;;
   esac
 done
@@ -36,35 +42,37 @@ if [[ -z $scenario || -z $out || ! $runs =~ ^[0-9]+$ || $runs -lt 1 || ! $master
   exit 2
 fi
 [[ -f $scenario ]] || { echo "montecarlo.sh: no scenario $scenario" >&2; exit 2; }
+[[ $backend == local || $backend == slurm ]] || {
+  echo "montecarlo.sh: -b must be local or slurm" >&2
+  exit 2
+}
 export WOLF_BIN=$wolf SCENARIO=$scenario CONFIG=$config OUT=$out
 export EXTRA_ARGS="${extra[*]:-}"
 
-# One run: wolf, then its status line (written last, atomically).
-run_one() {
-  local mode=$1 index=$2 seed=$3
-  local dir="$OUT/$mode" file="$OUT/$mode/run_$index.h5" status="$OUT/$mode/run_$index.csv"
-  if [[ -f $file && -f $status ]] && grep -q ",ok," "$status"; then return 0; fi
-  local config_args=()
-  [[ -n $CONFIG ]] && config_args=(--config "$CONFIG")
-  local start end result=ok
-  rm -f "$file".tmp.*  # left by a run killed while writing (never named like a result)
-  start=$(date +%s.%N)
-  # shellcheck disable=SC2086  # extra arguments are split on purpose
-  if ! "$WOLF_BIN" run "$SCENARIO" --mode "$mode" --seed "$seed" -o "$file" --quiet \
-      "${config_args[@]}" $EXTRA_ARGS 2>"$dir/run_$index.log"; then
-    result=failed
-  fi
-  end=$(date +%s.%N)
-  printf '%s,%s,%s,%s,%s,%.3f\n' "$index" "$seed" "$mode" "$result" "$file" \
-    "$(awk -v a="$start" -v b="$end" 'BEGIN { print b - a }')" >"$status.tmp" && mv "$status.tmp" "$status"
-}
-export -f run_one
-
 IFS=',' read -r -a mode_list <<<"$modes"
 for mode in "${mode_list[@]}"; do mkdir -p "$out/$mode"; done
+runlist="$out/runs.txt"
 for mode in "${mode_list[@]}"; do
   for ((i = 0; i < runs; ++i)); do echo "$mode $i $((master * 1000003 + i))"; done
-done | xargs -P "$jobs" -L 1 bash -c 'run_one "$0" "$1" "$2"'
+done >"$runlist"
+
+if [[ $backend == local ]]; then
+  xargs -P "$jobs" -L 1 scripts/montecarlo_run.sh <"$runlist"
+else
+  # One array task per run; sbatch exports this environment to the tasks.
+  # Without accounting there is no sacct: squeue lists the array until every
+  # task has ended ("Invalid job id" also means it has).
+  tasks=$(wc -l <"$runlist")
+  job=$(sbatch --parsable --array="0-$((tasks - 1))" --job-name=wolf-mc \
+    --output="$out/slurm_%A_%a.out" --chdir="$PWD" \
+    --wrap="scripts/montecarlo_run.sh --task $runlist") || {
+    echo "montecarlo.sh: sbatch failed" >&2
+    exit 1
+  }
+  job=${job%%;*}
+  echo "montecarlo.sh: submitted Slurm array job $job ($tasks tasks)"
+  while [[ -n $(squeue -h -j "$job" 2>/dev/null) ]]; do sleep 0.5; done
+fi
 
 manifest="$out/manifest.csv"
 {

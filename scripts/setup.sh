@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev coinor-libipopt-dev libsundials-dev libyaml-cpp-dev libcli11-dev
   libhdf5-dev hdf5-tools libgtest-dev libbenchmark-dev
   python3-numpy python3-h5py python3-matplotlib python3-yaml
+  slurm-wlm munge
 )
 
 missing=()

@@ -37,3 +37,9 @@ add_executable(test_wolf_run test_wolf_run.cpp)
 target_link_libraries(test_wolf_run PRIVATE wolf_runner GTest::gtest_main)
 target_compile_definitions(test_wolf_run PRIVATE WOLF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_wolf_run DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The Slurm backend on a one-node cluster started (and stopped) by the test.
+add_test(NAME montecarlo_slurm
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh $<TARGET_FILE:wolf>
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(montecarlo_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
