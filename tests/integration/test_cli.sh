@@ -116,6 +116,15 @@ with h5py.File(sys.argv[1], "r") as f:
     assert max(f["solver/shared_multipliers"][:]) > 0
 print("ok: falcon records readable")
 PY
+expect_status 0 "a game scenario runs WOLF by default" "$wolf" run "$project/scenarios/crossing_game.yaml" \
+  --set receding_horizon.horizon_s=5 --set receding_horizon.replan_interval_s=1 -o "$work/default.h5"
+expect_in "$work/stdout" "(mode wolf)" "wolf summary"
+expect_in "$work/stdout" "tube utilisation" "tube line in the summary"
+expect_status 2 "tubes too fast for the knots" "$wolf" run "$project/scenarios/jamming.yaml" \
+  --config "$project/configs/space_games.yaml" --set wolf.alpha_max_1_s=0.5 \
+  --set wolf.alpha_initial_1_s=0.5 --set wolf.lambda_translation_1_s=0.5 \
+  --set wolf.lambda_rotation_1_s=0.5 -o "$work/fast.h5"
+expect_in "$work/stderr" "wolf.alpha_max_1_s: alpha_max_1_s * game.dt_s must not exceed 1" "tube error located"
 expect_status 2 "falcon mode without a game" "$wolf" run "$demo" --mode falcon -o "$work/nogame.h5"
 expect_in "$work/stderr" "--mode falcon needs a 'game' section" "mode error"
 expect_status 2 "unknown mode" "$wolf" run "$demo" --mode wolfpack -o "$work/x.h5"

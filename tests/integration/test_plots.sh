@@ -38,6 +38,39 @@ if [[ $status -ne 2 ]] || ! grep -q "missing dataset metrics/jamming/sinr_dB" "$
   cat "$work/err"
   failures=$((failures + 1))
 fi
+# Campaign figures from a manifest of shipped runs in every mode (a WOLF
+# file with its tube metrics stripped must be reported).
+manifest="$work/manifest.csv"
+{
+  echo "index,seed,mode,status,path,wall_time_s"
+  echo "0,0,falcon,ok,$project/tests/regression/crossing_game.h5,1"
+  echo "0,0,falcon-rh,ok,$project/tests/regression/crossing_game_rh.h5,1"
+  echo "0,2,wolf,ok,$project/tests/regression/crossing_game_wolf.h5,1"
+  echo "0,3,wolf,ok,$project/tests/regression/jamming_wolf.h5,1"
+  echo "1,4,wolf,failed,$work/none.h5,1"
+} >"$manifest"
+if /usr/bin/python3 "$project/scripts/plot_montecarlo.py" "$manifest" -o "$work/mc"; then
+  check_png "$work/mc/violation_rates.png"
+  check_png "$work/mc/tube_utilisation.png"
+else
+  echo "FAIL: plot_montecarlo.py on a manifest"
+  failures=$((failures + 1))
+fi
+/usr/bin/python3 - "$project/tests/regression/crossing_game_wolf.h5" "$work/no_tube.h5" <<'PY'
+import shutil, sys, h5py
+shutil.copy(sys.argv[1], sys.argv[2])
+with h5py.File(sys.argv[2], "r+") as f:
+    del f["metrics/tube"]
+PY
+echo "index,seed,mode,status,path,wall_time_s" >"$work/broken.csv"
+echo "0,0,wolf,ok,$work/no_tube.h5,1" >>"$work/broken.csv"
+/usr/bin/python3 "$project/scripts/plot_montecarlo.py" "$work/broken.csv" -o "$work/mc_broken" 2>"$work/err"
+status=$?
+if [[ $status -ne 2 ]] || ! grep -q "missing dataset metrics/tube/worst_utilisation" "$work/err"; then
+  echo "FAIL: plot_montecarlo.py did not report the missing tube metrics (exit $status)"
+  cat "$work/err"
+  failures=$((failures + 1))
+fi
 if [[ $failures -ne 0 ]]; then
   echo "$failures plot check(s) failed"
   exit 1
