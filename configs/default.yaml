@@ -72,6 +72,10 @@ receding_horizon:
   # fallback in /solver/steps).
   horizon_s: 30.0            # the paper's look-ahead
   replan_interval_s: 10.0
+  # off, or every_step: certify each step's plan (each player's own problem
+  # from the plan, falcon.certificate_tol) and record the largest relative
+  # Nash gap in /solver/steps (column nash_gap_relative; NaN when off).
+  nash_certificate: off
 
 wolf:
   # --mode wolf (the default for scenarios with a game): the receding-horizon

@@ -6,6 +6,7 @@
 // complete and write their metrics. Bad WOLF settings are located errors.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "wolf/core/error.hpp"
@@ -47,19 +48,20 @@ struct Crossing {
   ConfigSpec config;
 };
 
-Crossing crossing(const std::string& source) {
-  const auto o =
-      overrides({"disturbance.fraction_of_control=0.03", "disturbance.interval_s=0.5",
-                 "disturbance.process=worst_case", "receding_horizon.horizon_s=5",
-                 "receding_horizon.replan_interval_s=1", "output.dt_s=0.05",
-                 "wolf.lambda_translation_1_s=1.0", "wolf.lambda_rotation_1_s=1.0",
-                 "wolf.alpha_min_1_s=0.1", "wolf.alpha_max_1_s=1.0", "wolf.alpha_initial_1_s=1.0",
-                 "wolf.v_max_1_s2=0.1", "game.continuous_time_eps=1e-8"});
+Crossing crossing(const std::string& source, bool certify) {
+  const auto o = overrides(
+      {"disturbance.fraction_of_control=0.03", "disturbance.interval_s=0.5",
+       "disturbance.process=worst_case", "receding_horizon.horizon_s=5",
+       "receding_horizon.replan_interval_s=1", "output.dt_s=0.05",
+       "wolf.lambda_translation_1_s=1.0", "wolf.lambda_rotation_1_s=1.0", "wolf.alpha_min_1_s=0.1",
+       "wolf.alpha_max_1_s=1.0", "wolf.alpha_initial_1_s=1.0", "wolf.v_max_1_s2=0.1",
+       "game.continuous_time_eps=1e-8",
+       std::string("receding_horizon.nash_certificate=") + (certify ? "every_step" : "off")});
   return {load_scenario(source + "/scenarios/crossing_game.yaml", o), load_config(std::nullopt, o)};
 }
 
 TEST_F(WolfRun, CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube) {
-  const Crossing c = crossing(source_);
+  const Crossing c = crossing(source_, /*certify=*/true);
   run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
   const Hdf5Reader h5(path("wolf.h5"));
   EXPECT_EQ(h5.string_attribute("/", "mode"), "wolf");
@@ -71,6 +73,10 @@ TEST_F(WolfRun, CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube) {
   for (Eigen::Index j = 0; j < steps.rows(); ++j) {
     if (j < 8) {
       EXPECT_EQ(steps(j, 4), 0.0) << "step " << j;  // converged
+      // No player improves on its step's plan by more than 1e-4 (relative);
+      // the certificate ran (finite).
+      EXPECT_LT(steps(j, 7), 1e-4) << "step " << j;
+      EXPECT_TRUE(std::isfinite(steps(j, 7))) << "step " << j;
     }
     EXPECT_LT(steps(j, 5), 1e-3) << "step " << j;  // infeasibility
     EXPECT_EQ(steps(j, 6), 0.0) << "step " << j;   // no fallback
@@ -93,7 +99,7 @@ TEST_F(WolfRun, CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube) {
 // receding-horizon baseline (nominal constraints, no feedback) violates the
 // keep-out, WOLF does not.
 TEST_F(WolfRun, TheBaselineViolatesWhereWolfDoesNot) {
-  const Crossing c = crossing(source_);
+  const Crossing c = crossing(source_, /*certify=*/false);
   run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
   run_receding_horizon(c.scenario, c.config, {path("rh.h5"), 5});
   const Hdf5Reader wolf(path("wolf.h5")), rh(path("rh.h5"));

@@ -507,6 +507,8 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     rh.replan_interval_s = r.number("replan_interval_s", rh.replan_interval_s, positive());
     if (rh.replan_interval_s > rh.horizon_s)
       r.error("replan_interval_s", "must not exceed horizon_s");
+    rh.step_certificate =
+        r.choice("nash_certificate", {"off", "every_step"}, "off") == "every_step";
     r.finish();
   }
   {

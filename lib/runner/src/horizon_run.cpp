@@ -7,6 +7,7 @@
 #include "wolf/core/error.hpp"
 #include "wolf/core/statistics.hpp"
 #include "wolf/dynamics/rk4.hpp"
+#include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
@@ -78,6 +79,7 @@ struct StepRecord {
   FalconStatus status;
   double infeasibility;  // of the plan the solver returned
   bool fallback;
+  double nash_gap;  // largest relative Nash gap of the players; NaN when not certified
 };
 
 // Wall times and SCP iteration counts of the steps, for their statistics.
@@ -94,14 +96,15 @@ struct StepStatistics {
 };
 
 void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
-  const std::vector<std::string> columns = {"t_s",         "scp_iterations", "ipopt_iterations",
-                                            "wall_time_s", "status",         "infeasibility",
-                                            "fallback"};
+  const std::vector<std::string> columns = {"t_s",         "scp_iterations",   "ipopt_iterations",
+                                            "wall_time_s", "status",           "infeasibility",
+                                            "fallback",    "nash_gap_relative"};
   Eigen::MatrixXd m(static_cast<Eigen::Index>(steps.size()), columns.size());
   for (std::size_t j = 0; j < steps.size(); ++j) {
     const StepRecord& s = steps[j];
     m.row(static_cast<Eigen::Index>(j)) << s.t_s, s.scp_iterations, s.ipopt_iterations,
-        s.wall_time_s, static_cast<double>(s.status), s.infeasibility, s.fallback ? 1.0 : 0.0;
+        s.wall_time_s, static_cast<double>(s.status), s.infeasibility, s.fallback ? 1.0 : 0.0,
+        s.nash_gap;
   }
   const StepStatistics stats(steps);
   const std::vector<double>& times = stats.times;
@@ -276,10 +279,20 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     // compromise, e.g. when a budget can no longer be met in full).
     const bool fallback = result.status == FalconStatus::kFailed && !previous.X.empty();
     const GameTrajectory plan = fallback ? guess : result.trajectory;
-    steps.push_back(
-        {game.t0_s, result.iterations, result.ipopt_iterations,
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count(),
-         result.status, result.final_infeasibility, fallback});
+    const double solve_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    double nash_gap = std::numeric_limits<double>::quiet_NaN();
+    if (rh.step_certificate) {
+      GameEvaluator evaluator(game);
+      IpoptOptions options_cert;
+      options_cert.tol = config.falcon.certificate_tol;
+      options_cert.max_iter = config.falcon.ipopt_max_iter;
+      nash_gap = -std::numeric_limits<double>::infinity();
+      for (const NashGap& g : nash_certificate(evaluator, plan, options_cert))
+        nash_gap = std::max(nash_gap, g.relative_gap);
+    }
+    steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, solve_time_s,
+                     result.status, result.final_infeasibility, fallback, nash_gap});
 
     const int fly_intervals = std::min(replan, game.intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
