@@ -106,9 +106,13 @@ wolf:
   eta_translation_m_s2: 1.0e-6
   eta_rotation_rad_s2: 1.0e-6
   v_weight: 1.0                 # cost 0.5 v_weight v^2 per second on the tube control
-  # The controller's correction bound uses the pair dynamics' Jacobian at each
-  # agent's initial state, times this margin (>= 1) for its variation.
+  # The controller's correction bound uses the largest |Jacobian| of the pair
+  # dynamics over reference states: each agent's initial state and, for
+  # spacecraft, |sigma_BN| = 1 along each axis and body rates up to
+  # rate_bound_rad_s along each axis; times this margin (>= 1). The run
+  # summary reports the largest true body rate against the bound.
   coupling_margin: 1.5
+  rate_bound_rad_s: 0.2
   # Hessian bounds per constraint name: a number (H_max on every component,
   # the paper's theorem) or a map of PLAYER.BLOCK: h with 'other' for the
   # rest (a diagonal bound diag(h) >= Hess C). Keep-outs have a computed

@@ -44,7 +44,8 @@ const std::vector<NormBound> kBlocks = {{0, 3, 1.0}, {3, 3, 0.1}};  // thrust, t
 
 std::shared_ptr<const TubeBounds> tube_bounds(const DynamicsModel& core, double fraction) {
   return std::make_shared<TubeBounds>(core, spacecraft_pairs(kLambdaT, kLambdaR),
-                                      spacecraft_state(), 1.5, kBlocks, fraction);
+                                      std::vector<Eigen::VectorXd>{spacecraft_state()}, 1.5,
+                                      kBlocks, fraction);
 }
 
 TubeParameters tube_parameters() {
@@ -116,7 +117,7 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
   const auto model = spacecraft(chief);
   const SlidingPairs pairs = spacecraft_pairs(kLambdaT, kLambdaR);
   const Eigen::VectorXd x_star = spacecraft_state();
-  const TubeBounds bounds(*model, pairs, x_star, 1.5, kBlocks, 0.0);
+  const TubeBounds bounds(*model, pairs, {x_star}, 1.5, kBlocks, 0.0);
   Eigen::VectorXd phi(6);
   phi << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
   std::mt19937_64 rng(7);
@@ -147,6 +148,48 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
     // Not vacuous: the bound is within a factor of a few of what is reached.
     EXPECT_GT(worst_ratio, 0.25) << "alpha " << alpha;
   }
+}
+
+// At high body rates and a large MRP the gyroscopic coupling and the MRP
+// rate matrix (|B(sigma)| / 4 doubles from sigma = 0 to |sigma| = 1) exceed
+// what the initial state's Jacobian shows: the reference set of
+// spacecraft_reference_states covers them, the initial state alone does not.
+TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
+  const ChiefOrbit chief = leo_chief();
+  const auto model = spacecraft(chief);
+  const SlidingPairs pairs = spacecraft_pairs(kLambdaT, kLambdaR);
+  Eigen::VectorXd x0 = spacecraft_state();
+  x0.segment<6>(6).setZero();  // at rest, sigma = 0
+  Eigen::VectorXd x_star = x0;
+  x_star.segment<3>(6) << 0.5, 0.3, -0.4;
+  x_star.segment<3>(9) << 0.12, -0.06, 0.09;
+  const TubeBounds covered(*model, pairs, spacecraft_reference_states(x0, 0.2), 1.0, kBlocks, 0.0);
+  const TubeBounds at_rest(*model, pairs, {x0}, 1.5, kBlocks, 0.0);
+  Eigen::VectorXd phi = Eigen::VectorXd::Constant(6, 2e-3);
+  const double alpha = 0.05;
+  const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
+  const SlidingModeController controller(*model, pairs, nominal);
+  Eigen::VectorXd du_covered(6), du_at_rest(6);
+  covered.correction(phi, alpha, du_covered);
+  at_rest.correction(phi, alpha, du_at_rest);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  double worst_covered = 0.0, worst_at_rest = 0.0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    Eigen::VectorXd x = x_star;
+    for (int j = 0; j < 6; ++j) {
+      const double s = phi(j) * (trial % 2 ? unit(rng) : (unit(rng) > 0 ? 1.0 : -1.0));
+      const double p_err = phi(j) / pairs.lambda(j) * unit(rng);
+      x(pairs.position[j]) += p_err;
+      x(pairs.velocity[j]) += s - pairs.lambda(j) * p_err;
+    }
+    Eigen::VectorXd u(6);
+    controller.control(0.0, x, u);
+    worst_covered = std::max(worst_covered, u.cwiseAbs().cwiseQuotient(du_covered).maxCoeff());
+    worst_at_rest = std::max(worst_at_rest, u.cwiseAbs().cwiseQuotient(du_at_rest).maxCoeff());
+  }
+  EXPECT_LE(worst_covered, 1.0);
+  EXPECT_GT(worst_at_rest, 1.0);
 }
 
 TEST(TubeBounds, DerivativesMatchCentralDifferences) {

@@ -24,6 +24,10 @@ std::vector<InequalityBlock> inequality_blocks(const Game& game) {
       add(c, -1, InequalityBlock::Kind::kIntegral);
       continue;
     }
+    if (con.timing == Constraint::Timing::kControl) {
+      for (int k = 0; k < game.intervals; ++k) add(c, k, InequalityBlock::Kind::kNode);
+      continue;
+    }
     for (int k = 1; k <= game.intervals; ++k) add(c, k, InequalityBlock::Kind::kNode);
     if (con.continuous_time)
       for (int k = 0; k < game.intervals; ++k) add(c, k, InequalityBlock::Kind::kAccumulator);

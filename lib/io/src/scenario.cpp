@@ -542,6 +542,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
               "must be at least eta_rotation_rad_s2 / alpha_max_1_s (the layer's floor)");
     w.v_weight = r.number("v_weight", w.v_weight, positive());
     w.coupling_margin = r.number("coupling_margin", w.coupling_margin, in_range(1.0, 100.0));
+    w.rate_bound_rad_s = r.number("rate_bound_rad_s", w.rate_bound_rad_s, positive());
     if (r.has("hessian_bounds")) {
       MapReader h = r.map("hessian_bounds");
       if (h.node().IsMap())

@@ -156,8 +156,9 @@ Eigen::MatrixXd tube_utilisation(const std::vector<std::unique_ptr<SlidingModeCo
 // `utilisation` at the run's samples; `worst` per agent over every segment's
 // samples, including each segment's last (replaced at the junction by the
 // next plan's first, where the error is zero).
-std::string write_tube_metrics(Hdf5Writer& h5, const BuiltScenario& built,
-                               const Eigen::MatrixXd& utilisation, const Eigen::VectorXd& worst) {
+std::string write_tube_metrics(Hdf5Writer& h5, const BuiltScenario& built, const TruthResult& truth,
+                               const Eigen::MatrixXd& utilisation, const Eigen::VectorXd& worst,
+                               double rate_bound_rad_s) {
   std::vector<std::string> names;
   for (const auto& a : built.agents) names.push_back(a.name);
   h5.create_group("/metrics/tube");
@@ -180,6 +181,21 @@ std::string write_tube_metrics(Hdf5Writer& h5, const BuiltScenario& built,
   }
   h5.set_attribute("/metrics/tube", "worst_utilisation", worst.size() ? worst.maxCoeff() : 0.0);
   summary.back() = '\n';
+  // The correction bound covers body rates up to wolf.rate_bound_rad_s.
+  double rate = 0.0;
+  for (std::size_t i = 0; i < built.agents.size(); ++i)
+    if (built.agents[i].model_kind == "spacecraft")
+      rate = std::max(rate, truth.agents[i].x.rightCols(3).rowwise().norm().maxCoeff());
+  h5.set_attribute("/metrics/tube", "largest_body_rate_rad_s", rate);
+  h5.set_attribute("/metrics/tube", "rate_bound_rad_s", rate_bound_rad_s);
+  if (rate > rate_bound_rad_s) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "  warning: a body rate of %.3f rad/s exceeds wolf.rate_bound_rad_s = %.3f: the "
+                  "correction bound did not cover it\n",
+                  rate, rate_bound_rad_s);
+    summary += line;
+  }
   return summary;
 }
 
@@ -338,7 +354,9 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
     metrics_summary = write_run_metrics(h5, scenario, nominal, truth, truth_states);
-    if (tubes) metrics_summary += write_tube_metrics(h5, built, utilisation, worst_utilisation);
+    if (tubes)
+      metrics_summary += write_tube_metrics(h5, built, truth, utilisation, worst_utilisation,
+                                            config.wolf.rate_bound_rad_s);
   };
   write_run_file(options.output_path, record);
   const StepStatistics stats(steps);

@@ -117,9 +117,12 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
       Player& p = players[i];
       const AgentPairs ap = agent_pairs(scenario.agents[i], w);
       const int n = p.model->state_dim(), m = p.model->control_dim(), q = ap.pairs.size();
-      auto bounds =
-          std::make_shared<const TubeBounds>(*built.agents[i].model, ap.pairs, p.x0,
-                                             w.coupling_margin, p.control_norm_bounds, fraction);
+      auto bounds = std::make_shared<const TubeBounds>(
+          *built.agents[i].model, ap.pairs,
+          scenario.agents[i].model == ModelKind::kSpacecraft
+              ? spacecraft_reference_states(p.x0, w.rate_bound_rad_s)
+              : std::vector<Eigen::VectorXd>{p.x0},
+          w.coupling_margin, p.control_norm_bounds, fraction);
       TubeParameters params;
       params.model_error_bound = Eigen::VectorXd::Zero(q);
       params.eta = ap.eta;
@@ -189,6 +192,7 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
     authority.function =
         std::make_shared<AncillaryAuthority>(tubes.views[i], p.control_norm_bounds);
     authority.owner = i;
+    authority.timing = Constraint::Timing::kControl;
     game.constraints.push_back(std::move(authority));
     // 0.5 v_weight v^2 per second keeps the cutoff frequency from drifting.
     Eigen::MatrixXd R = Eigen::MatrixXd::Zero(L.m(i), L.m(i));

@@ -1,6 +1,7 @@
 #include "wolf/tube/tube_model.hpp"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <stdexcept>
 
 namespace wolf {
@@ -22,6 +23,24 @@ SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation)
       Eigen::Vector3d::Constant(lambda_rotation);
   p.mrp_offset = 6;
   return p;
+}
+
+std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound) {
+  std::vector<Eigen::Vector3d> sigmas = {x0.segment<3>(6)}, omegas = {x0.segment<3>(9)};
+  for (int i = 0; i < 3; ++i)
+    for (const double sign : {1.0, -1.0}) {
+      sigmas.push_back(sign * Eigen::Vector3d::Unit(i));
+      omegas.push_back(sign * rate_bound * Eigen::Vector3d::Unit(i));
+    }
+  std::vector<Eigen::VectorXd> states;
+  for (const auto& sigma : sigmas)
+    for (const auto& omega : omegas) {
+      Eigen::VectorXd x = x0;
+      x.segment<3>(6) = sigma;
+      x.segment<3>(9) = omega;
+      states.push_back(x);
+    }
+  return states;
 }
 
 TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core,
@@ -65,9 +84,9 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
   B(alpha_offset(), v_offset()) = 1.0;
 }
 
-TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs, const VecRef& x_reference,
-                       double coupling_margin, std::vector<NormBound> control_blocks,
-                       double disturbance_fraction)
+TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
+                       const std::vector<Eigen::VectorXd>& reference_states, double coupling_margin,
+                       std::vector<NormBound> control_blocks, double disturbance_fraction)
     : n_(core.state_dim()),
       m_(core.control_dim()),
       pairs_(std::move(pairs)),
@@ -89,18 +108,24 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs, const VecR
   }
   for (int b : block_of_)
     if (b < 0) throw std::invalid_argument("every control needs a norm-bounded block");
-  Eigen::MatrixXd A(n_, n_), B(n_, m_);
-  core.jacobians(0.0, x_reference, Eigen::VectorXd::Zero(m_), A, B);
-  auto block = [&](const std::vector<int>& rows, const std::vector<int>& cols) {
-    Eigen::MatrixXd b(p, p);
-    for (int i = 0; i < p; ++i)
-      for (int j = 0; j < p; ++j) b(i, j) = std::abs(A(rows[i], cols[j]));
-    return b;
-  };
+  if (reference_states.empty()) throw std::invalid_argument("need a reference state");
   const auto& pos = pairs_.position;
   const auto& vel = pairs_.velocity;
-  K_p_ = coupling_margin * (pairs_.lambda.asDiagonal() * block(pos, pos) + block(vel, pos));
-  K_v_ = coupling_margin * (pairs_.lambda.asDiagonal() * block(pos, vel) + block(vel, vel));
+  // Elementwise largest |df/dx| blocks over the reference states.
+  Eigen::MatrixXd A(n_, n_), B(n_, m_);
+  Eigen::MatrixXd PP = Eigen::MatrixXd::Zero(p, p), PV = PP, VP = PP, VV = PP;
+  for (const Eigen::VectorXd& x : reference_states) {
+    core.jacobians(0.0, x, Eigen::VectorXd::Zero(m_), A, B);
+    for (int i = 0; i < p; ++i)
+      for (int j = 0; j < p; ++j) {
+        PP(i, j) = std::max(PP(i, j), std::abs(A(pos[i], pos[j])));
+        PV(i, j) = std::max(PV(i, j), std::abs(A(pos[i], vel[j])));
+        VP(i, j) = std::max(VP(i, j), std::abs(A(vel[i], pos[j])));
+        VV(i, j) = std::max(VV(i, j), std::abs(A(vel[i], vel[j])));
+      }
+  }
+  K_p_ = coupling_margin * (pairs_.lambda.asDiagonal() * PP + VP);
+  K_v_ = coupling_margin * (pairs_.lambda.asDiagonal() * PV + VV);
   Eigen::MatrixXd B_a(p, m_);
   for (int i = 0; i < p; ++i) B_a.row(i) = B.row(vel[i]);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(B_a);

@@ -54,7 +54,10 @@ struct Constraint {
   // row per component, reading the whole trajectory, e.g. a detection
   // budget), by the RK4-stage quadrature of continuous_time_substeps
   // sub-steps per interval under the held controls.
-  enum class Timing { kPath, kTerminal, kIntegral };
+  // kControl: at knots 0..K-1, where the controls act (constraints on the
+  // controls such as WOLF's ancillary authority; knot 0's state is fixed, its
+  // control is not).
+  enum class Timing { kPath, kTerminal, kIntegral, kControl };
   std::string name;
   std::shared_ptr<const ConstraintFunction> function;
   std::optional<int> owner;  // player index for a private constraint; none: shared

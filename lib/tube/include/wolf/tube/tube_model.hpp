@@ -42,11 +42,18 @@ struct SlidingPairs {
 // Sliding pairs of the spacecraft state (translation, then attitude).
 SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation);
 
+// Reference states for TubeBounds spanning a spacecraft's attitude region:
+// x0 with sigma_BN in {sigma_0, +-e_i} (|sigma| = 1 doubles the MRP rate
+// matrix) and omega_BN_B in {omega_0, +-rate_bound e_i} (the gyroscopic
+// coupling grows with the rate): 49 states.
+std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound);
+
 // Component-wise bounds on an agent's deviation from its nominal (states and
 // applied controls) as functions of (Phi, alpha) and the nominal control u*,
-// with their derivatives. The Jacobian blocks P_*, A_* are taken at a
-// reference state (the agent's initial state) and multiplied by
-// `coupling_margin` >= 1 to cover their variation along the run.
+// with their derivatives. The Jacobian blocks |P_*|, |A_*| are the
+// elementwise largest over a set of reference states spanning the region the
+// agent is expected to fly (spacecraft: |sigma| up to 1, body rates up to a
+// configured bound; see runner/tube_game.hpp), times `coupling_margin` >= 1.
 //
 // The disturbance is a fraction f of the applied control per control block b
 // (the paper's runs: 3 %): |d_b| <= f |u_b| <= f (|u*_b| + |du_b|), so in the
@@ -54,9 +61,9 @@ SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation)
 // smooth |u| = sqrt(|u|^2 + eps_b^2), eps_b = 0.05 max_b (conservative: >= |u|).
 class TubeBounds {
  public:
-  TubeBounds(const DynamicsModel& core, SlidingPairs pairs, const VecRef& x_reference,
-             double coupling_margin, std::vector<NormBound> control_blocks,
-             double disturbance_fraction);
+  TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
+             const std::vector<Eigen::VectorXd>& reference_states, double coupling_margin,
+             std::vector<NormBound> control_blocks, double disturbance_fraction);
 
   int state_dim() const { return n_; }
   int control_dim() const { return m_; }
