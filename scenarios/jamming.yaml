@@ -44,7 +44,7 @@ game:
     target_beamwidth_deg: 60.0    # wide telemetry/command antenna
     jammer_beamwidth_deg: 30.0    # directional jamming antenna
     target_boresight_B: [-1.0, 0.0, 0.0]  # antenna on the -x face: the pass then needs attitudes
-                                          # within +-86 deg of N, inside |sigma| <= 1 (planning)
+                                          # within +-86 deg of N, well inside |sigma| <= 2 (planning)
     jammer_boresight_B: [1.0, 0.0, 0.0]
     sigma_r_dB: 20.0              # unjammed link margin S0/N0
     d_eq_m: 300.0                 # jamming power equals the signal's at 300 m, both on boresight

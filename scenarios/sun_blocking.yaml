@@ -30,7 +30,7 @@ chief:
 
 game:
   dt_s: 10.0                      # the 30 s look-ahead in 3 knots; alpha_max dt <= 1 for the tubes
-  continuous_time_eps: 1.0e-3
+  continuous_time_eps: 1.0e-8     # m^3 s per interval: keeps dips into the keep-out between knots ~1 mm
   continuous_time_substeps: 2
   constraints:
     - type: keep_out

@@ -275,6 +275,14 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       }
       game.players[i].x0 = x0;
     }
+    // A player disabled by its safe mode drifts: the others plan against that.
+    if (const auto disabled = truth_states.safe_mode_agent();
+        disabled && truth_states.safe_mode()->t_s) {
+      Player& p = game.players[static_cast<std::size_t>(*disabled)];
+      const int m = built.agents[static_cast<std::size_t>(*disabled)].model->control_dim();
+      p.u_lower.head(m).setZero();
+      p.u_upper.head(m).setZero();
+    }
     // The jammer's detection budget left: what the truth has already spent
     // (the detection intensity is the first coupled state) is gone, and a
     // reserve is kept for the game beyond this look-ahead.

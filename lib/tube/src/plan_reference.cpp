@@ -15,7 +15,17 @@ PlanTubeReference::PlanTubeReference(const TubeModel& model, Eigen::MatrixXd X, 
       dt_s_(dt_s),
       rk4_(model),
       x_(model.state_dim()),
-      t_cached_(std::numeric_limits<double>::quiet_NaN()) {}
+      t_cached_(std::numeric_limits<double>::quiet_NaN()) {
+  // The knots after the first are replaced by the rollout of the plan's
+  // controls: a plan that stopped short of convergence keeps dynamics
+  // defects at its knots, and the nominal must stay continuous (and follow
+  // the dynamics) for the sliding variable to measure a real deviation.
+  for (Eigen::Index k = 0; k + 1 < X_.cols() && k < U_.cols(); ++k) {
+    Eigen::VectorXd next(X_.rows());
+    rk4_.step(t0_s_ + static_cast<double>(k) * dt_s_, dt_s_, X_.col(k), U_.col(k), next);
+    X_.col(k + 1) = next;
+  }
+}
 
 double PlanTubeReference::sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const {
   const auto K = static_cast<int>(U_.cols());

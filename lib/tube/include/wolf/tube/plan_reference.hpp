@@ -1,9 +1,10 @@
 #pragma once
-// The nominal a WOLF agent's sliding controller tracks: its plan (knots X of
-// the tube model's state, zero-order-hold controls U) evaluated between the
-// knots by one RK4 step of the planning model from the last knot, so x*(t),
-// Phi(t) and alpha(t) follow the planning dynamics (the solver's
-// discretisation) and x*' = f(x*, u*) holds to RK4 accuracy.
+// The nominal a WOLF agent's sliding controller tracks: its plan (initial
+// knot X_0 of the tube model's state, zero-order-hold controls U) rolled out
+// by the planning model's RK4 map (the solver's discretisation; equal to the
+// plan's knots up to its dynamics defects) and evaluated between the knots by
+// one RK4 step from the last one, so x*(t), Phi(t) and alpha(t) are
+// continuous and x*' = f(x*, u*) holds to RK4 accuracy.
 #include <vector>
 
 #include "wolf/dynamics/rk4.hpp"
