@@ -64,12 +64,14 @@ falcon:
   certificate_tol: 1.0e-8
 
 receding_horizon:
-  # --mode falcon-rh: every replan_interval_s the truth state is measured and
-  # the game is solved over the next horizon_s (capped at the scenario's end),
-  # warm-started from the previous plan shifted in time; the plan is flown
-  # until the next replan. Both must be whole numbers of game.dt_s. A step
-  # that does not converge flies the previous plan, shifted (recorded as a
-  # fallback in /solver/steps).
+  # --mode falcon-rh and --mode wolf: every replan_interval_s the truth state
+  # is measured and the game is solved over the next horizon_s (capped at the
+  # scenario's end), warm-started from the previous plan's controls shifted
+  # in time and rolled out from the measured state; the plan is flown until
+  # the next replan. Both must be whole numbers of game.dt_s. A step whose
+  # solve fails flies the previous plan, shifted (a fallback in
+  # /solver/steps); one that stops at falcon.max_iterations flies its last
+  # iterate (status max_iterations, with its infeasibility).
   horizon_s: 30.0            # the paper's look-ahead
   replan_interval_s: 10.0
   # off, or every_step: certify each step's plan (each player's own problem

@@ -11,7 +11,7 @@
 //   tightened constraints and control bounds), each agent's sliding-mode
 //   ancillary controller tracking the current plan inside the truth
 //   simulation; the tube utilisation is written to /metrics/tube.
-// Both write the result file atomically and return a short text summary.
+// All write the result file atomically and return a short text summary.
 #include <cstdint>
 #include <string>
 #include <vector>
