@@ -54,6 +54,15 @@ falcon:
   # damps the simultaneous best responses of strongly coupled (zero-sum-like)
   # games and does not move the equilibrium; 0 is FALCON as published.
   proximal_weight: 0.0
+  # Second-order information of the penalised nonconvex rows: each row's
+  # curvature, weighted by its augmented-Lagrangian multiplier estimate
+  # mu + w max(0, c), enters the players' own-block Hessians by its positive
+  # semidefinite part (SQP's Lagrangian Hessian). Without it the linearised
+  # rows see no curvature and the trust region stalls near the minimum of a
+  # convex term of an active row (the jamming game's detection budget: 300
+  # iterations with infeasibility 1e-2). Vanishes at a fixed point; false is
+  # FALCON as published.
+  row_curvature: true
   # Ipopt on each convex subproblem.
   ipopt_tol: 1.0e-8
   ipopt_max_iter: 500
@@ -72,6 +81,11 @@ receding_horizon:
   # solve fails flies the previous plan, shifted (a fallback in
   # /solver/steps); one that stops at falcon.max_iterations flies its last
   # iterate (status max_iterations, with its infeasibility).
+  # Whole-game budgets (integral constraints such as the jammer's detection
+  # budget) are paced: a look-ahead may spend the share of what the truth has
+  # left that its length is of the game still to play, so a plan that spends
+  # its share leaves the next step the same rate; the last look-ahead may
+  # spend all that is left.
   horizon_s: 30.0            # the paper's look-ahead
   replan_interval_s: 10.0
   # off, or every_step: certify each step's plan (each player's own problem
@@ -120,5 +134,8 @@ wolf:
   # rest (a diagonal bound diag(h) >= Hess C). Keep-outs have a computed
   # bound (2 / (radius / 2), valid while each position bound stays below a
   # quarter of the radius); every other constraint needs an entry here
-  # (configs/space_games.yaml has the jamming game's detection budget).
+  # (configs/space_games.yaml has the jamming game's detection budget). A
+  # map may add gradient_smoothing: kappa in [0, 1] (default 0, the theorem's
+  # |grad C|): sqrt(g^2 + (kappa h gamma)^2) instead, at most kappa h gamma^2
+  # more per component, differentiable where a gradient component vanishes.
   hessian_bounds: {}

@@ -30,3 +30,10 @@ wolf:
       jammer.r_DC_H_m: 1.0
       target.r_DC_H_m: 1.0
       other: 0.0
+      # The tightening's |grad rate| is smoothed on a tenth of the scale h
+      # gamma by which the gradient can change in the tube (adds at most
+      # 0.1 h gamma^2 per component): the rate's gradient vanishes at zero
+      # thrust and on boresight, and the SCP stalls on those kinks while the
+      # budget is active (full pass, seed 1: 53 of 60 steps at the iteration
+      # limit and P_det 0.31 > 0.3 without it; 12 steps and P_det 0.26 with it).
+      gradient_smoothing: 0.1

@@ -56,9 +56,6 @@ game:
       thruster_rate_per_m_s2_s: 1.0  # 0.01 /s at full thrust (1 N on 100 kg)
       eps_accel_m_s2: 1.0e-4      # smoothing of |a|
       p_bar: 0.3                  # Lambda(T) <= -ln(1 - 0.3) = 0.357
-      reserve_rate_per_s: 3.0e-4  # receding horizon: intercept rate kept for the game beyond the
-                                  # look-ahead, so a late step can still turn away (a slew off the
-                                  # target costs ~0.02 at 350 m) and pay the turned-away rate
 
 # Truth-simulation disturbance (the paper's runs): in each 10 s interval a
 # random direction per control block, magnitude up to 3 % of the applied

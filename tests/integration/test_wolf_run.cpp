@@ -48,15 +48,25 @@ struct Crossing {
   ConfigSpec config;
 };
 
-Crossing crossing(const std::string& source, bool certify) {
-  const auto o = overrides(
-      {"disturbance.fraction_of_control=0.03", "disturbance.interval_s=0.5",
-       "disturbance.process=worst_case", "receding_horizon.horizon_s=5",
-       "receding_horizon.replan_interval_s=1", "output.dt_s=0.05",
-       "wolf.lambda_translation_1_s=1.0", "wolf.lambda_rotation_1_s=1.0", "wolf.alpha_min_1_s=0.1",
-       "wolf.alpha_max_1_s=1.0", "wolf.alpha_initial_1_s=1.0", "wolf.v_max_1_s2=0.1",
-       "game.continuous_time_eps=1e-8",
-       std::string("receding_horizon.nash_certificate=") + (certify ? "every_step" : "off")});
+Crossing crossing(const std::string& source, bool certify,
+                  const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> settings = {
+      "disturbance.fraction_of_control=0.03",
+      "disturbance.interval_s=0.5",
+      "disturbance.process=worst_case",
+      "receding_horizon.horizon_s=5",
+      "receding_horizon.replan_interval_s=1",
+      "output.dt_s=0.05",
+      "wolf.lambda_translation_1_s=1.0",
+      "wolf.lambda_rotation_1_s=1.0",
+      "wolf.alpha_min_1_s=0.1",
+      "wolf.alpha_max_1_s=1.0",
+      "wolf.alpha_initial_1_s=1.0",
+      "wolf.v_max_1_s2=0.1",
+      "game.continuous_time_eps=1e-8",
+      std::string("receding_horizon.nash_certificate=") + (certify ? "every_step" : "off")};
+  settings.insert(settings.end(), extra.begin(), extra.end());
+  const auto o = overrides(settings);
   return {load_scenario(source + "/scenarios/crossing_game.yaml", o), load_config(std::nullopt, o)};
 }
 
@@ -108,6 +118,24 @@ TEST_F(WolfRun, TheBaselineViolatesWhereWolfDoesNot) {
   EXPECT_LT(rh.read_matrix("/metrics/constraints")(0, 0), 0.0);
 }
 
+// A truth 10 % lighter than planned on top of the worst-case disturbance: the
+// applied control is off by up to 3 % + 11 % (1.03) = 14.4 %, almost five
+// times the disturbance alone (whose worst utilisation is already ~0.9), and
+// the tubes, grown by the model error's bound, still hold it and the keep-out.
+TEST_F(WolfRun, TheTubesCoverAModelErrorInMass) {
+  const Crossing c = crossing(source_, /*certify=*/false,
+                              {"model_error.mass_fraction=0.1", "model_error.process=worst_case"});
+  run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
+  const Hdf5Reader h5(path("wolf.h5"));
+  EXPECT_DOUBLE_EQ(h5.double_attribute("/agents/a/truth", "mass_error"), -0.1);
+  EXPECT_EQ(h5.read_matrix("/metrics/constraints")(0, 1), 0.0);
+  const Eigen::MatrixXd worst = h5.read_matrix("/metrics/tube/worst_utilisation");
+  for (Eigen::Index i = 0; i < 2; ++i) {
+    EXPECT_LT(worst(0, i), 1.0) << "agent " << i;
+    EXPECT_GT(worst(0, i), 0.2) << "agent " << i;
+  }
+}
+
 TEST_F(WolfRun, AlphaTooFastForTheKnotsIsALocatedError) {
   const auto o = overrides({"wolf.alpha_max_1_s=0.5", "wolf.alpha_initial_1_s=0.5",
                             "wolf.lambda_translation_1_s=0.5", "wolf.lambda_rotation_1_s=0.5"});
@@ -149,7 +177,8 @@ TEST_F(WolfRun, SpaceGamesRunInEveryMode) {
   };
   const std::vector<Case> cases = {{"jamming", {"duration_s=120"}, "/metrics/jamming/p_det"},
                                    {"sun_blocking",
-                                    {"duration_s=120", "game.dt_s=10", "falcon.max_iterations=40"},
+                                    {"duration_s=120", "game.dt_s=10", "falcon.max_iterations=40",
+                                     "falcon.nash_certificate=off"},
                                     "/metrics/sun_blocking/state_of_charge"}};
   for (const Case& c : cases) {
     const auto o = overrides(c.settings);

@@ -11,8 +11,10 @@
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
+#include "wolf/game/autodiff_terms.hpp"
 #include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
+#include "wolf/game/space_geometry.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
@@ -262,6 +264,64 @@ TEST(FalconNonlinear, SinglePlayerEqualsIpoptOnTheSameProblem) {
   EXPECT_LT((r.trajectory.X[0] - zd.X[0]).norm(), 1e-4 * zd.X[0].norm());
   // The thrust bound is active somewhere (the problem is not trivially unconstrained).
   EXPECT_GT(r.trajectory.U[0].colwise().norm().maxCoeff(), 0.1 - 1e-6);
+}
+
+// Player a's delivered delta-v, the smoothed |u_a| (eps 1e-3 m/s^2: sharply
+// curved at zero, like the thruster term of the jammer's detection rate).
+struct DeltaVRate {
+  static constexpr int kDim = 1;
+  int u_offset;
+  template <class T>
+  void operator()(double, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
+                  Eigen::Matrix<T, Eigen::Dynamic, 1>& c) const {
+    const Vec3<T> u(w(u_offset), w(u_offset + 1), T(0.0));
+    c(0) = smooth_norm(u, 1e-3);
+  }
+};
+
+// The crossing game with a delta-v budget on player a that binds (a would
+// spend ~4.6 m/s unconstrained): a convex row. Linearised with no curvature,
+// the model over-predicts every step's reduction near the thrust's zero and
+// the trust region collapses far from the equilibrium (the players' costs
+// stay ~25 times too high); with the penalised row's curvature in the
+// own-block Hessian the same solve becomes feasible with the budget active
+// and within 1 % of an equilibrium by each player's best response (after 150
+// iterations its merit still creeps, ~6e-5 per iteration: the model is
+// pessimistic where the row is slack, so it does not reach eps_opt).
+TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls) {
+  Game game = crossing_game();
+  Constraint budget;
+  budget.name = "delta_v_budget";
+  budget.function =
+      std::make_shared<AutoDiffConstraint<DeltaVRate>>(DeltaVRate{game.layout.w_u_offset(0)});
+  budget.owner = 0;
+  budget.timing = Constraint::Timing::kIntegral;
+  budget.integral_bound = 2.5;  // m/s
+  game.constraints.push_back(budget);
+  game.finalize();
+  GameEvaluator ev(game);
+  auto solve = [&](bool curvature) {
+    FalconSettings settings;
+    settings.row_curvature = curvature;
+    settings.scvx.max_iterations = 150;
+    return FalconSolver(game, settings).solve(zero_control_rollout(game));
+  };
+  auto cost_sum = [&](const GameTrajectory& z) {
+    return ev.player_cost(0, z) + ev.player_cost(1, z);
+  };
+  const FalconResult with = solve(true), without = solve(false);
+  EXPECT_LT(with.final_infeasibility, 1e-6);
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  ev.residuals(with.trajectory, defects, h);
+  for (const auto& b : ev.blocks())
+    if (game.constraints[b.constraint].name == "delta_v_budget")
+      EXPECT_NEAR(h(b.first_row), 0.0, 1e-5);  // the budget is active
+  IpoptOptions cert;
+  cert.tol = 1e-9;
+  for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
+    EXPECT_LT(g.relative_gap, 1e-2) << g.player;
+  EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
 }
 
 TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {

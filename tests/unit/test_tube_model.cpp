@@ -251,12 +251,13 @@ struct TwoPlayers {
 TEST(RobustConstraints, JacobiansMatchCentralDifferences) {
   const TwoPlayers g;
   const auto keep_out = std::make_shared<KeepOutConstraint>(g.layout, 0, 0, 1, 0, 3, 5.0);
-  const TightenedConstraint tightened(
-      keep_out, g.tubes, Eigen::VectorXd::Constant(g.layout.nw(), keep_out_hessian_bound(2.5)));
+  const Eigen::VectorXd h = Eigen::VectorXd::Constant(g.layout.nw(), keep_out_hessian_bound(2.5));
+  const TightenedConstraint tightened(keep_out, g.tubes, h),
+      smoothed(keep_out, g.tubes, h, /*gradient_smoothing=*/0.5);
   const AncillaryAuthority authority(g.tubes[0], {{0, 3, 1.0}, {3, 3, 0.1}});
   const Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
   for (const ConstraintFunction* c :
-       std::initializer_list<const ConstraintFunction*>{&tightened, &authority}) {
+       std::initializer_list<const ConstraintFunction*>{&tightened, &smoothed, &authority}) {
     Eigen::MatrixXd J(c->dim(), w.size());
     c->jacobian(0.0, w, J);
     auto value = [&](const Eigen::VectorXd& y) {
@@ -330,23 +331,26 @@ class CurvedInOneComponent final : public ConstraintFunction {
 };
 
 // The diagonal form of the theorem: h_i = 2a on the curved component and 0
-// elsewhere guarantees robustness; half of it does not.
+// elsewhere guarantees robustness; half of it does not. With the gradient's
+// magnitude smoothed (kappa = 1, the largest allowed) the smoothing adds
+// kappa h_i gamma_i^2 where the gradient vanishes: 2a / 2 still covers the
+// curvature, a third of 2a (1.5 h_i gamma_i^2 < a gamma_i^2) does not.
 TEST(RobustConstraints, DiagonalHessianBoundGuaranteesRobustnessAndTooSmallFails) {
   const TwoPlayers g;
   const int i = g.layout.x_offset(0) + 3, j = g.layout.w_u_offset(0);
   constexpr double kA = 50.0;
-  auto worst_sampled = [&](double h_i) {
+  auto worst_sampled = [&](double h_i, double kappa = 0.0) {
     Eigen::VectorXd h = Eigen::VectorXd::Zero(g.layout.nw());
     h(i) = h_i;
     Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
     w(i) = 0.0;  // the linear term vanishes: only the Hessian term covers v~
     // b puts the nominal on the tightened boundary.
     Eigen::VectorXd c(1);
-    TightenedConstraint(std::make_shared<CurvedInOneComponent>(i, j, kA, 0.0), g.tubes, h)
+    TightenedConstraint(std::make_shared<CurvedInOneComponent>(i, j, kA, 0.0), g.tubes, h, kappa)
         .value(0.0, w, c);
     const auto inner = std::make_shared<CurvedInOneComponent>(i, j, kA, c(0));
     Eigen::VectorXd gamma;
-    TightenedConstraint(inner, g.tubes, h).deviation(w, gamma, nullptr);
+    TightenedConstraint(inner, g.tubes, h, kappa).deviation(w, gamma, nullptr);
     double worst = -1e9;
     std::mt19937_64 rng(3);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -363,6 +367,8 @@ TEST(RobustConstraints, DiagonalHessianBoundGuaranteesRobustnessAndTooSmallFails
   };
   EXPECT_LE(worst_sampled(2.0 * kA), 1e-12);
   EXPECT_GT(worst_sampled(kA), 0.0);
+  EXPECT_LE(worst_sampled(kA, 1.0), 1e-12);
+  EXPECT_GT(worst_sampled(2.0 * kA / 3.0 * 0.99, 1.0), 0.0);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "wolf/falcon/convex_subproblem.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,6 +16,32 @@ void make_psd(Eigen::MatrixXd& H) {
   const double lambda_min =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
   if (lambda_min < 0.0) H.diagonal().array() -= lambda_min;
+}
+
+// The positive semidefinite part of a symmetric matrix (negative eigenvalues
+// clipped to zero).
+Eigen::MatrixXd psd_part(const Eigen::MatrixXd& H) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
+  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+         eig.eigenvectors().transpose();
+}
+
+// Hessian of nu' c(t, w) in w by central differences of the exact Jacobian.
+Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
+                                     const Eigen::VectorXd& w, const Eigen::VectorXd& nu) {
+  const Eigen::Index nw = w.size();
+  Eigen::MatrixXd H(nw, nw), Jp(f.dim(), nw), Jm(f.dim(), nw);
+  Eigen::VectorXd x = w;
+  for (Eigen::Index j = 0; j < nw; ++j) {
+    const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
+    x(j) = w(j) + h;
+    f.jacobian(t, x, Jp);
+    x(j) = w(j) - h;
+    f.jacobian(t, x, Jm);
+    x(j) = w(j);
+    H.col(j) = (Jp - Jm).transpose() * nu / (2.0 * h);
+  }
+  return 0.5 * (H + H.transpose());
 }
 
 }  // namespace
@@ -116,7 +143,44 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
                               cbar_.segment(blocks[b].first_row, blocks[b].dim), Jc_[b]);
     finite = finite && Jc_[b].allFinite();
   }
-  return finite && cbar_.allFinite() && std::isfinite(cost_sum_);
+  finite = finite && cbar_.allFinite() && std::isfinite(cost_sum_);
+  if (finite && row_curvature_ && penalty_) add_row_curvature();
+  return finite;
+}
+
+// SQP's Lagrangian Hessian for the penalised rows: the linearised rows carry
+// no curvature, so near the minimum of a convex term of a row (e.g. the
+// smoothed thrust norm of the detection rate at small thrust) the model
+// over-predicts every step's reduction and the trust region stalls. Each row
+// r gets the weight nu_r = mu_r + w max(0, c_r), the derivative of the
+// penalty mu zeta + (w/2) zeta^2 at the reference; nu' Hess c at each knot the
+// block reads (an integral's integrand times dt, at the knots' stage vectors)
+// enters each player's own block by its PSD part only, so concave rows
+// (keep-outs) keep the inner linearisation of the convex-concave procedure.
+// The added terms vanish at a fixed point: the equilibrium does not move.
+void ConvexSubproblem::add_row_curvature() {
+  const auto& blocks = evaluator_.blocks();
+  Eigen::VectorXd w_stage(layout_.nw());
+  for (const auto& b : blocks) {
+    if (b.kind == InequalityBlock::Kind::kAccumulator) continue;
+    const Eigen::VectorXd nu = penalty_->mu.segment(b.first_row, b.dim) +
+                               penalty_->weight * cbar_.segment(b.first_row, b.dim).cwiseMax(0.0);
+    if (!(nu.array() > 0.0).any()) continue;
+    const double weight = b.kind == InequalityBlock::Kind::kIntegral ? game_.dt_s : 1.0;
+    const ConstraintFunction& f = *game_.constraints[b.constraint].function;
+    for (int k : evaluator_.block_knots(b)) {
+      reference_.stage_vector(layout_, k, w_stage);
+      const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu);
+      for (int i = 0; i < layout_.players(); ++i) {
+        const int n = layout_.n(i), m = k < K_ ? layout_.m(i) : 0;
+        std::vector<int> own(n + m);
+        for (int j = 0; j < n; ++j) own[j] = layout_.x_offset(i) + j;
+        for (int j = 0; j < m; ++j) own[n + j] = layout_.w_u_offset(i) + j;
+        const Eigen::MatrixXd own_block = weight * H(own, own);
+        if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
+      }
+    }
+  }
 }
 
 template <class Emit>

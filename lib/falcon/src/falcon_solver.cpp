@@ -42,6 +42,7 @@ FalconSolver::FalconSolver(const Game& game, const FalconSettings& settings)
       subproblem_(evaluator_),
       ipopt_(settings.ipopt) {
   subproblem_.set_proximal_weight(settings.proximal_weight);
+  subproblem_.set_row_curvature(settings.row_curvature);
 }
 
 FalconSolver::Merit FalconSolver::merit(const GameTrajectory& candidate,

@@ -269,7 +269,6 @@ JammingSpec read_jamming(MapReader r, const std::vector<AgentSpec>& agents) {
   p.thruster_rate_per_m_s2_s = d.number("thruster_rate_per_m_s2_s", non_negative());
   p.eps_accel_m_s2 = d.number("eps_accel_m_s2", 1e-4, positive());
   p.detection_bound = d.number("p_bar", in_range(1e-9, 1.0 - 1e-9));
-  j.reserve_rate_per_s = d.number("reserve_rate_per_s", 0.0, non_negative());
   d.finish();
   if (p.jammer >= 0) p.jammer_mass_kg = agents[p.jammer].spacecraft.mass_kg;
   r.finish();
@@ -415,6 +414,17 @@ ScenarioSpec read_scenario(YamlDocument doc) {
     d.finish();
     spec.disturbance = s;
   }
+  if (root.has("model_error")) {
+    MapReader e = root.map("model_error");
+    ModelErrorSettings s;
+    s.mass_fraction = e.number("mass_fraction", 0.0, in_range(0.0, 0.5));
+    s.inertia_fraction = e.number("inertia_fraction", 0.0, in_range(0.0, 0.5));
+    s.process = e.choice("process", {"random", "worst_case"}, "random") == "worst_case"
+                    ? ModelErrorSettings::Process::kWorstCase
+                    : ModelErrorSettings::Process::kRandom;
+    e.finish();
+    spec.model_error = s;
+  }
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();
@@ -494,6 +504,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     spec.falcon.ipopt_max_iter =
         static_cast<int>(r.integer("ipopt_max_iter", spec.falcon.ipopt_max_iter, 1, 1000000));
     spec.falcon.ipopt_mehrotra = r.boolean("ipopt_mehrotra", spec.falcon.ipopt_mehrotra);
+    spec.falcon.row_curvature = r.boolean("row_curvature", spec.falcon.row_curvature);
     spec.falcon.nash_certificate =
         r.choice("nash_certificate", {"final", "off"}, "final") == "final";
     spec.falcon.certificate_tol =
@@ -557,6 +568,10 @@ ConfigSpec load_config(const std::optional<std::string>& path,
           MapReader blocks = h.map(name);
           for (const auto& block : entry.second) {
             const std::string key = block.first.as<std::string>();
+            if (key == "gradient_smoothing") {
+              b.gradient_smoothing = blocks.number(key, in_range(0.0, 1.0));
+              continue;
+            }
             const double value = blocks.number(key, non_negative());
             if (key == "other") {
               b.other = value;

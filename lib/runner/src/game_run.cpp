@@ -25,6 +25,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.max_iter = c.ipopt_max_iter;
   s.ipopt.mehrotra = c.ipopt_mehrotra;
   s.proximal_weight = c.proximal_weight;
+  s.row_curvature = c.row_curvature;
   return s;
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
+#include <stdexcept>
 
 #include "wolf/core/error.hpp"
 #include "wolf/core/statistics.hpp"
@@ -43,6 +45,12 @@ GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Gam
     z.U.push_back(std::move(Us));
   }
   return z;
+}
+
+// The share of a whole-game budget with `left` unspent at t0_s that a plan
+// over [t0_s, t1_s] may spend, the game ending at t_end_s.
+double paced_budget(double left, double t0_s, double t1_s, double t_end_s) {
+  return left * (t1_s - t0_s) / (t_end_s - t0_s);
 }
 
 // Appends `segment` to `all`. The sample at the junction is taken from the
@@ -252,6 +260,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
 
   std::vector<Eigen::VectorXd> x_measured, coupled_values;
   for (const auto& a : built.agents) x_measured.push_back(a.x0);
+  for (const CoupledState* c : truth_states.states()) coupled_values.push_back(c->initial_value());
   std::vector<double> alpha(built.agents.size(), config.wolf.alpha_initial_1_s);
   TruthResult truth;
   Eigen::MatrixXd utilisation;
@@ -283,16 +292,18 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       p.u_lower.head(m).setZero();
       p.u_upper.head(m).setZero();
     }
-    // The jammer's detection budget left: what the truth has already spent
-    // (the detection intensity is the first coupled state) is gone, and a
-    // reserve is kept for the game beyond this look-ahead.
-    if (planner.models.jamming)
-      for (auto& c : game.constraints)
-        if (c.timing == Constraint::Timing::kIntegral && c.name == "detection_budget")
-          c.integral_bound = planner.models.jamming->intensity_bound() -
-                             (coupled_values.empty() ? 0.0 : coupled_values[0](0)) -
-                             scenario.game->jamming->reserve_rate_per_s *
-                                 (base.time(base.intervals) - game.time(game.intervals));
+    // Whole-game budgets (integral constraints) are paced: a look-ahead may
+    // spend the share of what the truth has left that its length is of the
+    // game still to play. A plan that spends exactly its share leaves the
+    // next step the same rate, so the budget never runs dry while a turned-away
+    // rate below it exists; the last look-ahead may spend all that is left.
+    for (auto& c : game.constraints)
+      if (c.timing == Constraint::Timing::kIntegral) {
+        const std::optional<double> spent = truth_states.spent(c.name, coupled_values);
+        if (!spent) throw std::logic_error("integral constraint " + c.name + " has no truth state");
+        c.integral_bound = paced_budget(c.integral_bound - *spent, game.t0_s,
+                                        game.time(game.intervals), base.time(base.intervals));
+      }
     game.finalize();
     const GameTrajectory guess =
         previous.X.empty() ? zero_control_rollout(game) : shifted_plan(previous, replan, game);

@@ -40,7 +40,11 @@ TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
           std::make_unique<SampledDisturbance>(model.control_layout(), *scenario.disturbance, seed,
                                                static_cast<int>(i), scenario.duration_s));
     agents.push_back(
-        {&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(), x0[i]});
+        {&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(), x0[i], {}});
+    if (scenario.model_error)
+      agents.back().input_scale =
+          control_effectiveness(model.control_layout(),
+                                draw_model_error(*scenario.model_error, seed, static_cast<int>(i)));
   }
   TruthResult truth = simulate_truth(agents, coupled, t0, tf, config.output_dt_s, config.integrator,
                                      coupled_initial);

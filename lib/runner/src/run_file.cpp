@@ -161,6 +161,12 @@ void write_run_file(const std::string& path, const RunRecord& rec) {
       write_with_columns(h5, base + "/truth/u", traj.u, agent.model->control_layout());
       write_with_columns(h5, base + "/truth/d", traj.d, agent.model->control_layout());
       h5.set_attribute(base, "model", agent.model_kind);
+      if (rec.scenario->model_error) {
+        const ModelErrorDraw e =
+            draw_model_error(*rec.scenario->model_error, rec.seed, static_cast<int>(i));
+        h5.set_attribute(base + "/truth", "mass_error", e.mass_error);
+        h5.set_attribute(base + "/truth", "inertia_error", e.inertia_error);
+      }
     }
     if (rec.falcon) {
       write_plan(h5, *rec.falcon, *rec.built);

@@ -6,6 +6,10 @@
 namespace wolf {
 namespace {
 
+// The jammer's detection budget: a planning constraint and the truth state
+// that integrates its rate.
+constexpr const char* kDetectionBudget = "detection_budget";
+
 std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
   char buffer[256];
   std::snprintf(buffer, sizeof buffer, fmt, a, b, c, d);
@@ -98,7 +102,7 @@ void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& model
     game.players[j.params.jammer].costs.push_back(
         std::make_shared<AutoDiffStageCost<SinrStage>>(SinrStage{models.jamming}, j.sinr_weight));
     Constraint detection;
-    detection.name = "detection_budget";
+    detection.name = kDetectionBudget;
     detection.function =
         std::make_shared<AutoDiffConstraint<DetectionRate>>(DetectionRate{models.jamming});
     detection.owner = j.params.jammer;
@@ -120,13 +124,21 @@ void add_space_game_terms(const ScenarioSpec& spec, const SpaceGameModels& model
 
 GameTruthStates::GameTruthStates(const ScenarioSpec& spec, const SpaceGameModels& models,
                                  const JointLayout& layout) {
-  if (models.jamming)
+  if (models.jamming) {
+    detection_state_ = states_.size();
     states_.push_back(std::make_unique<DetectionIntensity>(models.jamming, layout));
+  }
   if (models.sun_blocking) {
     states_.push_back(std::make_unique<BatteryEnergy>(
         models.sun_blocking, layout, spec.game->sun_blocking->battery, safe_mode_));
     safe_mode_agent_ = spec.game->sun_blocking->params.target;
   }
+}
+
+std::optional<double> GameTruthStates::spent(
+    const std::string& constraint_name, const std::vector<Eigen::VectorXd>& coupled_values) const {
+  if (constraint_name != kDetectionBudget || !detection_state_) return std::nullopt;
+  return coupled_values.at(*detection_state_)(0);
 }
 
 std::vector<const CoupledState*> GameTruthStates::states() const {

@@ -108,7 +108,14 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
                           std::to_string(1.0 / scenario.game->dt_s) + " or game.dt_s"});
   if (!errors.empty()) throw InputError(errors);
   const WolfConfig& w = config.wolf;
-  const double fraction = scenario.disturbance ? scenario.disturbance->fraction : 0.0;
+  // The applied control is off by the disturbance's fraction and, with model
+  // error, by the truth's control effectiveness s (model_error.hpp):
+  // s (u + d) - u = (s - 1) (u + d) + d, at most (f_e (1 + f_d) + f_d) |u|.
+  // Both are proportional to the control, so they enter D; the uniform mass
+  // and inertia scale leaves the drift exact (Delta = 0).
+  const double f_d = scenario.disturbance ? scenario.disturbance->fraction : 0.0;
+  const double f_e = scenario.model_error ? effectiveness_error_bound(*scenario.model_error) : 0.0;
+  const double fraction = f_d + f_e * (1.0 + f_d);
   return [&scenario, &built, &tubes, w, fraction](std::vector<Player>& players) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     tubes.models.clear();
@@ -169,10 +176,12 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
   std::vector<Diagnostic> errors;
   for (Constraint& c : game.constraints) {
     Eigen::VectorXd h;
+    double smoothing = 0.0;
     const auto* keep_out = dynamic_cast<const KeepOutConstraint*>(c.function.get());
     const auto configured = config.wolf.hessian_bounds.find(c.name);
     if (configured != config.wolf.hessian_bounds.end()) {
       h = hessian_diagonal(game, configured->second, config.file, errors);
+      smoothing = configured->second.gradient_smoothing;
     } else if (keep_out) {
       h = Eigen::VectorXd::Constant(L.nw(), keep_out_hessian_bound(0.5 * keep_out->radius_m()));
     } else {
@@ -182,7 +191,7 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
                             "bound for it)"});
       continue;
     }
-    c.function = std::make_shared<TightenedConstraint>(c.function, tubes.views, h);
+    c.function = std::make_shared<TightenedConstraint>(c.function, tubes.views, h, smoothing);
   }
   if (!errors.empty()) throw InputError(errors);
   for (int i = 0; i < L.players(); ++i) {

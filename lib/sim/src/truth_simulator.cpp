@@ -134,6 +134,7 @@ class JointSystem {
       const auto x_i = Y.segment(offsets_[i].state, n);
       evaluate_inputs(i, t, x_i);
       plant_input_[i] = u_[i] + d_[i];
+      if (agents_[i].input_scale.size()) plant_input_[i].array() *= agents_[i].input_scale.array();
       agents_[i].model->dynamics(t, x_i, plant_input_[i], Ydot.segment(offsets_[i].state, n));
       x_[i] = x_i;
     }

@@ -7,20 +7,27 @@
 namespace wolf {
 namespace {
 
-double sign(double x) {
-  return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0);
+// The smoothed magnitudes S_j = sqrt(g_j^2 + (kappa h_j gamma_j)^2) >= |g_j|
+// of a row's gradient.
+Eigen::RowVectorXd smoothed_magnitude(const Eigen::RowVectorXd& g, const Eigen::VectorXd& h,
+                                      const Eigen::VectorXd& gamma, double kappa) {
+  return (g.array().square() + (kappa * h).cwiseProduct(gamma).transpose().array().square()).sqrt();
 }
 
 }  // namespace
 
 TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
                                          std::vector<PlayerTube> tubes,
-                                         Eigen::VectorXd hessian_diagonal)
+                                         Eigen::VectorXd hessian_diagonal,
+                                         double gradient_smoothing)
     : inner_(std::move(inner)),
       tubes_(std::move(tubes)),
-      hessian_diagonal_(std::move(hessian_diagonal)) {
+      hessian_diagonal_(std::move(hessian_diagonal)),
+      smoothing_(gradient_smoothing) {
   if (!(hessian_diagonal_.array() >= 0.0).all())
     throw std::invalid_argument("Hessian bounds must be >= 0");
+  if (!(smoothing_ >= 0.0 && smoothing_ <= 1.0))
+    throw std::invalid_argument("gradient smoothing must be in [0, 1]");
 }
 
 void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
@@ -56,8 +63,9 @@ void TightenedConstraint::value(double t, const VecRef& w, VecOut c) const {
   inner_->jacobian(t, w, J);
   Eigen::VectorXd gamma;
   deviation(w, gamma, nullptr);
-  c += J.cwiseAbs() * gamma;
-  c.array() += 0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2());
+  for (int r = 0; r < d; ++r)
+    c(r) += smoothed_magnitude(J.row(r), hessian_diagonal_, gamma, smoothing_).dot(gamma) +
+            0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2());
 }
 
 void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
@@ -67,9 +75,16 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
   Eigen::VectorXd gamma;
   inner_->jacobian(t, w, J_inner);
   deviation(w, gamma, &dgamma);
+  const Eigen::RowVectorXd h_gamma_sq =
+      (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
   for (int r = 0; r < d; ++r) {
+    // d S_j / d g_j = g_j / S_j and d (S_j gamma_j) / d gamma_j = S_j + (h_j
+    // gamma_j)^2 / S_j; both vanish with S_j.
+    const Eigen::RowVectorXd S =
+        smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_);
+    const Eigen::RowVectorXd inv_S = (S.array() > 0.0).select(S.cwiseInverse(), 0.0);
     const Eigen::VectorXd direction =
-        J_inner.row(r).unaryExpr(&sign).transpose().cwiseProduct(gamma);
+        J_inner.row(r).cwiseProduct(inv_S).transpose().cwiseProduct(gamma);
     Eigen::RowVectorXd curvature = Eigen::RowVectorXd::Zero(nw);
     const double size = direction.lpNorm<Eigen::Infinity>();
     if (size > 0.0) {
@@ -80,7 +95,7 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
       inner_->jacobian(t, w - h * direction, J_minus);
       curvature = (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
     }
-    J.row(r) = J_inner.row(r) + curvature + J_inner.row(r).cwiseAbs() * dgamma +
+    J.row(r) = J_inner.row(r) + curvature + (S + h_gamma_sq.cwiseProduct(inv_S)) * dgamma +
                hessian_diagonal_.cwiseProduct(gamma).transpose() * dgamma;
   }
 }

@@ -11,7 +11,8 @@
 //
 // Jhat_i is player i's cost expanded to second order in its own variables
 // with the others held at the reference; its own-block Hessian at each knot
-// is made PSD by adding max(-lambda_min, 0) I. The unique minimiser is the
+// is made PSD by adding max(-lambda_min, 0) I, plus the convex part of the
+// penalised rows' curvature (add_row_curvature). The unique minimiser is the
 // variational equilibrium of the convexified sub-game (one multiplier per
 // shared row for all players).
 //
@@ -43,6 +44,9 @@ class ConvexSubproblem final : public SparseNlp {
   void set_trust_radius(double r) { radius_ = r; }
   // Weight of the proximal term added to every own-block Hessian (>= 0).
   void set_proximal_weight(double w) { proximal_weight_ = w; }
+  // Whether linearize adds the penalised rows' convex curvature to the
+  // own-block Hessians (add_row_curvature).
+  void set_row_curvature(bool on) { row_curvature_ = on; }
 
   // Pieces of the SCvx* merit at the reference (available after linearize).
   double reference_cost_sum() const { return cost_sum_; }
@@ -86,6 +90,7 @@ class ConvexSubproblem final : public SparseNlp {
   // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K).
   Eigen::VectorXd step(const Vec& z, int i, int k) const;
   int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
+  void add_row_curvature();
   // Emits every Jacobian entry (row, col, value) in the pattern's order.
   template <class Emit>
   void walk_jacobian(const Vec* x, Emit&& emit) const;
@@ -114,6 +119,7 @@ class ConvexSubproblem final : public SparseNlp {
   const PenaltyState* penalty_ = nullptr;
   double radius_ = 0.1;
   double proximal_weight_ = 0.0;
+  bool row_curvature_ = true;
 };
 
 }  // namespace wolf

@@ -25,6 +25,7 @@ struct FalconSettings {
   ScvxSettings scvx;
   IpoptOptions ipopt;
   double proximal_weight = 0.0;  // see ConvexSubproblem::set_proximal_weight
+  bool row_curvature = true;     // see ConvexSubproblem::set_row_curvature
 };
 
 struct IterationRecord {

@@ -16,6 +16,7 @@
 #include "wolf/game/jamming.hpp"
 #include "wolf/game/sun_blocking.hpp"
 #include "wolf/io/yaml_reader.hpp"
+#include "wolf/sim/model_error.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
@@ -63,10 +64,6 @@ struct JammingSpec {
   JammingParameters params;  // player indices filled from the names
   GroundStation station;
   double sinr_weight = 1.0;  // cost per unit SINR per second
-  // Receding-horizon modes: detection intensity per second kept in reserve
-  // for the game beyond each look-ahead (a short horizon cannot see the
-  // intercept it will not be able to avoid later).
-  double reserve_rate_per_s = 0.0;
 };
 
 struct BatterySpec {
@@ -101,6 +98,7 @@ struct ScenarioSpec {
   std::vector<AgentSpec> agents;
   std::optional<GameSpec> game;
   std::optional<DisturbanceSettings> disturbance;  // none: d = 0
+  std::optional<ModelErrorSettings> model_error;   // none: the truth plant is the planning model
   std::string effective_yaml;                      // after defaults and overrides
 };
 
@@ -109,6 +107,7 @@ struct FalconConfig {
   double ipopt_tol = 1e-8;
   int ipopt_max_iter = 500;
   bool ipopt_mehrotra = false;
+  bool row_curvature = true;
   double proximal_weight = 0.0;
   bool nash_certificate = true;
   double certificate_tol = 1e-8;
@@ -127,7 +126,8 @@ struct RecedingHorizonConfig {
 struct HessianBoundSpec {
   std::map<std::string, double> blocks;
   double other = 0.0;
-  std::string path;  // its location in the config, for errors
+  double gradient_smoothing = 0.0;  // kappa of TightenedConstraint
+  std::string path;                 // its location in the config, for errors
 };
 
 // --mode wolf: the dynamic tubes (the paper's user parameters) and the

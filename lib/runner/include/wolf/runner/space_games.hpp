@@ -90,9 +90,15 @@ class GameTruthStates {
   const std::shared_ptr<SafeMode>& safe_mode() const { return safe_mode_; }
   // The agent disabled by the safe mode, if the game has one.
   std::optional<int> safe_mode_agent() const { return safe_mode_agent_; }
+  // How much of the integral constraint `constraint_name` the truth has spent
+  // so far, read from the coupled states' current values (one vector per
+  // state, in the order of states()); none if no truth state integrates it.
+  std::optional<double> spent(const std::string& constraint_name,
+                              const std::vector<Eigen::VectorXd>& coupled_values) const;
 
  private:
   std::vector<std::unique_ptr<CoupledState>> states_;
+  std::optional<std::size_t> detection_state_;
   std::shared_ptr<SafeMode> safe_mode_ = std::make_shared<SafeMode>();
   std::optional<int> safe_mode_agent_;
 };

@@ -46,6 +46,9 @@ struct TruthAgent {
   const ControlLaw* control = nullptr;       // required
   const Disturbance* disturbance = nullptr;  // optional: none means d = 0
   Eigen::VectorXd x0;
+  // Per control component, the factor s of the plant input s (u + d): the
+  // truth's control effectiveness (model_error.hpp); empty means 1.
+  Eigen::VectorXd input_scale{};
 };
 
 // States that read several agents (detection intensity, battery energy),

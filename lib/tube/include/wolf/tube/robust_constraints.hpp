@@ -20,22 +20,33 @@ struct PlayerTube {
   std::shared_ptr<const TubeBounds> bounds;
 };
 
-// Row r: c_r(w) + |grad c_r(w)|' gamma(w) + (1/2) sum_j h_j gamma_j(w)^2, the
-// gradient over every player's core states and applied controls. With every
-// h_j = H_max this is the paper's theorem. A diagonal h with diag(h) >=
+// Row r: c_r(w) + S_r(w)' gamma(w) + (1/2) sum_j h_j gamma_j(w)^2, the
+// gradient over every player's core states and applied controls, with
+// S_rj = sqrt(g_rj^2 + (kappa h_j gamma_j)^2) >= |g_rj| (g_r = grad c_r) the
+// gradient magnitude smoothed on the fraction kappa in [0, 1] of the scale
+// h_j gamma_j by which the gradient can change across the box (kappa = 0:
+// |g|, the paper's theorem). |g| is not differentiable where a component
+// crosses zero (a detection rate at zero thrust, an antenna on boresight),
+// and the SCP stalls on such a kink where the row is active (the jamming
+// game's WOLF steps: 53 of 60 at the iteration limit with kappa = 0, 12 with
+// kappa = 0.1, 36 with kappa = 1, which over-tightens). Since S_rj <= |g_rj|
+// + kappa h_j gamma_j, the row is the theorem with at most kappa h_j
+// gamma_j^2 added, and keeps its guarantee.
+// A diagonal h with diag(h) >=
 // Hess c_r over the region (e.g. Gershgorin row sums of the Hessian's
 // magnitudes) gives the same guarantee by the same Taylor argument,
 //   c(psi* + d) <= c + grad c' d + (1/2) d' diag(h) d,
 // and is much less conservative for constraints whose curvature sits in a
 // few components (a detection rate that is sharp in pointing, mild in thrust).
 // Its exact
-// Jacobian needs grad(|grad c_r|' gamma) = Hess c_r (sign(grad c_r) o gamma)
-// (gamma held), taken by a central difference of the inner Jacobian along
-// that direction; the rest is analytic.
+// Jacobian needs grad(S_r' gamma) = Hess c_r ((g_r / S_r) o gamma) (gamma
+// held), taken by a central difference of the inner Jacobian along that
+// direction; the rest is analytic.
 class TightenedConstraint final : public ConstraintFunction {
  public:
   TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
-                      std::vector<PlayerTube> tubes, Eigen::VectorXd hessian_diagonal);
+                      std::vector<PlayerTube> tubes, Eigen::VectorXd hessian_diagonal,
+                      double gradient_smoothing = 0.0);
   int dim() const override { return inner_->dim(); }
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
@@ -47,6 +58,7 @@ class TightenedConstraint final : public ConstraintFunction {
   std::shared_ptr<const ConstraintFunction> inner_;
   std::vector<PlayerTube> tubes_;
   Eigen::VectorXd hessian_diagonal_;  // h over w (zero where gamma is zero)
+  double smoothing_;                  // kappa
 };
 
 // Rows, one per control norm bound |u_b| <= max_b of the player:
