@@ -7,8 +7,8 @@
 #   scripts/paper_table.sh [-n RUNS] [-o OUTDIR] [-j JOBS] [-b local|slurm] [-- WOLF_ARGS...]
 #
 # Defaults: 50 runs per mode (the paper's), OUTDIR out/paper_table, 2 jobs,
-# local backend, master seed 1. About 50 x (1.5 + 2.5 + 2.5) min of CPU for
-# the full 600 s pass; `-- --set duration_s=300` halves it.
+# local backend, master seed 1. About 50 x (1 + 1 + 5.5) min of CPU for the
+# full 600 s pass (falcon, falcon-rh, wolf).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=50 out=out/paper_table jobs=2 backend=local
