@@ -59,9 +59,9 @@ falcon:
   # mu + w max(0, c), enters the players' own-block Hessians by its positive
   # semidefinite part (SQP's Lagrangian Hessian). Without it the linearised
   # rows see no curvature and the trust region stalls near the minimum of a
-  # convex term of an active row (the jamming game's detection budget: 300
-  # iterations with infeasibility 1e-2). Vanishes at a fixed point; false is
-  # FALCON as published.
+  # convex term of an active row (the jamming game with its detection budget
+  # binding over 120 s: infeasibility 1.3e-4 after 300 iterations without it,
+  # 2.7e-7 with it). Vanishes at a fixed point; false is FALCON as published.
   row_curvature: true
   # Ipopt on each convex subproblem.
   ipopt_tol: 1.0e-8
