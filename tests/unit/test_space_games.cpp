@@ -323,6 +323,17 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
   ASSERT_TRUE(safe->t_s.has_value());
   EXPECT_NEAR(*safe->t_s, 0.2e5 / -p_net, 1e-3);
   ASSERT_EQ(r.coupled_events.size(), 1u);
+
+  // From 0.5 % charge the same load empties the battery within 4 s; it then
+  // stays empty (at most 1 mJ) and never turns negative.
+  battery.initial_soc = 0.005;
+  const BatteryEnergy low(model, layout_, battery, std::make_shared<SafeMode>());
+  const TruthResult e = simulate_truth(
+      {{&frozen, &none, nullptr, w0.head(12)}, {&frozen, &none, nullptr, w0.segment(12, 12)}},
+      {&low}, 0.0, 200.0, 10.0, settings);
+  ASSERT_EQ(e.status, SimStatus::kSuccess);
+  EXPECT_GE(e.coupled.col(0).minCoeff(), 0.0);
+  EXPECT_LT(e.coupled(e.coupled.rows() - 1, 0), 1e-3);
 }
 
 }  // namespace

@@ -69,7 +69,9 @@ void BatteryEnergy::rate(double t, const std::vector<Eigen::VectorXd>& x,
   const double p = model_->evaluate<double>(t, w_).p_net_W;
   constexpr double kSmooth_W = 1e-3;
   const double full = sigmoid((y(0) - battery_.capacity_J) / battery_.clamp_width_J);
-  ydot(0) = smooth_positive(p, kSmooth_W) * (1.0 - full) - smooth_positive(-p, kSmooth_W);
+  const double available = y(0) > 0.0 ? 1.0 - std::exp(-y(0) / battery_.clamp_width_J) : 0.0;
+  ydot(0) =
+      smooth_positive(p, kSmooth_W) * (1.0 - full) - smooth_positive(-p, kSmooth_W) * available;
 }
 
 void BatteryEnergy::event_functions(const VecRef& y, VecOut g) const {

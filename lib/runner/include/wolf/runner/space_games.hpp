@@ -56,10 +56,12 @@ class DetectionIntensity final : public CoupledState {
   mutable Eigen::VectorXd w_;
 };
 
-// The target's battery energy E: E' = P_net, clamped smoothly at capacity,
-//   E' = h(P_net) (1 - sig((E - E_cap) / delta)) - h(-P_net)
-// with h the smooth positive part; its event (the state of charge falling
-// below the safe-mode threshold) starts the safe mode.
+// The target's battery energy E: E' = P_net, clamped smoothly at capacity
+// and at empty,
+//   E' = h(P_net) (1 - sig((E - E_cap) / delta)) - h(-P_net) (1 - exp(-E / delta))_+
+// with h the smooth positive part: near empty the unmet load decays E
+// exponentially, so E never turns negative. Its event (the state of charge
+// falling below the safe-mode threshold) starts the safe mode.
 class BatteryEnergy final : public CoupledState {
  public:
   BatteryEnergy(std::shared_ptr<const SunBlockingModel> model, const JointLayout& layout,
