@@ -136,6 +136,35 @@ TEST_F(WolfRun, TheTubesCoverAModelErrorInMass) {
   }
 }
 
+// A detection budget that binds (P_bar 0.06 over 150 s: the jammer on
+// boresight would spend it in ~60 s): the receding horizon paces it, every
+// step converges and the truth ends on the bound without crossing it. Without
+// the rows' curvature (falcon.row_curvature=false) steps stall at the
+// iteration limit once the budget binds.
+TEST_F(WolfRun, ABindingBudgetIsPacedKeptAndSpentByTheRecedingHorizon) {
+  auto run = [&](bool curvature) {
+    const auto o = overrides(
+        {"duration_s=150", "game.jamming.detection.p_bar=0.06", "falcon.max_iterations=100",
+         std::string("falcon.row_curvature=") + (curvature ? "true" : "false")});
+    const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/jamming.yaml", o);
+    const ConfigSpec config = load_config(source_ + "/configs/space_games.yaml", o);
+    const std::string file = path(curvature ? "with.h5" : "without.h5");
+    run_receding_horizon(scenario, config, {file, 1});
+    return file;
+  };
+  const Hdf5Reader with(run(true)), without(run(false));
+  const Eigen::MatrixXd steps = with.read_matrix("/solver/steps");
+  for (Eigen::Index j = 0; j < steps.rows(); ++j) EXPECT_EQ(steps(j, 4), 0.0) << "step " << j;
+  const Eigen::MatrixXd constraints = with.read_matrix("/metrics/constraints");
+  ASSERT_EQ(constraints.rows(), 2);  // keep-out, detection budget
+  EXPECT_EQ(constraints(1, 1), 0.0);
+  const double bound = -std::log(1.0 - 0.06);
+  const Eigen::MatrixXd lambda = with.read_matrix("/metrics/jamming/lambda_detection");
+  EXPECT_GT(lambda(lambda.size() - 1), 0.99 * bound);  // spent
+  EXPECT_LT(lambda(lambda.size() - 1), bound);         // and kept
+  EXPECT_GT(without.read_matrix("/solver/steps").col(4).maxCoeff(), 0.0);
+}
+
 TEST_F(WolfRun, AlphaTooFastForTheKnotsIsALocatedError) {
   const auto o = overrides({"wolf.alpha_max_1_s=0.5", "wolf.alpha_initial_1_s=0.5",
                             "wolf.lambda_translation_1_s=0.5", "wolf.lambda_rotation_1_s=0.5"});

@@ -51,10 +51,7 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   std::vector<NashGap> gaps;
   if (config.falcon.nash_certificate) {
     GameEvaluator evaluator(game);
-    IpoptOptions options_cert;
-    options_cert.tol = config.falcon.certificate_tol;
-    options_cert.max_iter = config.falcon.ipopt_max_iter;
-    gaps = nash_certificate(evaluator, result.trajectory, options_cert);
+    gaps = nash_certificate(evaluator, result.trajectory, certificate_options(config.falcon));
   }
 
   std::vector<PiecewiseConstantControl> plans;

@@ -29,6 +29,13 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   return s;
 }
 
+IpoptOptions certificate_options(const FalconConfig& c) {
+  IpoptOptions o;
+  o.tol = c.certificate_tol;
+  o.max_iter = c.ipopt_max_iter;
+  return o;
+}
+
 PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U) {
   std::vector<PiecewiseConstantControl::Segment> segments;
   for (int k = 0; k < game.intervals; ++k)

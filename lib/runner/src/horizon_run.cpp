@@ -319,11 +319,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     double nash_gap = std::numeric_limits<double>::quiet_NaN();
     if (rh.step_certificate) {
       GameEvaluator evaluator(game);
-      IpoptOptions options_cert;
-      options_cert.tol = config.falcon.certificate_tol;
-      options_cert.max_iter = config.falcon.ipopt_max_iter;
       nash_gap = -std::numeric_limits<double>::infinity();
-      for (const NashGap& g : nash_certificate(evaluator, plan, options_cert))
+      for (const NashGap& g : nash_certificate(evaluator, plan, certificate_options(config.falcon)))
         nash_gap = std::max(nash_gap, g.relative_gap);
     }
     steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, solve_time_s,

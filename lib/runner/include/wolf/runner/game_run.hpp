@@ -27,6 +27,8 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
                           TubeGame* tubes = nullptr);
 
 FalconSettings falcon_settings(const FalconConfig& config);
+// Ipopt options of the Nash certificate (falcon.certificate_tol, falcon.ipopt_max_iter).
+IpoptOptions certificate_options(const FalconConfig& config);
 
 // Zero-order hold of the plan's controls on [t_k, t_k+1).
 PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U);
