@@ -277,6 +277,7 @@ struct DeltaVRate {
     const Vec3<T> u(w(u_offset), w(u_offset + 1), T(0.0));
     c(0) = smooth_norm(u, 1e-3);
   }
+  std::vector<int> inputs() const { return {u_offset, u_offset + 1}; }
 };
 
 // The crossing game with a delta-v budget on player a that binds (a would

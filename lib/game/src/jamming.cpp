@@ -23,4 +23,8 @@ double JammingModel::intensity_bound() const {
   return -std::log(1.0 - p_.detection_bound);
 }
 
+std::vector<int> JammingModel::inputs() const {
+  return positions_attitudes_thrust(xo_T_, xo_J_, uo_J_);
+}
+
 }  // namespace wolf

@@ -34,4 +34,13 @@ double gain_beta(double beamwidth_rad, double g_min) {
   return std::log((1.0 - g_min) / (0.5 - g_min)) / (1.0 - std::cos(beamwidth_rad / 2.0));
 }
 
+std::vector<int> positions_attitudes_thrust(int x_a, int x_b, int u) {
+  std::vector<int> inputs;
+  for (const int x : {x_a, x_b})
+    for (const int first : {x, x + 6})  // r_DC_H, sigma_BN
+      for (int k = 0; k < 3; ++k) inputs.push_back(first + k);
+  for (int k = 0; k < 3; ++k) inputs.push_back(u + k);
+  return inputs;
+}
+
 }  // namespace wolf

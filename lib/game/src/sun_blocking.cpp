@@ -58,4 +58,8 @@ std::vector<Eigen::Vector3d> SunBlockingModel::rays_H(double t) const {
   return rays;
 }
 
+std::vector<int> SunBlockingModel::inputs() const {
+  return positions_attitudes_thrust(xo_B_, xo_T_, uo_T_);
+}
+
 }  // namespace wolf

@@ -9,6 +9,11 @@
 // (a cost) or, for a vector constraint of dimension F::kDim,
 //   template <class T> void operator()(double t, const Eigen::Matrix<T, -1, 1>& w,
 //                                      Eigen::Matrix<T, -1, 1>& c) const;
+// and the stage indices it reads,
+//   std::vector<int> inputs() const;
+// Derivatives are seeded on those only (the rest of w enters as constants),
+// and the cost Hessian differences only them: a space-game term reads ~15 of
+// the ~60 stage variables of two tube spacecraft.
 #include <Eigen/Core>
 // AutoDiff needs Eigen/Core first.
 #include <algorithm>
@@ -16,57 +21,80 @@
 #include <stdexcept>
 #include <unsupported/Eigen/AutoDiff>
 #include <utility>
+#include <vector>
 
 #include "wolf/game/game.hpp"
 
 namespace wolf {
 
 // Derivative vectors live on the stack (no allocation per operation): up to
-// kMaxAdDim stage variables, i.e. four spacecraft players.
-inline constexpr int kMaxAdDim = 72;
+// kMaxAdDim inputs per term.
+inline constexpr int kMaxAdDim = 32;
 using AdDerivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAdDim, 1>;
 using AdScalar = Eigen::AutoDiffScalar<AdDerivatives>;
 using AdVector = Eigen::Matrix<AdScalar, Eigen::Dynamic, 1>;
 
-inline AdVector make_ad(const VecRef& w) {
-  if (w.size() > kMaxAdDim)
-    throw std::invalid_argument("automatic differentiation supports at most 72 stage variables");
+// w with derivatives seeded on `inputs` (derivative j for w(inputs[j])).
+inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs) {
+  const auto k = static_cast<int>(inputs.size());
   AdVector a(w.size());
-  for (Eigen::Index i = 0; i < w.size(); ++i)
-    a(i) = AdScalar(w(i), static_cast<int>(w.size()), static_cast<int>(i));
+  for (Eigen::Index i = 0; i < w.size(); ++i) a(i) = AdScalar(w(i));
+  for (int j = 0; j < k; ++j) a(inputs[j]) = AdScalar(w(inputs[j]), k, j);
   return a;
+}
+
+// The inputs of F, checked against kMaxAdDim.
+template <class F>
+std::vector<int> checked_inputs(const F& f) {
+  std::vector<int> inputs = f.inputs();
+  if (static_cast<int>(inputs.size()) > kMaxAdDim)
+    throw std::invalid_argument("automatic differentiation supports at most 32 inputs per term");
+  return inputs;
+}
+
+// Derivatives of a value over its inputs (empty when it does not depend on
+// them), as a dense vector over the inputs.
+inline Eigen::VectorXd input_derivatives(const AdScalar& v, std::size_t inputs) {
+  if (v.derivatives().size() == 0) return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(inputs));
+  return v.derivatives();
 }
 
 // Stage cost weight * F(t, w); no terminal part.
 template <class F>
 class AutoDiffStageCost final : public CostTerm {
  public:
-  AutoDiffStageCost(F f, double weight) : f_(std::move(f)), weight_(weight) {}
+  AutoDiffStageCost(F f, double weight)
+      : f_(std::move(f)), weight_(weight), inputs_(checked_inputs(f_)) {}
 
   double stage_value(double t, const VecRef& w) const override {
     return weight_ * f_(t, Eigen::VectorXd(w));
   }
   void stage_gradient(double t, const VecRef& w, VecOut g) const override {
-    const AdScalar v = f_(t, make_ad(w));
-    if (v.derivatives().size() == 0) {
-      g.setZero();  // the value does not depend on w
-    } else {
-      g = weight_ * v.derivatives();
-    }
+    const Eigen::VectorXd d = input_gradient(t, w);
+    g.setZero();
+    for (std::size_t j = 0; j < inputs_.size(); ++j)
+      g(inputs_[j]) = d(static_cast<Eigen::Index>(j));
   }
+  // Central differences of the exact gradient in the inputs; zero elsewhere.
   void stage_hessian(double t, const VecRef& w, MatOut H) const override {
-    const Eigen::Index n = w.size();
-    Eigen::VectorXd x = w, gp(n), gm(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
+    const auto k = static_cast<Eigen::Index>(inputs_.size());
+    Eigen::MatrixXd H_in(k, k);
+    Eigen::VectorXd x = w;
+    for (Eigen::Index j = 0; j < k; ++j) {
+      const int i = inputs_[static_cast<std::size_t>(j)];
       const double h = 1e-6 * std::max(1.0, std::abs(w(i)));
       x(i) = w(i) + h;
-      stage_gradient(t, x, gp);
+      const Eigen::VectorXd gp = input_gradient(t, x);
       x(i) = w(i) - h;
-      stage_gradient(t, x, gm);
+      const Eigen::VectorXd gm = input_gradient(t, x);
       x(i) = w(i);
-      H.col(i) = (gp - gm) / (2.0 * h);
+      H_in.col(j) = (gp - gm) / (2.0 * h);
     }
-    H = 0.5 * (H + H.transpose()).eval();
+    H.setZero();
+    for (Eigen::Index a = 0; a < k; ++a)
+      for (Eigen::Index b = 0; b < k; ++b)
+        H(inputs_[static_cast<std::size_t>(a)], inputs_[static_cast<std::size_t>(b)]) =
+            0.5 * (H_in(a, b) + H_in(b, a));
   }
   double terminal_value(const VecRef&) const override { return 0.0; }
   void terminal_gradient(const VecRef&, VecOut g) const override { g.setZero(); }
@@ -75,14 +103,20 @@ class AutoDiffStageCost final : public CostTerm {
   const F& function() const { return f_; }
 
  private:
+  // weight * dF / d(inputs).
+  Eigen::VectorXd input_gradient(double t, const VecRef& w) const {
+    return weight_ * input_derivatives(f_(t, make_ad(w, inputs_)), inputs_.size());
+  }
+
   F f_;
   double weight_;
+  std::vector<int> inputs_;
 };
 
 template <class F>
 class AutoDiffConstraint final : public ConstraintFunction {
  public:
-  explicit AutoDiffConstraint(F f) : f_(std::move(f)) {}
+  explicit AutoDiffConstraint(F f) : f_(std::move(f)), inputs_(checked_inputs(f_)) {}
   int dim() const override { return F::kDim; }
   void value(double t, const VecRef& w, VecOut c) const override {
     Eigen::VectorXd out(F::kDim);
@@ -91,18 +125,18 @@ class AutoDiffConstraint final : public ConstraintFunction {
   }
   void jacobian(double t, const VecRef& w, MatOut J) const override {
     AdVector out(F::kDim);
-    f_(t, make_ad(w), out);
+    f_(t, make_ad(w, inputs_), out);
+    J.setZero();
     for (int r = 0; r < F::kDim; ++r) {
-      if (out(r).derivatives().size() == 0) {
-        J.row(r).setZero();
-      } else {
-        J.row(r) = out(r).derivatives().transpose();
-      }
+      const Eigen::VectorXd d = input_derivatives(out(r), inputs_.size());
+      for (std::size_t j = 0; j < inputs_.size(); ++j)
+        J(r, inputs_[j]) = d(static_cast<Eigen::Index>(j));
     }
   }
 
  private:
   F f_;
+  std::vector<int> inputs_;
 };
 
 }  // namespace wolf

@@ -83,6 +83,8 @@ class JammingModel {
     return q;
   }
 
+  // Stage indices evaluate reads: both positions and MRPs, the jammer's thrust.
+  std::vector<int> inputs() const;
   const JammingParameters& parameters() const { return p_; }
   const GroundStation& station() const { return station_; }
   // -ln(1 - P_bar): the bound on the integrated detection intensity.
@@ -102,6 +104,7 @@ struct SinrStage {
   T operator()(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w) const {
     return model->evaluate(t, w).sinr;
   }
+  std::vector<int> inputs() const { return model->inputs(); }
 };
 
 // Detection-intensity rate, for the jammer's integral constraint.
@@ -113,6 +116,7 @@ struct DetectionRate {
                   Eigen::Matrix<T, Eigen::Dynamic, 1>& c) const {
     c(0) = model->evaluate(t, w).detection_rate_per_s;
   }
+  std::vector<int> inputs() const { return model->inputs(); }
 };
 
 }  // namespace wolf

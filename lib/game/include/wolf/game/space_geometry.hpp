@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <vector>
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/mrp.hpp"
@@ -68,6 +69,10 @@ T antenna_gain(const T& c, double g_min, double beta) {
   using std::exp;
   return g_min + (1.0 - g_min) * exp(-beta * (1.0 - c));
 }
+
+// The stage indices of two spacecraft's positions and MRPs (state offsets
+// x_a, x_b) and one's thrust (control offset u): what a space-game term reads.
+std::vector<int> positions_attitudes_thrust(int x_a, int x_b, int u);
 
 // beta with g(cos(Theta / 2)) = 1/2 for the full half-power beam width Theta;
 // needs g_min < 1/2.

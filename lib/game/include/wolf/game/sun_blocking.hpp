@@ -117,6 +117,8 @@ class SunBlockingModel {
     return q;
   }
 
+  // Stage indices evaluate reads: both positions and MRPs, the target's thrust.
+  std::vector<int> inputs() const;
   double wing_area() const { return p_.wing_length_m * p_.wing_width_m; }
   const SunBlockingParameters& parameters() const { return p_; }
   const SunQuadrature& quadrature() const { return quadrature_; }
@@ -137,6 +139,7 @@ struct NetPowerStage {
   T operator()(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w) const {
     return model->evaluate(t, w).p_net_W;
   }
+  std::vector<int> inputs() const { return model->inputs(); }
 };
 
 }  // namespace wolf
