@@ -101,15 +101,20 @@ wolf:
   # planned with the trajectory: Phi' = -alpha Phi + D(u*) + eta, alpha' = v.
   # D bounds the truth disturbance (scenario 'disturbance': a fraction of the
   # applied control). The sliding-mode ancillary controller keeps the true
-  # error in the layer; gamma = Phi / alpha bounds the position-like errors
-  # (2 Phi the velocity-like ones), and every constraint is tightened by
+  # error in the layer. The errors are bounded per pair: for positions whose
+  # rate is the velocity (r with v) by a planning state integrated with the
+  # tube, P' = -lambda P + Phi, P = 0 at the start of a plan (|r~| <= P,
+  # |v~| <= Phi + lambda P, exact); for the MRP by the paper's Phi / alpha
+  # (2 Phi the rates). Every constraint is tightened by
   #   C + |grad C|' gamma + (1/2) sum_j h_j gamma_j^2 <= 0,
-  # the control bounds by the controller's worst correction.
+  # keep-outs also by what the nominal can dip between knots, and the
+  # control bounds by the controller's worst correction.
   lambda_translation_1_s: 0.1   # sliding slopes [1/s]
   lambda_rotation_1_s: 0.1
   # Cutoff frequency bounds [1/s]: alpha_max must not exceed the lambdas
-  # (gamma = Phi / alpha is then an upper bound) and alpha_max * game.dt_s
-  # must not exceed 1 (the tube's RK4 step stays accurate).
+  # (Phi / alpha then bounds the MRP error where the layer is steady) and
+  # alpha_max * game.dt_s must not exceed 1 (the tube's RK4 step stays
+  # accurate).
   alpha_min_1_s: 0.01
   alpha_max_1_s: 0.1
   alpha_initial_1_s: 0.1        # at the first plan; later plans carry it on

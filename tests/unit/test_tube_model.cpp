@@ -62,37 +62,52 @@ VectorLayout phi_layout() {
   return VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
 }
 
+VectorLayout bound_layout() {
+  return VectorLayout({{"position_bound_translation_m", 3, "m"}});
+}
+
+// The tube state [Phi; P; alpha] of a spacecraft: P for the three translations.
+Eigen::VectorXd tube_state(const Eigen::VectorXd& phi, const Eigen::Vector3d& bound, double alpha) {
+  Eigen::VectorXd z(10);
+  z << phi, bound, alpha;
+  return z;
+}
+
 TEST(TubeModel, JacobiansMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
   const auto core = spacecraft(chief);
-  const TubeModel model(core, tube_bounds(*core, 0.03), tube_parameters(), phi_layout());
-  ASSERT_EQ(model.state_dim(), 19);
+  const TubeModel model(core, tube_bounds(*core, 0.03), tube_parameters(), phi_layout(),
+                        bound_layout());
+  // The translations are kinematic (r' = v), the MRP is not.
+  ASSERT_EQ(model.bounds().kinematic_pairs(), (std::vector<int>{0, 1, 2}));
+  ASSERT_EQ(model.state_dim(), 22);
   ASSERT_EQ(model.control_dim(), 7);
-  Eigen::VectorXd x(19), u(7);
-  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2;
+  Eigen::VectorXd x(22), u(7);
+  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.2;
   u << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.004;
-  Eigen::MatrixXd A(19, 19), B(19, 7);
+  Eigen::MatrixXd A(22, 22), B(22, 7);
   model.jacobians(100.0, x, u, A, B);
   auto f_x = [&](const Eigen::VectorXd& y) {
-    Eigen::VectorXd d(19);
+    Eigen::VectorXd d(22);
     model.dynamics(100.0, y, u, d);
     return d;
   };
   auto f_u = [&](const Eigen::VectorXd& v) {
-    Eigen::VectorXd d(19);
+    Eigen::VectorXd d(22);
     model.dynamics(100.0, x, v, d);
     return d;
   };
   EXPECT_LE(test::worst_excess(A, test::central_difference(f_x, x), 1e-10, 1e-6), 0.0);
   EXPECT_LE(test::worst_excess(B, test::central_difference(f_u, u), 1e-10, 1e-6), 0.0);
-  // Phi' = -alpha Phi + Delta + D + eta, alpha' = v; D of a translational
-  // pair: 3 % of (|F*| + |dF|) over the mass.
-  Eigen::VectorXd xdot(19), D(6), du(6);
+  // Phi' = -alpha Phi + Delta + D + eta, P' = -lambda P + Phi, alpha' = v; D
+  // of a translational pair: 3 % of (|F*| + |dF|) over the mass.
+  Eigen::VectorXd xdot(22), D(6), du(6);
   model.dynamics(0.0, x, u, xdot);
-  model.bounds().correction(x.segment(12, 6), 0.2, du);
+  model.bounds().correction(x.segment(12, 10), du);
   const double applied_N = std::sqrt(u.head(3).squaredNorm() + 0.05 * 0.05) + du.head(3).norm();
   EXPECT_NEAR(xdot(12), -0.2 * 2e-3 + 1e-5 + 0.03 * applied_N / 100.0 + 1e-5, 1e-15);
-  EXPECT_DOUBLE_EQ(xdot(18), 0.004);
+  EXPECT_NEAR(xdot(20), -kLambdaT * 8e-3 + 3e-3, 1e-15);
+  EXPECT_DOUBLE_EQ(xdot(21), 0.004);
 }
 
 // A fixed nominal (state, control, tube) for the controller.
@@ -125,16 +140,21 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
   for (const double alpha : {0.05, 0.2, 0.5}) {
     const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
     const SlidingModeController controller(*model, pairs, nominal);
+    // The translations' position bounds P, at and off the layer's steady
+    // Phi / lambda.
+    const Eigen::Vector3d bound(phi(0) / kLambdaT, 0.5 * phi(1) / kLambdaT, 3e-3);
+    const Eigen::VectorXd z = tube_state(phi, bound, alpha);
     Eigen::VectorXd du_bound(6), gamma(18);
-    bounds.correction(phi, alpha, du_bound);
-    bounds.deviation(phi, alpha, Eigen::VectorXd::Zero(6), gamma);
+    bounds.correction(z, du_bound);
+    bounds.deviation(z, Eigen::VectorXd::Zero(6), gamma);
     double worst_ratio = 0.0;
     for (int trial = 0; trial < 2000; ++trial) {
-      // A state in the layer: |s_j| <= Phi_j and |p~_j| <= Phi_j / lambda_j.
+      // A state in the layer, |s_j| <= Phi_j, with |p~_j| <= P_j
+      // (translations) or Phi_j / lambda_j (attitude).
       Eigen::VectorXd x = x_star;
       for (int j = 0; j < 6; ++j) {
         const double s = phi(j) * unit(rng);
-        const double p_err = phi(j) / pairs.lambda(j) * unit(rng);
+        const double p_err = (j < 3 ? bound(j) : phi(j) / pairs.lambda(j)) * unit(rng);
         x(pairs.position[j]) += p_err;
         x(pairs.velocity[j]) += s - pairs.lambda(j) * p_err;
       }
@@ -170,8 +190,9 @@ TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
   const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
   const SlidingModeController controller(*model, pairs, nominal);
   Eigen::VectorXd du_covered(6), du_at_rest(6);
-  covered.correction(phi, alpha, du_covered);
-  at_rest.correction(phi, alpha, du_at_rest);
+  const Eigen::VectorXd z = tube_state(phi, phi.head(3) / kLambdaT, alpha);
+  covered.correction(z, du_covered);
+  at_rest.correction(z, du_at_rest);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   double worst_covered = 0.0, worst_at_rest = 0.0;
@@ -196,21 +217,21 @@ TEST(TubeBounds, DerivativesMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
   const auto model = spacecraft(chief);
   const auto bounds = tube_bounds(*model, 0.03);
-  Eigen::VectorXd z(13);  // [Phi; alpha; u*]
-  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 0.2, 0.3, -0.2, 0.1, 0.01, -0.02, 0.03;
+  Eigen::VectorXd z(16);  // [Phi; P; alpha; u*]
+  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.2, 0.3, -0.2, 0.1, 0.01, -0.02, 0.03;
   auto gamma_of = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd g(18);
-    bounds->deviation(y.head(6), y(6), y.tail(6), g);
+    bounds->deviation(y.head(10), y.tail(6), g);
     return g;
   };
   auto D_of = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd D(6);
-    bounds->disturbance(y.head(6), y(6), y.tail(6), D);
+    bounds->disturbance(y.head(10), y.tail(6), D);
     return D;
   };
-  Eigen::MatrixXd J(18, 13), JD(6, 13);
-  bounds->deviation_jacobian(z.head(6), z(6), z.tail(6), J);
-  bounds->disturbance_jacobian(z.head(6), z(6), z.tail(6), JD);
+  Eigen::MatrixXd J(18, 16), JD(6, 16);
+  bounds->deviation_jacobian(z.head(10), z.tail(6), J);
+  bounds->disturbance_jacobian(z.head(10), z.tail(6), JD);
   EXPECT_LE(test::worst_excess(J, test::central_difference(gamma_of, z), 1e-9, 1e-6), 0.0);
   EXPECT_LE(test::worst_excess(JD, test::central_difference(D_of, z), 1e-11, 1e-6), 0.0);
 }
@@ -226,13 +247,13 @@ struct TwoPlayers {
     const auto bounds = tube_bounds(*core, 0.03);
     for (int i = 0; i < 2; ++i) {
       Player p;
-      p.model = std::make_shared<TubeModel>(core, bounds, tube_parameters(), phi_layout());
+      p.model = std::make_shared<TubeModel>(core, bounds, tube_parameters(), phi_layout(),
+                                            bound_layout());
       players.push_back(p);
     }
     layout = JointLayout(players);
     for (int i = 0; i < 2; ++i)
-      tubes.push_back({layout.x_offset(i), layout.w_u_offset(i), layout.x_offset(i) + 12,
-                       layout.x_offset(i) + 18, bounds});
+      tubes.push_back({layout.x_offset(i), layout.w_u_offset(i), layout.x_offset(i) + 12, bounds});
   }
   Eigen::VectorXd stage(const Eigen::Vector3d& r_a, const Eigen::Vector3d& r_b) const {
     Eigen::VectorXd w = Eigen::VectorXd::Zero(layout.nw());
@@ -241,7 +262,8 @@ struct TwoPlayers {
       w.segment(x, 12) = spacecraft_state();
       w.segment<3>(x) = i == 0 ? r_a : r_b;
       w.segment(x + 12, 6) << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
-      w(x + 18) = 0.1 + 0.05 * i;
+      w.segment(x + 18, 3) << 2e-2, 1e-2, 3e-2;
+      w(x + 21) = 0.1 + 0.05 * i;
       w.segment(layout.w_u_offset(i), 7) << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.0;
     }
     return w;

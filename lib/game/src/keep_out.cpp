@@ -7,7 +7,9 @@ namespace wolf {
 KeepOutConstraint::KeepOutConstraint(const JointLayout& layout, int player_a, int position_offset_a,
                                      int player_b, int position_offset_b, int position_dim,
                                      double radius_m)
-    : index_a_(layout.x_offset(player_a) + position_offset_a),
+    : player_a_(player_a),
+      player_b_(player_b),
+      index_a_(layout.x_offset(player_a) + position_offset_a),
       index_b_(layout.x_offset(player_b) + position_offset_b),
       dim_(position_dim),
       radius_m_(radius_m) {

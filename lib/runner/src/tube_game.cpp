@@ -13,7 +13,7 @@ namespace {
 // Sliding pairs and Phi names of an agent, or an error message.
 struct AgentPairs {
   SlidingPairs pairs;
-  VectorLayout phi_layout;
+  VectorLayout phi_layout, bound_layout;  // Phi per pair, P per kinematic pair
   Eigen::VectorXd eta, phi_initial;
 };
 
@@ -23,6 +23,7 @@ AgentPairs agent_pairs(const AgentSpec& a, const WolfConfig& w) {
     out.pairs = spacecraft_pairs(w.lambda_translation_1_s, w.lambda_rotation_1_s);
     out.phi_layout =
         VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
+    out.bound_layout = VectorLayout({{"position_bound_translation_m", 3, "m"}});
     out.eta.resize(6);
     out.eta << Eigen::Vector3d::Constant(w.eta_translation_m_s2),
         Eigen::Vector3d::Constant(w.eta_rotation_rad_s2);
@@ -36,6 +37,7 @@ AgentPairs agent_pairs(const AgentSpec& a, const WolfConfig& w) {
     }
     out.pairs.lambda = Eigen::VectorXd::Constant(a.dim, w.lambda_translation_1_s);
     out.phi_layout = VectorLayout({{"phi_m_s", a.dim, "m/s"}});
+    out.bound_layout = VectorLayout({{"position_bound_m", a.dim, "m"}});
     out.eta = Eigen::VectorXd::Constant(a.dim, w.eta_translation_m_s2);
     out.phi_initial = Eigen::VectorXd::Constant(a.dim, w.phi_initial_translation_m_s);
   }
@@ -80,9 +82,11 @@ Eigen::VectorXd hessian_diagonal(const Game& game, const HessianBoundSpec& spec,
 }  // namespace
 
 Eigen::VectorXd TubeGame::initial_state(int player, double alpha) const {
-  const Eigen::VectorXd& phi = phi_initial[static_cast<std::size_t>(player)];
-  Eigen::VectorXd z(phi.size() + 1);
-  z << phi, alpha;
+  const auto i = static_cast<std::size_t>(player);
+  const Eigen::VectorXd& phi = phi_initial[i];
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(models[i]->bounds().tube_dim());
+  z.head(phi.size()) = phi;
+  z(z.size() - 1) = alpha;
   return z;
 }
 
@@ -136,30 +140,39 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
       params.alpha_min = w.alpha_min_1_s;
       params.alpha_max = w.alpha_max_1_s;
       params.v_max = w.v_max_1_s2;
-      auto model = std::make_shared<const TubeModel>(p.model, bounds, params, ap.phi_layout);
-      Eigen::VectorXd x0(n + q + 1);
+      auto model = std::make_shared<const TubeModel>(p.model, bounds, params, ap.phi_layout,
+                                                     ap.bound_layout);
+      tubes.models.push_back(model);
       tubes.phi_initial.push_back(ap.phi_initial);
+      const int nz = bounds->tube_dim();
+      Eigen::VectorXd x0(n + nz);
       x0 << p.x0, tubes.initial_state(static_cast<int>(i), w.alpha_initial_1_s);
       p.x0 = x0;
-      Eigen::VectorXd lo(q + 1), hi(q + 1), scale(q + 1);
-      // Phi never falls below eta / alpha_max along its dynamics; the box
-      // keeps a non-converged iterate from a zero-width layer too.
-      lo << ap.eta / w.alpha_max_1_s, w.alpha_min_1_s;
-      hi << Eigen::VectorXd::Constant(q, inf), w.alpha_max_1_s;
+      // Phi never falls below eta / alpha_max along its dynamics, nor P below
+      // zero; the box keeps a non-converged iterate from a zero-width layer.
+      Eigen::VectorXd lo = Eigen::VectorXd::Zero(nz), hi = Eigen::VectorXd::Constant(nz, inf);
+      lo.head(q) = ap.eta / w.alpha_max_1_s;
+      lo(nz - 1) = w.alpha_min_1_s;
+      hi(nz - 1) = w.alpha_max_1_s;
       // Trust region: Phi in units of its largest steady value D / alpha_min
-      // (at full control) or its initial value, alpha of its range.
-      Eigen::VectorXd u_full = Eigen::VectorXd::Zero(m), D(q);
+      // (at full control) or its initial value, P in those over lambda,
+      // alpha of its range.
+      Eigen::VectorXd u_full = Eigen::VectorXd::Zero(m), D(q), z_rest = Eigen::VectorXd::Zero(nz);
       for (const NormBound& b : p.control_norm_bounds) u_full(b.offset) = b.max;
-      bounds->disturbance(Eigen::VectorXd::Zero(q), w.alpha_max_1_s, u_full, D);
-      scale << x0.segment(n, q).cwiseMax((D + ap.eta) / w.alpha_min_1_s),
-          w.alpha_max_1_s - w.alpha_min_1_s;
+      z_rest(nz - 1) = w.alpha_max_1_s;
+      bounds->disturbance(z_rest, u_full, D);
+      Eigen::VectorXd scale(nz);
+      scale.head(q) = x0.segment(n, q).cwiseMax((D + ap.eta) / w.alpha_min_1_s);
+      const std::vector<int>& kinematic = bounds->kinematic_pairs();
+      for (std::size_t k = 0; k < kinematic.size(); ++k)
+        scale(q + static_cast<int>(k)) = scale(kinematic[k]) / ap.pairs.lambda(kinematic[k]);
+      scale(nz - 1) = w.alpha_max_1_s - w.alpha_min_1_s;
       append(p.x_lower, n, -inf, lo);
       append(p.x_upper, n, inf, hi);
       append(p.state_scale, n, 1.0, scale);
       append(p.u_lower, m, -inf, Eigen::VectorXd::Constant(1, -w.v_max_1_s2));
       append(p.u_upper, m, inf, Eigen::VectorXd::Constant(1, w.v_max_1_s2));
       p.model = model;
-      tubes.models.push_back(model);
     }
   };
 }
@@ -169,14 +182,13 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
   tubes.views.clear();
   for (int i = 0; i < L.players(); ++i) {
     const TubeModel& model = *tubes.models[static_cast<std::size_t>(i)];
-    tubes.views.push_back({L.x_offset(i), L.w_u_offset(i), L.x_offset(i) + model.phi_offset(),
-                           L.x_offset(i) + model.alpha_offset(),
+    tubes.views.push_back({L.x_offset(i), L.w_u_offset(i), L.x_offset(i) + model.tube_offset(),
                            std::shared_ptr<const TubeBounds>(tubes.models[i], &model.bounds())});
   }
   std::vector<Diagnostic> errors;
   for (Constraint& c : game.constraints) {
     Eigen::VectorXd h;
-    double smoothing = 0.0;
+    double smoothing = 0.0, margin = 0.0;
     const auto* keep_out = dynamic_cast<const KeepOutConstraint*>(c.function.get());
     const auto configured = config.wolf.hessian_bounds.find(c.name);
     if (configured != config.wolf.hessian_bounds.end()) {
@@ -191,7 +203,20 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
                             "bound for it)"});
       continue;
     }
-    c.function = std::make_shared<TightenedConstraint>(c.function, tubes.views, h, smoothing);
+    if (keep_out) {
+      // Between knots c = r - |d| has c'' = -|d|'' <= |d''| <= a_a + a_b (the
+      // nominal accelerations the bounded controls give), so knots held at
+      // -(a_a + a_b) dt^2 / 8 keep the nominal out in continuous time. The
+      // differential drift of two spacecraft at keep-out range (3 n^2 |d| +
+      // 2 n |d'| ~ 1e-4 m/s^2 in LEO) is left out, two orders below thrust.
+      const auto accel = [&](int i) {
+        return tubes.models[static_cast<std::size_t>(i)]->bounds().control_acceleration();
+      };
+      margin =
+          (accel(keep_out->player_a()) + accel(keep_out->player_b())) * game.dt_s * game.dt_s / 8.0;
+    }
+    c.function =
+        std::make_shared<TightenedConstraint>(c.function, tubes.views, h, smoothing, margin);
   }
   if (!errors.empty()) throw InputError(errors);
   for (int i = 0; i < L.players(); ++i) {

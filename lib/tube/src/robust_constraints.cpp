@@ -19,11 +19,13 @@ Eigen::RowVectorXd smoothed_magnitude(const Eigen::RowVectorXd& g, const Eigen::
 TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
                                          std::vector<PlayerTube> tubes,
                                          Eigen::VectorXd hessian_diagonal,
-                                         double gradient_smoothing)
+                                         double gradient_smoothing, double margin)
     : inner_(std::move(inner)),
       tubes_(std::move(tubes)),
       hessian_diagonal_(std::move(hessian_diagonal)),
-      smoothing_(gradient_smoothing) {
+      smoothing_(gradient_smoothing),
+      margin_(margin) {
+  if (!(margin_ >= 0.0)) throw std::invalid_argument("tightening margin must be >= 0");
   if (!(hessian_diagonal_.array() >= 0.0).all())
     throw std::invalid_argument("Hessian bounds must be >= 0");
   if (!(smoothing_ >= 0.0 && smoothing_ <= 1.0))
@@ -36,22 +38,20 @@ void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
   if (dgamma_dw) *dgamma_dw = Eigen::MatrixXd::Zero(w.size(), w.size());
   for (const PlayerTube& p : tubes_) {
     const TubeBounds& b = *p.bounds;
-    const int n = b.state_dim(), m = b.control_dim(), q = b.pairs();
-    const Eigen::VectorXd phi = w.segment(p.phi_offset, q);
-    const double alpha = w(p.alpha_offset);
+    const int n = b.state_dim(), m = b.control_dim(), nz = b.tube_dim();
+    const Eigen::VectorXd z = w.segment(p.tube_offset, nz);
     const Eigen::VectorXd u_star = w.segment(p.u_offset, m);
     Eigen::VectorXd g(n + m);
-    b.deviation(phi, alpha, u_star, g);
+    b.deviation(z, u_star, g);
     gamma.segment(p.x_offset, n) = g.head(n);
     gamma.segment(p.u_offset, m) = g.tail(m);
     if (!dgamma_dw) continue;
-    Eigen::MatrixXd dg(n + m, q + 1 + m);
-    b.deviation_jacobian(phi, alpha, u_star, dg);
+    Eigen::MatrixXd dg(n + m, nz + m);
+    b.deviation_jacobian(z, u_star, dg);
     for (const auto& [row, rows, from] :
          {std::tuple{p.x_offset, n, 0}, std::tuple{p.u_offset, m, n}}) {
-      dgamma_dw->block(row, p.phi_offset, rows, q) = dg.block(from, 0, rows, q);
-      dgamma_dw->block(row, p.alpha_offset, rows, 1) = dg.block(from, q, rows, 1);
-      dgamma_dw->block(row, p.u_offset, rows, m) = dg.block(from, q + 1, rows, m);
+      dgamma_dw->block(row, p.tube_offset, rows, nz) = dg.block(from, 0, rows, nz);
+      dgamma_dw->block(row, p.u_offset, rows, m) = dg.block(from, nz, rows, m);
     }
   }
 }
@@ -65,7 +65,7 @@ void TightenedConstraint::value(double t, const VecRef& w, VecOut c) const {
   deviation(w, gamma, nullptr);
   for (int r = 0; r < d; ++r)
     c(r) += smoothed_magnitude(J.row(r), hessian_diagonal_, gamma, smoothing_).dot(gamma) +
-            0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2());
+            0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
 }
 
 void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
@@ -110,7 +110,7 @@ AncillaryAuthority::AncillaryAuthority(PlayerTube tube, std::vector<NormBound> c
 void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
   const TubeBounds& tb = *tube_.bounds;
   Eigen::VectorXd du(tb.control_dim());
-  tb.correction(w.segment(tube_.phi_offset, tb.pairs()), w(tube_.alpha_offset), du);
+  tb.correction(w.segment(tube_.tube_offset, tb.tube_dim()), du);
   for (std::size_t r = 0; r < bounds_.size(); ++r) {
     const NormBound& b = bounds_[r];
     const double eps = 1e-3 * b.max;
@@ -122,13 +122,12 @@ void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
 
 void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
   const TubeBounds& tb = *tube_.bounds;
-  const int q = tb.pairs();
-  const Eigen::VectorXd phi = w.segment(tube_.phi_offset, q);
-  const double alpha = w(tube_.alpha_offset);
+  const int nz = tb.tube_dim();
+  const Eigen::VectorXd z = w.segment(tube_.tube_offset, nz);
   Eigen::VectorXd du(tb.control_dim());
-  Eigen::MatrixXd ddu(tb.control_dim(), q + 1);
-  tb.correction(phi, alpha, du);
-  tb.correction_jacobian(phi, alpha, ddu);
+  Eigen::MatrixXd ddu(tb.control_dim(), nz);
+  tb.correction(z, du);
+  tb.correction_jacobian(z, ddu);
   J.setZero();
   for (std::size_t r = 0; r < bounds_.size(); ++r) {
     const NormBound& b = bounds_[r];
@@ -141,8 +140,7 @@ void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
     const double norm = du_b.norm();
     if (norm == 0.0) continue;
     const Eigen::RowVectorXd d_norm = du_b.transpose() * ddu.middleRows(b.offset, b.size) / norm;
-    J.block(row, tube_.phi_offset, 1, q) = d_norm.head(q);
-    J(row, tube_.alpha_offset) = d_norm(q);
+    J.block(row, tube_.tube_offset, 1, nz) = d_norm;
   }
 }
 

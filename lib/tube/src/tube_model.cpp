@@ -1,6 +1,7 @@
 #include "wolf/tube/tube_model.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <stdexcept>
 
@@ -45,15 +46,18 @@ std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, doubl
 
 TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core,
                      std::shared_ptr<const TubeBounds> bounds, TubeParameters params,
-                     const VectorLayout& phi_layout)
+                     const VectorLayout& phi_layout, const VectorLayout& bound_layout)
     : core_(std::move(core)), bounds_(std::move(bounds)), params_(std::move(params)) {
   const int p = static_cast<int>(params_.eta.size());
   if (phi_layout.size() != p || params_.model_error_bound.size() != p || bounds_->pairs() != p)
     throw std::invalid_argument("tube parameters need one value per sliding pair");
+  if (bound_layout.size() != static_cast<int>(bounds_->kinematic_pairs().size()))
+    throw std::invalid_argument("tube needs one position bound per kinematic pair");
   if (!(params_.alpha_min > 0.0 && params_.alpha_max >= params_.alpha_min && params_.v_max > 0.0))
     throw std::invalid_argument("tube needs 0 < alpha_min <= alpha_max and v_max > 0");
   state_layout_ = core_->state_layout()
                       .concatenated(phi_layout)
+                      .concatenated(bound_layout)
                       .concatenated(VectorLayout({{"alpha_tube_1_s", 1, "1/s"}}));
   control_layout_ =
       core_->control_layout().concatenated(VectorLayout({{"v_tube_1_s2", 1, "1/s^2"}}));
@@ -61,26 +65,42 @@ TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core,
 
 void TubeModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const {
   const int n = core_->state_dim(), m = core_->control_dim(), p = pairs();
+  const int nz = bounds_->tube_dim();
   core_->dynamics(t, x.head(n), u.head(m), xdot.head(n));
+  const auto z = x.segment(n, nz);
   const double alpha = x(alpha_offset());
   Eigen::VectorXd D(p);
-  bounds_->disturbance(x.segment(n, p), alpha, u.head(m), D);
-  xdot.segment(n, p) = -alpha * x.segment(n, p) + params_.model_error_bound + D + params_.eta;
+  bounds_->disturbance(z, u.head(m), D);
+  xdot.segment(n, p) = -alpha * z.head(p) + params_.model_error_bound + D + params_.eta;
+  const std::vector<int>& kin = bounds_->kinematic_pairs();
+  const Eigen::VectorXd& lambda = bounds_->sliding_pairs().lambda;
+  for (std::size_t k = 0; k < kin.size(); ++k) {
+    const int row = n + p + static_cast<int>(k);
+    xdot(row) = -lambda(kin[k]) * x(row) + z(kin[k]);
+  }
   xdot(alpha_offset()) = u(v_offset());
 }
 
 void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const {
   const int n = core_->state_dim(), m = core_->control_dim(), p = pairs();
+  const int nz = bounds_->tube_dim();
   A.setZero();
   B.setZero();
   core_->jacobians(t, x.head(n), u.head(m), A.topLeftCorner(n, n), B.topLeftCorner(n, m));
   const double alpha = x(alpha_offset());
-  Eigen::MatrixXd dD(p, p + 1 + m);
-  bounds_->disturbance_jacobian(x.segment(n, p), alpha, u.head(m), dD);
-  A.block(n, n, p, p + 1) = dD.leftCols(p + 1);
+  Eigen::MatrixXd dD(p, nz + m);
+  bounds_->disturbance_jacobian(x.segment(n, nz), u.head(m), dD);
+  A.block(n, n, p, nz) = dD.leftCols(nz);
   A.block(n, n, p, p).diagonal().array() -= alpha;
   A.block(n, alpha_offset(), p, 1) -= x.segment(n, p);
   B.block(n, 0, p, m) = dD.rightCols(m);
+  const std::vector<int>& kin = bounds_->kinematic_pairs();
+  const Eigen::VectorXd& lambda = bounds_->sliding_pairs().lambda;
+  for (std::size_t k = 0; k < kin.size(); ++k) {
+    const int row = n + p + static_cast<int>(k);
+    A(row, row) = -lambda(kin[k]);
+    A(row, n + kin[k]) = 1.0;
+  }
   B(alpha_offset(), v_offset()) = 1.0;
 }
 
@@ -114,8 +134,15 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
   // Elementwise largest |df/dx| blocks over the reference states.
   Eigen::MatrixXd A(n_, n_), B(n_, m_);
   Eigen::MatrixXd PP = Eigen::MatrixXd::Zero(p, p), PV = PP, VP = PP, VV = PP;
+  std::vector<bool> kinematic(static_cast<std::size_t>(p), true);
   for (const Eigen::VectorXd& x : reference_states) {
     core.jacobians(0.0, x, Eigen::VectorXd::Zero(m_), A, B);
+    for (int i = 0; i < p; ++i) {
+      Eigen::RowVectorXd unit = Eigen::RowVectorXd::Zero(n_);
+      unit(vel[i]) = 1.0;
+      if (A.row(pos[i]) != unit || !B.row(pos[i]).isZero(0.0))
+        kinematic[static_cast<std::size_t>(i)] = false;
+    }
     for (int i = 0; i < p; ++i)
       for (int j = 0; j < p; ++j) {
         PP(i, j) = std::max(PP(i, j), std::abs(A(pos[i], pos[j])));
@@ -124,6 +151,12 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
         VV(i, j) = std::max(VV(i, j), std::abs(A(vel[i], vel[j])));
       }
   }
+  bound_of_.assign(static_cast<std::size_t>(p), -1);
+  for (int i = 0; i < p; ++i)
+    if (kinematic[static_cast<std::size_t>(i)]) {
+      bound_of_[static_cast<std::size_t>(i)] = p + static_cast<int>(kinematic_.size());
+      kinematic_.push_back(i);
+    }
   K_p_ = coupling_margin * (pairs_.lambda.asDiagonal() * PP + VP);
   K_v_ = coupling_margin * (pairs_.lambda.asDiagonal() * PV + VV);
   Eigen::MatrixXd B_a(p, m_);
@@ -132,33 +165,76 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
   if (!lu.isInvertible()) throw std::invalid_argument("acceleration control matrix is singular");
   B_inv_abs_ = lu.inverse().cwiseAbs();
   B_abs_ = B_a.cwiseAbs();
+  for (const NormBound& block : blocks_) {
+    Eigen::MatrixXd B_kb(static_cast<Eigen::Index>(kinematic_.size()), block.size);
+    for (std::size_t k = 0; k < kinematic_.size(); ++k)
+      B_kb.row(static_cast<Eigen::Index>(k)) =
+          B_a.row(kinematic_[k]).segment(block.offset, block.size);
+    if (B_kb.size() > 0)
+      control_acceleration_ +=
+          Eigen::JacobiSVD<Eigen::MatrixXd>(B_kb).singularValues()(0) * block.max;
+  }
 }
 
-void TubeBounds::correction(const VecRef& phi, double alpha, VecOut du) const {
-  // g_p = Phi / alpha, g_v = 2 Phi.
-  const Eigen::VectorXd c = alpha * phi + K_p_ * phi / alpha + 2.0 * K_v_ * phi;
-  du = B_inv_abs_ * c;
+void TubeBounds::error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
+                              Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const {
+  const int p = pairs(), a = tube_dim() - 1;
+  const double alpha = z(a);
+  g_p.resize(p);
+  g_v.resize(p);
+  if (J_p) *J_p = Eigen::MatrixXd::Zero(p, tube_dim());
+  if (J_v) *J_v = Eigen::MatrixXd::Zero(p, tube_dim());
+  for (int j = 0; j < p; ++j) {
+    const int b = bound_of_[static_cast<std::size_t>(j)];
+    const double lambda = pairs_.lambda(j);
+    if (b >= 0) {  // |p~| <= P, |v~| <= Phi + lambda P
+      g_p(j) = z(b);
+      g_v(j) = z(j) + lambda * z(b);
+      if (J_p) (*J_p)(j, b) = 1.0;
+      if (J_v) {
+        (*J_v)(j, j) = 1.0;
+        (*J_v)(j, b) = lambda;
+      }
+    } else {  // |p~| <= Phi / alpha, |v~| <= 2 Phi
+      g_p(j) = z(j) / alpha;
+      g_v(j) = 2.0 * z(j);
+      if (J_p) {
+        (*J_p)(j, j) = 1.0 / alpha;
+        (*J_p)(j, a) = -z(j) / (alpha * alpha);
+      }
+      if (J_v) (*J_v)(j, j) = 2.0;
+    }
+  }
 }
 
-void TubeBounds::correction_jacobian(const VecRef& phi, double alpha, MatOut J) const {
+void TubeBounds::correction(const VecRef& z, VecOut du) const {
   const int p = pairs();
-  Eigen::MatrixXd dc(p, p + 1);
-  dc.leftCols(p) = K_p_ / alpha + 2.0 * K_v_;
-  dc.leftCols(p).diagonal().array() += alpha;
-  dc.col(p) = phi - K_p_ * phi / (alpha * alpha);
+  Eigen::VectorXd g_p, g_v;
+  error_bounds(z, g_p, g_v, nullptr, nullptr);
+  du = B_inv_abs_ * (z(tube_dim() - 1) * z.head(p) + K_p_ * g_p + K_v_ * g_v);
+}
+
+void TubeBounds::correction_jacobian(const VecRef& z, MatOut J) const {
+  const int p = pairs(), a = tube_dim() - 1;
+  Eigen::VectorXd g_p, g_v;
+  Eigen::MatrixXd J_p, J_v;
+  error_bounds(z, g_p, g_v, &J_p, &J_v);
+  Eigen::MatrixXd dc = K_p_ * J_p + K_v_ * J_v;
+  dc.leftCols(p).diagonal().array() += z(a);
+  dc.col(a) += z.head(p);
   J = B_inv_abs_ * dc;
 }
 
-void TubeBounds::applied_norms(const VecRef& phi, double alpha, const VecRef& u_star,
-                               Eigen::VectorXd& a, Eigen::MatrixXd* J) const {
-  const int p = pairs();
+void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::VectorXd& a,
+                               Eigen::MatrixXd* J) const {
+  const int nz = tube_dim();
   Eigen::VectorXd du(m_);
-  correction(phi, alpha, du);
+  correction(z, du);
   Eigen::MatrixXd ddu;
   if (J) {
-    ddu.resize(m_, p + 1);
-    correction_jacobian(phi, alpha, ddu);
-    *J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks_.size()), p + 1 + m_);
+    ddu.resize(m_, nz);
+    correction_jacobian(z, ddu);
+    *J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
   }
   a.resize(static_cast<Eigen::Index>(blocks_.size()));
   for (std::size_t b = 0; b < blocks_.size(); ++b) {
@@ -170,56 +246,56 @@ void TubeBounds::applied_norms(const VecRef& phi, double alpha, const VecRef& u_
     const double u_norm = std::sqrt(u.squaredNorm() + eps * eps), du_norm = du_b.norm();
     a(row) = u_norm + du_norm;
     if (!J) continue;
-    J->block(row, p + 1 + block.offset, 1, block.size) = u.transpose() / u_norm;
+    J->block(row, nz + block.offset, 1, block.size) = u.transpose() / u_norm;
     if (du_norm > 0.0)
-      J->block(row, 0, 1, p + 1) =
+      J->block(row, 0, 1, nz) =
           du_b.transpose() * ddu.middleRows(block.offset, block.size) / du_norm;
   }
 }
 
-void TubeBounds::disturbance(const VecRef& phi, double alpha, const VecRef& u_star,
-                             VecOut D) const {
+void TubeBounds::disturbance(const VecRef& z, const VecRef& u_star, VecOut D) const {
   Eigen::VectorXd a;
-  applied_norms(phi, alpha, u_star, a, nullptr);
+  applied_norms(z, u_star, a, nullptr);
   D.setZero();
   for (int k = 0; k < m_; ++k) D += fraction_ * B_abs_.col(k) * a(block_of_[k]);
 }
 
-void TubeBounds::disturbance_jacobian(const VecRef& phi, double alpha, const VecRef& u_star,
-                                      MatOut J) const {
+void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
   Eigen::VectorXd a;
   Eigen::MatrixXd Ja;
-  applied_norms(phi, alpha, u_star, a, &Ja);
+  applied_norms(z, u_star, a, &Ja);
   J.setZero();
   for (int k = 0; k < m_; ++k) J += fraction_ * B_abs_.col(k) * Ja.row(block_of_[k]);
 }
 
-void TubeBounds::deviation(const VecRef& phi, double alpha, const VecRef& u_star,
-                           VecOut gamma) const {
+void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) const {
+  Eigen::VectorXd g_p, g_v;
+  error_bounds(z, g_p, g_v, nullptr, nullptr);
   gamma.setZero();
   for (int j = 0; j < pairs(); ++j) {
-    gamma(pairs_.position[j]) = phi(j) / alpha;
-    gamma(pairs_.velocity[j]) = 2.0 * phi(j);
+    gamma(pairs_.position[j]) = g_p(j);
+    gamma(pairs_.velocity[j]) = g_v(j);
   }
   Eigen::VectorXd a;
-  applied_norms(phi, alpha, u_star, a, nullptr);
-  correction(phi, alpha, gamma.tail(m_));
+  applied_norms(z, u_star, a, nullptr);
+  correction(z, gamma.tail(m_));
   for (int k = 0; k < m_; ++k) gamma(n_ + k) += fraction_ * a(block_of_[k]);
 }
 
-void TubeBounds::deviation_jacobian(const VecRef& phi, double alpha, const VecRef& u_star,
-                                    MatOut J) const {
-  const int p = pairs();
+void TubeBounds::deviation_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
+  const int nz = tube_dim();
+  Eigen::VectorXd g_p, g_v;
+  Eigen::MatrixXd J_p, J_v;
+  error_bounds(z, g_p, g_v, &J_p, &J_v);
   J.setZero();
-  for (int j = 0; j < p; ++j) {
-    J(pairs_.position[j], j) = 1.0 / alpha;
-    J(pairs_.position[j], p) = -phi(j) / (alpha * alpha);
-    J(pairs_.velocity[j], j) = 2.0;
+  for (int j = 0; j < pairs(); ++j) {
+    J.block(pairs_.position[j], 0, 1, nz) = J_p.row(j);
+    J.block(pairs_.velocity[j], 0, 1, nz) = J_v.row(j);
   }
-  correction_jacobian(phi, alpha, J.block(n_, 0, m_, p + 1));
+  correction_jacobian(z, J.block(n_, 0, m_, nz));
   Eigen::VectorXd a;
   Eigen::MatrixXd Ja;
-  applied_norms(phi, alpha, u_star, a, &Ja);
+  applied_norms(z, u_star, a, &Ja);
   for (int k = 0; k < m_; ++k) J.row(n_ + k) += fraction_ * Ja.row(block_of_[k]);
 }
 

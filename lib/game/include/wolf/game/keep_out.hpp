@@ -16,8 +16,11 @@ class KeepOutConstraint final : public ConstraintFunction {
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
   double radius_m() const { return radius_m_; }
+  int player_a() const { return player_a_; }
+  int player_b() const { return player_b_; }
 
  private:
+  int player_a_, player_b_;
   int index_a_, index_b_, dim_;
   double radius_m_;
 };

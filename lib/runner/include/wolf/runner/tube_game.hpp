@@ -20,7 +20,8 @@ struct TubeGame {
   std::vector<Eigen::VectorXd> phi_initial;              // Phi at the start of every plan
   std::vector<PlayerTube> views;                         // filled by make_robust
 
-  // [Phi_0; alpha]: player i's tube state at the start of a plan.
+  // [Phi_0; P = 0; alpha]: player i's tube state at the start of a plan (it
+  // starts at the measured state, where the error is zero).
   Eigen::VectorXd initial_state(int player, double alpha) const;
 };
 

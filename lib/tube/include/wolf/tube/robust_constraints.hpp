@@ -13,14 +13,13 @@ namespace wolf {
 
 // Where one player's blocks sit in the joint stage vector w.
 struct PlayerTube {
-  int x_offset = 0;      // the player's core state
-  int u_offset = 0;      // the player's core control
-  int phi_offset = 0;    // its Phi block
-  int alpha_offset = 0;  // its alpha
+  int x_offset = 0;     // the player's core state
+  int u_offset = 0;     // the player's core control
+  int tube_offset = 0;  // its tube state [Phi; P; alpha] (TubeBounds)
   std::shared_ptr<const TubeBounds> bounds;
 };
 
-// Row r: c_r(w) + S_r(w)' gamma(w) + (1/2) sum_j h_j gamma_j(w)^2, the
+// Row r: c_r(w) + S_r(w)' gamma(w) + (1/2) sum_j h_j gamma_j(w)^2 + margin, the
 // gradient over every player's core states and applied controls, with
 // S_rj = sqrt(g_rj^2 + (kappa h_j gamma_j)^2) >= |g_rj| (g_r = grad c_r) the
 // gradient magnitude smoothed on the fraction kappa in [0, 1] of the scale
@@ -42,11 +41,13 @@ struct PlayerTube {
 // Jacobian needs grad(S_r' gamma) = Hess c_r ((g_r / S_r) o gamma) (gamma
 // held), taken by a central difference of the inner Jacobian along that
 // direction; the rest is analytic.
+// The constant margin >= 0 covers what the nominal's constraint can rise
+// between the knots, where the rows are not imposed (make_robust: keep-outs).
 class TightenedConstraint final : public ConstraintFunction {
  public:
   TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,
                       std::vector<PlayerTube> tubes, Eigen::VectorXd hessian_diagonal,
-                      double gradient_smoothing = 0.0);
+                      double gradient_smoothing = 0.0, double margin = 0.0);
   int dim() const override { return inner_->dim(); }
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
@@ -59,10 +60,11 @@ class TightenedConstraint final : public ConstraintFunction {
   std::vector<PlayerTube> tubes_;
   Eigen::VectorXd hessian_diagonal_;  // h over w (zero where gamma is zero)
   double smoothing_;                  // kappa
+  double margin_;
 };
 
 // Rows, one per control norm bound |u_b| <= max_b of the player:
-//   sqrt(|u_b|^2 + eps_b^2) + |du_b(Phi, alpha)| - max_b <= 0,
+//   sqrt(|u_b|^2 + eps_b^2) + |du_b(z)| - max_b <= 0,
 // du the ancillary controller's worst correction, so that the applied
 // control u* + du stays within the bound. eps_b = 1e-3 max_b smooths the
 // origin, where the row is far from active.

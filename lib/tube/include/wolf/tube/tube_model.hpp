@@ -12,13 +12,26 @@
 // with the cutoff frequency alpha in [alpha_min, alpha_max] and |v| <= v_max
 // (v is an extra control).
 //
-// Error bounds inside the layer (TubeBounds), with alpha <= lambda_j:
-//   |p~_j| <= Phi_j / lambda_j <= Phi_j / alpha   (the paper's gamma = Phi / alpha),
-//   |v~_j| <= |s_j| + lambda_j |p~_j| <= 2 Phi_j,
-// and the ancillary controller's correction of the control (sliding_mode.hpp)
+// Error bounds inside the layer (TubeBounds). For a kinematic pair (the
+// position's rate is the velocity itself, p_j' = v_j: the translation), the
+// error obeys p~_j' = s_j - lambda_j p~_j exactly, so with |s_j| <= Phi_j the
+// comparison lemma bounds it by a planning state integrated with the tube,
+//   P_j' = -lambda_j P_j + Phi_j,  P_j(t0) = 0 (a plan starts at the measured
+//   state):  |p~_j| <= P_j,  |v~_j| = |s_j - lambda_j p~_j| <= Phi_j + lambda_j P_j.
+// The paper's gamma = Phi / alpha is not a bound there: while the layer
+// shrinks at alpha, the error follows at lambda only, and with alpha = lambda
+// it overshoots Phi / alpha by up to a factor 2 (test_sliding_mode.cpp). For
+// the other pairs (the MRP, whose rate B(sigma) omega / 4 admits no such
+// componentwise comparison) the paper's bounds are kept,
+//   |p~_j| <= Phi_j / alpha,  |v~_j| <= 2 Phi_j   (alpha <= lambda_j),
+// which hold where the layer is steady (|p~_j| -> Phi_j / lambda_j) and not
+// strictly while it shrinks.
+// The ancillary controller's correction of the control (sliding_mode.hpp) is
 //   |du| <= |B_a^-1| c,  c = alpha Phi + lambda o (|P_p| g_p + |P_v| g_v) + |A_p| g_p + |A_v| g_v,
 // where g_p, g_v are the position and velocity bounds and P_*, A_* the
 // pair-rate and free-acceleration Jacobians (blocks of df/dx at u = 0).
+//
+// The tube state of an agent is z = [Phi (pairs); P (kinematic pairs); alpha].
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -69,32 +82,47 @@ class TubeBounds {
   int control_dim() const { return m_; }
   int pairs() const { return pairs_.size(); }
   const SlidingPairs& sliding_pairs() const { return pairs_; }
+  // The pairs (indices) whose position rate is their velocity at every
+  // reference state; each carries a position-bound state P.
+  const std::vector<int>& kinematic_pairs() const { return kinematic_; }
+  // The largest |p''| of the kinematic pairs' positions the bounded controls
+  // give (sum over the blocks of the largest singular value times the bound).
+  double control_acceleration() const { return control_acceleration_; }
+  // Size of the tube state z = [Phi; P; alpha].
+  int tube_dim() const { return pairs() + static_cast<int>(kinematic_.size()) + 1; }
 
   // |du| <= correction: the ancillary controller's worst correction (m) and
-  // its Jacobian in [Phi; alpha] (m x (pairs + 1)).
-  void correction(const VecRef& phi, double alpha, VecOut du) const;
-  void correction_jacobian(const VecRef& phi, double alpha, MatOut J) const;
-  // D (pairs) and its Jacobian in [Phi; alpha; u*] (pairs x (pairs + 1 + m)).
-  void disturbance(const VecRef& phi, double alpha, const VecRef& u_star, VecOut D) const;
-  void disturbance_jacobian(const VecRef& phi, double alpha, const VecRef& u_star, MatOut J) const;
+  // its Jacobian in z (m x tube_dim).
+  void correction(const VecRef& z, VecOut du) const;
+  void correction_jacobian(const VecRef& z, MatOut J) const;
+  // D (pairs) and its Jacobian in [z; u*] (pairs x (tube_dim + m)).
+  void disturbance(const VecRef& z, const VecRef& u_star, VecOut D) const;
+  void disturbance_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const;
   // gamma = [state bounds (n); applied-control bounds (m)] and its Jacobian in
-  // [Phi; alpha; u*] ((n + m) x (pairs + 1 + m)).
-  void deviation(const VecRef& phi, double alpha, const VecRef& u_star, VecOut gamma) const;
-  void deviation_jacobian(const VecRef& phi, double alpha, const VecRef& u_star, MatOut J) const;
+  // [z; u*] ((n + m) x (tube_dim + m)).
+  void deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) const;
+  void deviation_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const;
 
  private:
-  // Per block: |u*_b| (smooth) + |du_b| and its Jacobian in [Phi; alpha; u*].
-  void applied_norms(const VecRef& phi, double alpha, const VecRef& u_star, Eigen::VectorXd& a,
+  // The position and velocity bounds g_p, g_v (pairs) and their Jacobians in
+  // z (pairs x tube_dim).
+  void error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
+                    Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const;
+  // Per block: |u*_b| (smooth) + |du_b| and its Jacobian in [z; u*].
+  void applied_norms(const VecRef& z, const VecRef& u_star, Eigen::VectorXd& a,
                      Eigen::MatrixXd* J) const;
 
   int n_, m_;
   SlidingPairs pairs_;
+  std::vector<int> kinematic_;
+  std::vector<int> bound_of_;  // pair -> index of its P in the tube state, or -1
   Eigen::MatrixXd K_p_, K_v_;  // c = alpha Phi + K_p g_p + K_v g_v (pairs x pairs)
   Eigen::MatrixXd B_inv_abs_;  // |B_a^-1| (m x pairs)
   Eigen::MatrixXd B_abs_;      // |B_a| (pairs x m)
   std::vector<NormBound> blocks_;
   std::vector<int> block_of_;  // control component -> block
   double fraction_;
+  double control_acceleration_ = 0.0;
 };
 
 struct TubeParameters {
@@ -104,13 +132,16 @@ struct TubeParameters {
   double v_max = 0.0;  // |alpha'| bound [1/s^2]
 };
 
-// The agent's model with [Phi; alpha] appended to the state and v to the
-// control: Phi' = -alpha Phi + Delta + D(Phi, alpha, u*) + eta, alpha' = v.
+// The agent's model with the tube state z = [Phi; P; alpha] appended to the
+// state and v to the control: Phi' = -alpha Phi + Delta + D(z, u*) + eta,
+// P_j' = -lambda_j P_j + Phi_j (kinematic pairs), alpha' = v.
 class TubeModel final : public DynamicsModel {
  public:
-  // `phi_layout` names the Phi blocks (one component per pair).
+  // `phi_layout` names the Phi blocks (one component per pair),
+  // `bound_layout` the P blocks (one per kinematic pair).
   TubeModel(std::shared_ptr<const DynamicsModel> core, std::shared_ptr<const TubeBounds> bounds,
-            TubeParameters params, const VectorLayout& phi_layout);
+            TubeParameters params, const VectorLayout& phi_layout,
+            const VectorLayout& bound_layout);
 
   const VectorLayout& state_layout() const override { return state_layout_; }
   const VectorLayout& control_layout() const override { return control_layout_; }
@@ -121,8 +152,9 @@ class TubeModel final : public DynamicsModel {
   const TubeBounds& bounds() const { return *bounds_; }
   const TubeParameters& parameters() const { return params_; }
   int pairs() const { return static_cast<int>(params_.eta.size()); }
-  int phi_offset() const { return core_->state_dim(); }  // in the state
-  int alpha_offset() const { return core_->state_dim() + pairs(); }
+  int tube_offset() const { return core_->state_dim(); }  // z in the state (Phi first)
+  int phi_offset() const { return tube_offset(); }
+  int alpha_offset() const { return tube_offset() + bounds_->tube_dim() - 1; }
   int v_offset() const { return core_->control_dim(); }  // in the control
 
  private:
