@@ -92,6 +92,8 @@ receding_horizon:
   # from the plan, falcon.certificate_tol) and record the largest relative
   # Nash gap in /solver/steps (column nash_gap_relative; NaN when off).
   nash_certificate: off
+  # w_init: the steps' initial augmented-Lagrangian weight (> 0); unset, the
+  # steps start at falcon.w_init like an open-loop solve.
 
 wolf:
   # --mode wolf (the default for scenarios with a game): the receding-horizon

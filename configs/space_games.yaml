@@ -1,4 +1,4 @@
-# FALCON settings for the space games (scenarios/jamming.yaml,
+# Settings for the space games (scenarios/jamming.yaml,
 # scenarios/sun_blocking.yaml). Everything not listed keeps the default of
 # configs/default.yaml.
 falcon:
@@ -10,6 +10,18 @@ falcon:
   # feasible from the start.
   w_init: 1.0e4
   max_iterations: 300
+
+receding_horizon:
+  # A step starts from the previous plan, shifted and rolled out from the
+  # measured state: nearly feasible (infeasibility ~3e-4 in the jamming
+  # game). At w = 1e4 its first trust-region steps trade that feasibility for
+  # cost (2.7e-2 by iteration 16) and the weight then climbs to 4e7 while the
+  # trust region crawls back. Starting the steps at 1e7 keeps them near
+  # feasibility: WOLF jamming full pass, seed 1, median 118.5 -> 48 SCP
+  # iterations, 9 -> 3 of 60 steps at the iteration limit, 334 -> 150 s of
+  # solves, P_det 0.2647 -> 0.2645; falcon-rh and the sun-blocking game are
+  # unchanged in outcome (median 21 -> 30 and 4 -> 3 iterations).
+  w_init: 1.0e7
 
 wolf:
   hessian_bounds:

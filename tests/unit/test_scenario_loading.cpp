@@ -192,5 +192,23 @@ TEST(ConfigLoading, DefaultsAndErrors) {
   }
 }
 
+// The receding-horizon steps' own initial penalty weight: unset by default
+// (the steps use falcon.w_init), positive when set.
+TEST(ConfigLoading, RecedingHorizonPenaltyWeight) {
+  EXPECT_FALSE(load_config(std::nullopt, {}).receding_horizon.w_init.has_value());
+  const ConfigSpec c =
+      load_config(std::nullopt, {parse_override("receding_horizon.w_init=1e7", 1)});
+  ASSERT_TRUE(c.receding_horizon.w_init.has_value());
+  EXPECT_EQ(*c.receding_horizon.w_init, 1e7);
+  try {
+    load_config(std::nullopt, {parse_override("receding_horizon.w_init=-1", 1)});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("receding_horizon.w_init: must be positive"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace wolf

@@ -520,6 +520,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
       r.error("replan_interval_s", "must not exceed horizon_s");
     rh.step_certificate =
         r.choice("nash_certificate", {"off", "every_step"}, "off") == "every_step";
+    if (r.has("w_init")) rh.w_init = r.number("w_init", 0.0, positive());
     r.finish();
   }
   {

@@ -256,7 +256,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const int horizon =
       whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.file);
   const GameTruthStates truth_states(scenario, nominal.models, nominal.game.layout);
-  const FalconSettings settings = falcon_settings(config.falcon);
+  FalconSettings settings = falcon_settings(config.falcon);
+  if (rh.w_init) settings.scvx.w_init = *rh.w_init;
 
   std::vector<Eigen::VectorXd> x_measured, coupled_values;
   for (const auto& a : built.agents) x_measured.push_back(a.x0);

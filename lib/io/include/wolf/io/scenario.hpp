@@ -117,6 +117,9 @@ struct RecedingHorizonConfig {
   double horizon_s = 30.0;          // look-ahead of each solve (capped at the end)
   double replan_interval_s = 10.0;  // the plan is flown this long before the next solve
   bool step_certificate = false;    // a Nash certificate of every step's plan
+  // Initial augmented-Lagrangian weight of the steps (warm-started near
+  // feasibility); none: falcon.w_init.
+  std::optional<double> w_init;
 };
 
 // A bound for the tightening (robust_constraints.hpp): either one H_max for
