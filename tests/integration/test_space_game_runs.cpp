@@ -1,7 +1,7 @@
-// The shipped jamming game solves with --mode falcon over a short horizon:
-// converged, Nash gaps below tolerance, every documented metric written.
-// (The sun-blocking game does not converge under FALCON yet: its
-// simultaneous best responses cycle; see README, "The space games".)
+// Both shipped games solve with --mode falcon over a short horizon (a
+// minute): converged, Nash gaps below tolerance, every documented metric
+// written. (Open-loop FALCON does not converge on the sun-blocking game over
+// 90 s and more with its shipped config; see README, "The space games".)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +15,7 @@ namespace {
 
 struct ShortRun {
   std::string scenario;
+  std::string config;
   std::string duration;
   std::vector<std::string> metrics;
 };
@@ -27,7 +28,7 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
   const std::vector<Override> overrides = {parse_override("duration_s=" + run.duration, 1)};
   const ScenarioSpec scenario =
       load_scenario(source + "/scenarios/" + run.scenario + ".yaml", overrides);
-  const ConfigSpec config = load_config(source + "/configs/default.yaml", overrides);
+  const ConfigSpec config = load_config(source + "/configs/" + run.config, overrides);
   const auto dir = std::filesystem::temp_directory_path() / ("wolf_game_" + run.scenario);
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "run.h5").string();
@@ -51,12 +52,19 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
 
 INSTANTIATE_TEST_SUITE_P(
     ShippedGames, SpaceGameRun,
-    ::testing::Values(ShortRun{
-        "jamming",
-        "60",
-        {"/metrics/jamming/sinr", "/metrics/jamming/sinr_dB", "/metrics/jamming/p_det",
-         "/metrics/jamming/c_Tg", "/metrics/jamming/c_JT",
-         "/metrics/jamming/ground_pointing_departure_deg", "/metrics/jamming/range_m"}}),
+    ::testing::Values(
+        ShortRun{"jamming",
+                 "default.yaml",
+                 "60",
+                 {"/metrics/jamming/sinr", "/metrics/jamming/sinr_dB", "/metrics/jamming/p_det",
+                  "/metrics/jamming/c_Tg", "/metrics/jamming/c_JT",
+                  "/metrics/jamming/ground_pointing_departure_deg", "/metrics/jamming/range_m"}},
+        ShortRun{"sun_blocking",
+                 "space_games.yaml",
+                 "60",
+                 {"/metrics/sun_blocking/kappa_plus", "/metrics/sun_blocking/kappa_minus",
+                  "/metrics/sun_blocking/panel_gain", "/metrics/sun_blocking/p_gen_W",
+                  "/metrics/sun_blocking/p_net_W", "/metrics/sun_blocking/state_of_charge"}}),
     [](const auto& info) { return info.param.scenario; });
 
 }  // namespace
