@@ -16,12 +16,15 @@ receding_horizon:
   # measured state: nearly feasible (infeasibility ~3e-4 in the jamming
   # game). At w = 1e4 its first trust-region steps trade that feasibility for
   # cost (2.7e-2 by iteration 16) and the weight then climbs to 4e7 while the
-  # trust region crawls back. Starting the steps at 1e7 keeps them near
-  # feasibility: WOLF jamming full pass, seed 1, median 118.5 -> 48 SCP
-  # iterations, 9 -> 3 of 60 steps at the iteration limit, 334 -> 150 s of
-  # solves, P_det 0.2647 -> 0.2645; falcon-rh and the sun-blocking game are
-  # unchanged in outcome (median 21 -> 30 and 4 -> 3 iterations).
-  w_init: 1.0e7
+  # trust region crawls back. A higher starting weight keeps the steps near
+  # feasibility. WOLF, jamming full pass (seed 1; SCP iterations median, sum,
+  # steps at the limit) and sun-blocking first 600 s (median iterations):
+  #   w_init 1e4: jamming 118.5, 7511, 9;  sun-blocking 3
+  #   w_init 1e5: jamming 58, 6150, 8;     sun-blocking 3
+  #   w_init 1e6: jamming 52.5, 4942, 5;   sun-blocking 3.5
+  #   w_init 1e7: jamming 48, 4370, 3;     sun-blocking 4
+  # 1e5 serves both games (P_det and the sun-blocking story unchanged).
+  w_init: 1.0e5
 
 wolf:
   hessian_bounds:
