@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "wolf/core/finite_difference.hpp"
+
 namespace wolf {
 namespace {
 
@@ -30,17 +32,15 @@ Eigen::MatrixXd psd_part(const Eigen::MatrixXd& H) {
 Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
                                      const Eigen::VectorXd& w, const Eigen::VectorXd& nu) {
   const Eigen::Index nw = w.size();
-  Eigen::MatrixXd H(nw, nw), Jp(f.dim(), nw), Jm(f.dim(), nw);
-  Eigen::VectorXd x = w;
-  for (Eigen::Index j = 0; j < nw; ++j) {
-    const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
-    x(j) = w(j) + h;
-    f.jacobian(t, x, Jp);
-    x(j) = w(j) - h;
-    f.jacobian(t, x, Jm);
-    x(j) = w(j);
-    H.col(j) = (Jp - Jm).transpose() * nu / (2.0 * h);
-  }
+  Eigen::MatrixXd J(f.dim(), nw);
+  std::vector<int> all(static_cast<std::size_t>(nw));
+  for (Eigen::Index j = 0; j < nw; ++j) all[static_cast<std::size_t>(j)] = static_cast<int>(j);
+  const Eigen::MatrixXd H = central_difference_columns(
+      [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+        f.jacobian(t, x, J);
+        return J.transpose() * nu;
+      },
+      w, all);
   return 0.5 * (H + H.transpose());
 }
 

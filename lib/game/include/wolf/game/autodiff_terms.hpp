@@ -23,6 +23,7 @@
 #include <utility>
 #include <vector>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/game/game.hpp"
 
 namespace wolf {
@@ -77,20 +78,11 @@ class AutoDiffStageCost final : public CostTerm {
   }
   // Central differences of the exact gradient in the inputs; zero elsewhere.
   void stage_hessian(double t, const VecRef& w, MatOut H) const override {
-    const auto k = static_cast<Eigen::Index>(inputs_.size());
-    Eigen::MatrixXd H_in(k, k);
-    Eigen::VectorXd x = w;
-    for (Eigen::Index j = 0; j < k; ++j) {
-      const int i = inputs_[static_cast<std::size_t>(j)];
-      const double h = 1e-6 * std::max(1.0, std::abs(w(i)));
-      x(i) = w(i) + h;
-      const Eigen::VectorXd gp = input_gradient(t, x);
-      x(i) = w(i) - h;
-      const Eigen::VectorXd gm = input_gradient(t, x);
-      x(i) = w(i);
-      H_in.col(j) = (gp - gm) / (2.0 * h);
-    }
+    const Eigen::MatrixXd H_in =
+        central_difference_columns([&](const Eigen::VectorXd& x) { return input_gradient(t, x); },
+                                   Eigen::VectorXd(w), inputs_);
     H.setZero();
+    const auto k = static_cast<Eigen::Index>(inputs_.size());
     for (Eigen::Index a = 0; a < k; ++a)
       for (Eigen::Index b = 0; b < k; ++b)
         H(inputs_[static_cast<std::size_t>(a)], inputs_[static_cast<std::size_t>(b)]) =
