@@ -35,7 +35,8 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
 // authority rows and the tube-control costs. H_max: computed for keep-outs
 // (keep_out_hessian_bound at half the radius, valid while each player's
 // position bound stays below a quarter of it), else wolf.hessian_bounds.NAME
-// of the config; a constraint with neither is an InputError.
+// of the config; a constraint with neither is an InputError. Keep-outs also
+// get the margin (a_a + a_b) dt^2 / 8 that covers the nominal between knots.
 void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes);
 
 }  // namespace wolf
