@@ -19,20 +19,34 @@ namespace {
 constexpr double kD = 0.05, kEta = 0.01, kAlpha = 0.5, kPhi0 = 0.3, kLambda = 0.8;
 constexpr double kA = 0.3, kP0 = 1.0, kV0 = -0.2;
 
-double phi(double t) {
+double relaxing_phi(double t) {
   const double ss = (kD + kEta) / kAlpha;  // Phi' = -alpha Phi + D + eta
   return ss + (kPhi0 - ss) * std::exp(-kAlpha * t);
 }
 
-// Nominal: constant acceleration kA from (kP0, kV0), tube Phi(t), alpha fixed.
+double fixed_alpha(double) {
+  return kAlpha;
+}
+
+// Nominal: constant acceleration kA from (kP0, kV0) with the tube phi(t),
+// alpha(t) (layer breakpoints: where alpha jumps).
 class Nominal final : public TubeReference {
  public:
+  Nominal(double (*phi)(double) = relaxing_phi, double (*alpha)(double) = fixed_alpha,
+          std::vector<double> switches = {})
+      : phi_(phi), alpha_(alpha), switches_(std::move(switches)) {}
   double sample(double t, VecOut x, VecOut u, VecOut p) const override {
     x << kP0 + kV0 * t + 0.5 * kA * t * t, kV0 + kA * t;
     u << kA;
-    p << phi(t);
-    return kAlpha;
+    p << phi_(t);
+    return alpha_(t);
   }
+  std::vector<double> breakpoints() const override { return switches_; }
+
+ private:
+  double (*phi_)(double);
+  double (*alpha_)(double);
+  std::vector<double> switches_;
 };
 
 SlidingPairs pair() {
@@ -82,7 +96,7 @@ LayerRun fly_layer(const ControlLaw& law, const Disturbance& d, const SlidingMod
   double worst = 0.0, s = 0.0;
   for (Eigen::Index k = 0; k < r.t_s.size(); ++k) {
     s = sliding(s_of, r.t_s(k), r.agents[0].x.row(k).transpose());
-    worst = std::max(worst, std::abs(s) / phi(r.t_s(k)));
+    worst = std::max(worst, std::abs(s) / relaxing_phi(r.t_s(k)));
   }
   return {worst, s};
 }
@@ -134,20 +148,9 @@ double shrinking_phi(double t) {
   return t < kSwitch_s ? grown : relax(grown, kLambda, t - kSwitch_s);
 }
 
-class ShrinkingNominal final : public TubeReference {
- public:
-  double sample(double t, VecOut x, VecOut u, VecOut p) const override {
-    x << kP0 + kV0 * t + 0.5 * kA * t * t, kV0 + kA * t;
-    u << kA;
-    p << shrinking_phi(t);
-    return shrinking_alpha(t);
-  }
-  std::vector<double> breakpoints() const override { return {kSwitch_s}; }
-};
-
 TEST(SlidingMode, PositionErrorStaysUnderTheIntegratedBoundNotUnderPhiOverAlpha) {
   const LinearModel model = make_double_integrator(1);
-  const ShrinkingNominal nominal;
+  const Nominal nominal(shrinking_phi, shrinking_alpha, {kSwitch_s});
   const SlidingModeController controller(model, pair(), nominal);
   const ConstantPush push;  // drives s to D / alpha, near the layer's edge
   Eigen::VectorXd x0(2), x_star(2), u_star(1), p(1);
