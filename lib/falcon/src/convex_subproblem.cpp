@@ -161,6 +161,14 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 void ConvexSubproblem::add_row_curvature() {
   const auto& blocks = evaluator_.blocks();
   Eigen::VectorXd w_stage(layout_.nw());
+  // Each player's own stage indices: states and controls (knots < K), states
+  // alone (knot K).
+  std::vector<std::vector<int>> own_xu(layout_.players()), own_x(layout_.players());
+  for (int i = 0; i < layout_.players(); ++i) {
+    for (int j = 0; j < layout_.n(i); ++j) own_x[i].push_back(layout_.x_offset(i) + j);
+    own_xu[i] = own_x[i];
+    for (int j = 0; j < layout_.m(i); ++j) own_xu[i].push_back(layout_.w_u_offset(i) + j);
+  }
   for (const auto& b : blocks) {
     if (b.kind == InequalityBlock::Kind::kAccumulator) continue;
     const Eigen::VectorXd nu = penalty_->mu.segment(b.first_row, b.dim) +
@@ -172,10 +180,7 @@ void ConvexSubproblem::add_row_curvature() {
       reference_.stage_vector(layout_, k, w_stage);
       const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu);
       for (int i = 0; i < layout_.players(); ++i) {
-        const int n = layout_.n(i), m = k < K_ ? layout_.m(i) : 0;
-        std::vector<int> own(n + m);
-        for (int j = 0; j < n; ++j) own[j] = layout_.x_offset(i) + j;
-        for (int j = 0; j < m; ++j) own[n + j] = layout_.w_u_offset(i) + j;
+        const std::vector<int>& own = k < K_ ? own_xu[i] : own_x[i];
         const Eigen::MatrixXd own_block = weight * H(own, own);
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }
