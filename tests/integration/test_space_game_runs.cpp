@@ -4,6 +4,8 @@
 // 90 s and more with its shipped config; see README, "The space games".)
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "wolf/io/hdf5_file.hpp"
@@ -97,6 +99,17 @@ TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
   EXPECT_GT(rows(0), 0.0);
   const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
   EXPECT_NEAR(p_det, scenario.game->jamming->params.detection_bound, 0.02) << report.summary;
+  // The truth accounting reads the budget off the integrated intensity (not
+  // a quadrature of the sampled rate, which is off by ~1e-5 here).
+  const std::vector<std::string> names =
+      h5.string_list_attribute("/metrics/constraints", "constraints");
+  const auto row = std::find(names.begin(), names.end(), "detection_budget") - names.begin();
+  ASSERT_LT(row, static_cast<long>(names.size()));
+  const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
+  const double lambda_max = h5.read_matrix("/metrics/jamming/lambda_detection").maxCoeff();
+  const double bound = -std::log(1.0 - scenario.game->jamming->params.detection_bound);
+  EXPECT_NEAR(table(row, 0), bound - lambda_max, 1e-12);
+  EXPECT_EQ(table(row, 1), lambda_max > bound ? 1.0 : 0.0);
   std::filesystem::remove_all(dir);
 }
 

@@ -2,12 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-
-#include "wolf/runner/space_games.hpp"
+#include <stdexcept>
 
 namespace wolf {
 
-std::vector<ConstraintAccount> account_constraints(const Game& game, const TruthResult& truth) {
+std::vector<ConstraintAccount> account_constraints(const Game& game, const TruthResult& truth,
+                                                   const GameTruthStates& states) {
   std::vector<ConstraintAccount> accounts;
   const Eigen::Index K = truth.t_s.size();
   for (const Constraint& con : game.constraints) {
@@ -26,14 +26,15 @@ std::vector<ConstraintAccount> account_constraints(const Game& game, const Truth
       }
     };
     if (con.timing == Constraint::Timing::kIntegral) {
-      double integral = 0.0, worst = -con.integral_bound;
-      double previous = value_at(0);
+      const std::optional<Eigen::VectorXd> spent = states.spent_history(con.name, truth);
+      if (!spent)
+        throw std::logic_error("integral constraint " + con.name +
+                               " has no truth state integrating it");
+      double worst = -con.integral_bound;
       for (Eigen::Index k = 1; k < K; ++k) {
-        const double current = value_at(k);
-        integral += 0.5 * (previous + current) * (truth.t_s(k) - truth.t_s(k - 1));
-        previous = current;
-        worst = std::max(worst, integral - con.integral_bound);
-        note(integral - con.integral_bound, truth.t_s(k));
+        const double excess = (*spent)(k) - (*spent)(0) - con.integral_bound;
+        worst = std::max(worst, excess);
+        note(excess, truth.t_s(k));
       }
       a.worst_margin = -worst;
     } else if (con.timing == Constraint::Timing::kTerminal) {

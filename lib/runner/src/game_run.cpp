@@ -60,7 +60,7 @@ std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
                               const PreparedGame& prepared, const TruthResult& truth,
                               const GameTruthStates& states) {
   return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
-         write_constraint_metrics(h5, account_constraints(prepared.game, truth));
+         write_constraint_metrics(h5, account_constraints(prepared.game, truth, states));
 }
 
 }  // namespace wolf

@@ -143,6 +143,14 @@ std::optional<double> GameTruthStates::spent(
   return coupled_values.at(*detection_state_)(0);
 }
 
+std::optional<Eigen::VectorXd> GameTruthStates::spent_history(const std::string& constraint_name,
+                                                              const TruthResult& truth) const {
+  if (constraint_name != kDetectionBudget || !detection_state_) return std::nullopt;
+  Eigen::Index column = 0;
+  for (std::size_t s = 0; s < *detection_state_; ++s) column += states_[s]->layout().size();
+  return truth.coupled.col(column);
+}
+
 std::vector<const CoupledState*> GameTruthStates::states() const {
   std::vector<const CoupledState*> p;
   for (const auto& s : states_) p.push_back(s.get());

@@ -3,13 +3,15 @@
 // each game constraint its worst margin over the run (positive = satisfied),
 // whether and when it was first violated. Path constraints are checked at
 // every truth sample (output.dt_s, between the planning knots too); integral
-// constraints on the trapezoidal integral of their rate over the truth
-// samples; terminal constraints at the final sample.
+// constraints on the truth state that integrates their rate (CVODE, to its
+// tolerances: a quadrature of the samples would miss the rate's jumps at
+// the control breakpoints); terminal constraints at the final sample.
 #include <string>
 #include <vector>
 
 #include "wolf/game/game.hpp"
 #include "wolf/io/hdf5_file.hpp"
+#include "wolf/runner/space_games.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
@@ -21,7 +23,9 @@ struct ConstraintAccount {
   double first_violation_s = 0.0;  // NaN when never violated
 };
 
-std::vector<ConstraintAccount> account_constraints(const Game& game, const TruthResult& truth);
+// Throws std::logic_error for an integral constraint no truth state integrates.
+std::vector<ConstraintAccount> account_constraints(const Game& game, const TruthResult& truth,
+                                                   const GameTruthStates& states);
 
 // Writes /metrics/constraints and returns summary lines.
 std::string write_constraint_metrics(Hdf5Writer& h5,

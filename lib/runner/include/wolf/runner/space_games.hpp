@@ -97,6 +97,10 @@ class GameTruthStates {
   // state, in the order of states()); none if no truth state integrates it.
   std::optional<double> spent(const std::string& constraint_name,
                               const std::vector<Eigen::VectorXd>& coupled_values) const;
+  // The same over a whole truth run: the integral at every truth sample, as
+  // CVODE integrated it; none if no truth state integrates it.
+  std::optional<Eigen::VectorXd> spent_history(const std::string& constraint_name,
+                                               const TruthResult& truth) const;
 
  private:
   std::vector<std::unique_ptr<CoupledState>> states_;
