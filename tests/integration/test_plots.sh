@@ -56,6 +56,18 @@ else
   echo "FAIL: plot_montecarlo.py on a manifest"
   failures=$((failures + 1))
 fi
+# 50 runs without a violation: the Wilson interval's lower end rounds to
+# ~1e-18 above the rate 0 at this n, which must not reach the error bars.
+{
+  echo "index,seed,mode,status,path,wall_time_s"
+  for i in $(seq 0 49); do echo "$i,$i,wolf,ok,$project/tests/regression/jamming_wolf.h5,1"; done
+} >"$work/fifty.csv"
+if /usr/bin/python3 "$project/scripts/plot_montecarlo.py" "$work/fifty.csv" -o "$work/mc_fifty"; then
+  check_png "$work/mc_fifty/violation_rates.png"
+else
+  echo "FAIL: plot_montecarlo.py on 50 runs without a violation"
+  failures=$((failures + 1))
+fi
 /usr/bin/python3 - "$project/tests/regression/crossing_game_wolf.h5" "$work/no_tube.h5" <<'PY'
 import shutil, sys, h5py
 shutil.copy(sys.argv[1], sys.argv[2])
