@@ -171,6 +171,7 @@ std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
   const Eigen::Index K = truth.t_s.size();
   std::string summary;
   if (models.jamming) {
+    const Eigen::VectorXd lambda = *states.spent_history(kDetectionBudget, truth);
     Eigen::VectorXd sinr(K), sinr_db(K), c_Tg(K), c_JT(K), c_TJ(K), departure(K), range(K),
         p_det(K);
     for (Eigen::Index k = 0; k < K; ++k) {
@@ -182,13 +183,13 @@ std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
       c_TJ(k) = q.c_TJ;
       departure(k) = std::acos(std::clamp(q.c_Tg, -1.0, 1.0)) * 180.0 / M_PI;
       range(k) = q.range_m;
-      p_det(k) = 1.0 - std::exp(-truth.coupled(k, 0));
+      p_det(k) = 1.0 - std::exp(-lambda(k));
     }
     const std::string g = "/metrics/jamming/";
     h5.write_vector(g + "t_s", truth.t_s);
     h5.write_vector(g + "sinr", sinr);
     h5.write_vector(g + "sinr_dB", sinr_db);
-    h5.write_vector(g + "lambda_detection", truth.coupled.col(0));
+    h5.write_vector(g + "lambda_detection", lambda);
     h5.write_vector(g + "p_det", p_det);
     h5.write_vector(g + "c_Tg", c_Tg);
     h5.write_vector(g + "c_JT", c_JT);
