@@ -23,11 +23,16 @@ output:
 
 falcon:
   # FALCON (--mode falcon): sequential convexification with the SCvx* trust
-  # region and augmented Lagrangian (Oguri 2023 defaults).
-  # Stop when the merit changes by at most eps_opt (absolute) on a candidate
+  # region and augmented Lagrangian (Oguri 2023 defaults unless noted).
+  # Stop when the convex model, minimised with the trust region not binding,
+  # predicts a merit reduction of at most eps_opt (absolute: the reference is
+  # stationary, a Nash-gap measure of the convexified game) on a candidate
   # whose infeasibility chi = |[dynamics defects; positive parts of the
-  # nonconvex rows]|_2 is at most eps_feas. Keep eps_opt above the
-  # subproblem's interior-point accuracy (~1e-7 for games with many rows).
+  # nonconvex rows]|_2 is at most eps_feas. A Nash gap is about |multiplier|
+  # x chi: tighten eps_feas for gaps far below the costs' scale
+  # (configs/ground_truth.yaml). Every row at a knot and every integral row
+  # is planned eps_feas inside its bound, so a converged plan keeps the
+  # constraints as written.
   eps_opt: 1.0e-5
   eps_feas: 1.0e-5
   max_iterations: 100        # SCP iterations; then the status is max_iterations
@@ -49,6 +54,14 @@ falcon:
   w_max: 1.0e8
   beta: 2.0
   gamma: 0.9
+  # The weight grows on a multiplier update only while chi did not fall below
+  # feasibility_progress times its value at the previous update: 0 grows it
+  # on every update (SCvx*), 0.75 is FALCON's schedule (configs/
+  # space_games.yaml has the measurements). When the model is stationary but
+  # chi > eps_feas (the penalty too weak for the point), the multipliers are
+  # updated at once; a game whose model stays stationary at w_max three
+  # times without chi falling by 1 % is reported infeasible.
+  feasibility_progress: 0.0
   # Proximal term (proximal_weight / 2) |z - zbar|^2 added to each player's
   # convexified cost (states in trust-region scale units, controls raw). It
   # damps the simultaneous best responses of strongly coupled (zero-sum-like)
@@ -92,6 +105,9 @@ receding_horizon:
   # from the plan, falcon.certificate_tol) and record the largest relative
   # Nash gap in /solver/steps (column nash_gap_relative; NaN when off).
   nash_certificate: off
+  # true: every step's SCP iteration log in /solver/step_iterations (the
+  # columns of /solver/iterations after a leading step index).
+  iteration_log: false
   # w_init: the steps' initial augmented-Lagrangian weight (> 0); unset, the
   # steps start at falcon.w_init like an open-loop solve.
 

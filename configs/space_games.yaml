@@ -10,6 +10,14 @@ falcon:
   # feasible from the start.
   w_init: 1.0e4
   max_iterations: 300
+  # FALCON's weight schedule: w grows on a multiplier update only while the
+  # infeasibility did not fall below 0.75 of its previous value. Growing it
+  # on every update (SCvx*, 0) drives w to w_max while the multipliers are
+  # still converging; (w/2)|g|^2 of the second-order defects then dominates
+  # the merit and the trust region collapses. Jamming over 60 s with
+  # game.jamming.detection.p_bar=0.02: 52 SCP iterations at 0.75, 96 at 0.5,
+  # 178 at 0.
+  feasibility_progress: 0.75
 
 receding_horizon:
   # A step starts from the previous plan, shifted and rolled out from the

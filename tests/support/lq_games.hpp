@@ -38,19 +38,33 @@ inline Game make_lq_game(const std::vector<LqPlayer>& players, int K, double dt)
   return game;
 }
 
-// Open-loop Nash equilibrium controls: U (nu_joint x K).
-inline Eigen::MatrixXd lq_nash_controls(const std::vector<LqPlayer>& players, int K, double dt) {
+// The condensed LQ game: x_k = E_k x0 + F_k U with U = [u_0; ...; u_{K-1}]
+// (joint controls), and every player's stationarity rows stacked:
+// G U = rhs (player i's rows are its own controls at each knot).
+struct LqCondensed {
+  std::vector<Eigen::MatrixXd> E, F;
+  Eigen::VectorXd x0;
+  Eigen::MatrixXd G;
+  Eigen::VectorXd rhs;
+  std::vector<int> uo;  // each player's control offset in the joint control
+  int nu = 0;
+};
+
+inline LqCondensed lq_condensed(const std::vector<LqPlayer>& players, int K, double dt) {
   const int N = static_cast<int>(players.size());
-  std::vector<int> xo(N), uo(N);
+  LqCondensed c;
+  std::vector<int> xo(N);
+  c.uo.resize(N);
   int nx = 0, nu = 0;
   for (int i = 0; i < N; ++i) {
     xo[i] = nx;
-    uo[i] = nu;
+    c.uo[i] = nu;
     nx += players[i].A.rows();
     nu += players[i].B.cols();
   }
+  c.nu = nu;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(nx, nx), Nm = Eigen::MatrixXd::Zero(nx, nu);
-  Eigen::VectorXd x0(nx);
+  c.x0.resize(nx);
   for (int i = 0; i < N; ++i) {
     const Eigen::MatrixXd hA = dt * players[i].A;
     const int n = hA.rows();
@@ -62,39 +76,96 @@ inline Eigen::MatrixXd lq_nash_controls(const std::vector<LqPlayer>& players, in
       if (j <= 3) S += term / (j + 1);
     }
     M.block(xo[i], xo[i], n, n) = P;
-    Nm.block(xo[i], uo[i], n, players[i].B.cols()) = dt * S * players[i].B;
-    x0.segment(xo[i], n) = players[i].x0;
+    Nm.block(xo[i], c.uo[i], n, players[i].B.cols()) = dt * S * players[i].B;
+    c.x0.segment(xo[i], n) = players[i].x0;
   }
-  // x_k = E_k x0 + F_k U with U = [u_0; ...; u_{K-1}].
-  std::vector<Eigen::MatrixXd> E(K + 1), F(K + 1);
-  E[0] = Eigen::MatrixXd::Identity(nx, nx);
-  F[0] = Eigen::MatrixXd::Zero(nx, nu * K);
+  c.E.resize(K + 1);
+  c.F.resize(K + 1);
+  c.E[0] = Eigen::MatrixXd::Identity(nx, nx);
+  c.F[0] = Eigen::MatrixXd::Zero(nx, nu * K);
   for (int k = 0; k < K; ++k) {
-    E[k + 1] = M * E[k];
-    F[k + 1] = M * F[k];
-    F[k + 1].middleCols(k * nu, nu) += Nm;
+    c.E[k + 1] = M * c.E[k];
+    c.F[k + 1] = M * c.F[k];
+    c.F[k + 1].middleCols(k * nu, nu) += Nm;
   }
-  Eigen::MatrixXd G = Eigen::MatrixXd::Zero(nu * K, nu * K);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nu * K);
+  c.G = Eigen::MatrixXd::Zero(nu * K, nu * K);
+  c.rhs = Eigen::VectorXd::Zero(nu * K);
   for (int i = 0; i < N; ++i) {
     const LqPlayer& p = players[i];
     Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nu * K, nu * K);
     Eigen::VectorXd h = Eigen::VectorXd::Zero(nu * K);
     for (int k = 0; k < K; ++k) {
-      H += dt * F[k].transpose() * p.Q * F[k];
-      h += dt * F[k].transpose() * p.Q * (E[k] * x0 - p.x_ref);
-      H.block(k * nu + uo[i], k * nu + uo[i], p.R.rows(), p.R.cols()) += dt * p.R;
+      H += dt * c.F[k].transpose() * p.Q * c.F[k];
+      h += dt * c.F[k].transpose() * p.Q * (c.E[k] * c.x0 - p.x_ref);
+      H.block(k * nu + c.uo[i], k * nu + c.uo[i], p.R.rows(), p.R.cols()) += dt * p.R;
     }
-    H += F[K].transpose() * p.Qf * F[K];
-    h += F[K].transpose() * p.Qf * (E[K] * x0 - p.x_ref);
+    H += c.F[K].transpose() * p.Qf * c.F[K];
+    h += c.F[K].transpose() * p.Qf * (c.E[K] * c.x0 - p.x_ref);
     for (int k = 0; k < K; ++k) {  // player i's rows: its own controls at each knot
-      const int r = k * nu + uo[i], m = p.B.cols();
-      G.middleRows(r, m) = H.middleRows(r, m);
-      rhs.segment(r, m) = -h.segment(r, m);
+      const int r = k * nu + c.uo[i], m = p.B.cols();
+      c.G.middleRows(r, m) = H.middleRows(r, m);
+      c.rhs.segment(r, m) = -h.segment(r, m);
     }
   }
-  const Eigen::VectorXd U = G.fullPivLu().solve(rhs);
-  return Eigen::Map<const Eigen::MatrixXd>(U.data(), nu, K);
+  return c;
 }
+
+// Open-loop Nash equilibrium controls: U (nu_joint x K).
+inline Eigen::MatrixXd lq_nash_controls(const std::vector<LqPlayer>& players, int K, double dt) {
+  const LqCondensed c = lq_condensed(players, K, dt);
+  const Eigen::VectorXd U = c.G.fullPivLu().solve(c.rhs);
+  return Eigen::Map<const Eigen::MatrixXd>(U.data(), c.nu, K);
+}
+
+// The generalized Nash equilibrium with one active linear terminal
+// constraint a' x_K <= b on the joint state: private to `owner` (its
+// multiplier in the owner's stationarity rows only) or, with owner < 0,
+// shared (one multiplier in every player's rows: the variational
+// equilibrium). Stacked KKT: G U + [rows] F_K' a mu = rhs, a' x_K = b.
+struct LqConstrainedEquilibrium {
+  Eigen::MatrixXd U;  // nu x K
+  double multiplier = 0.0;
+};
+
+inline LqConstrainedEquilibrium lq_terminal_constrained_equilibrium(
+    const std::vector<LqPlayer>& players, int K, double dt, const Eigen::VectorXd& a, double b,
+    int owner) {
+  const LqCondensed c = lq_condensed(players, K, dt);
+  const int n = c.nu * K;
+  Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(n + 1, n + 1);
+  Eigen::VectorXd rhs(n + 1);
+  kkt.topLeftCorner(n, n) = c.G;
+  rhs.head(n) = c.rhs;
+  const Eigen::VectorXd grad = c.F[K].transpose() * a;  // d (a' x_K) / dU
+  for (int i = 0; i < static_cast<int>(players.size()); ++i) {
+    if (owner >= 0 && i != owner) continue;
+    for (int k = 0; k < K; ++k) {
+      const int r = k * c.nu + c.uo[i], m = players[i].B.cols();
+      kkt.block(r, n, m, 1) = grad.segment(r, m);
+    }
+  }
+  kkt.block(n, 0, 1, n) = grad.transpose();
+  rhs(n) = b - a.dot(c.E[K] * c.x0);
+  const Eigen::VectorXd sol = kkt.fullPivLu().solve(rhs);
+  return {Eigen::Map<const Eigen::MatrixXd>(sol.data(), c.nu, K), sol(n)};
+}
+
+// c(w) = a' x - b <= 0 on the joint state part of the stage vector.
+class LinearStateConstraint final : public ConstraintFunction {
+ public:
+  LinearStateConstraint(Eigen::VectorXd a, double b) : a_(std::move(a)), b_(b) {}
+  int dim() const override { return 1; }
+  void value(double, const VecRef& w, VecOut c) const override {
+    c(0) = a_.dot(w.head(a_.size())) - b_;
+  }
+  void jacobian(double, const VecRef&, MatOut J) const override {
+    J.setZero();
+    J.row(0).head(a_.size()) = a_.transpose();
+  }
+
+ private:
+  Eigen::VectorXd a_;
+  double b_;
+};
 
 }  // namespace wolf::test

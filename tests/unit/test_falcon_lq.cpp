@@ -146,5 +146,84 @@ TEST(FalconLq, OpposingTermsWithStrictlyConvexOwnBlocks) {
   expect_nash({p0, p1}, 20, 0.25);
 }
 
+// A pursuit where the pursuer (player 0) must end at least 0.5 behind the
+// evader: a' x_K <= b reads both players' states. As player 0's private
+// constraint its multiplier enters player 0's stationarity only (a
+// generalized Nash equilibrium); as a shared one it enters both (the
+// variational equilibrium). FALCON must find each, matched to the stacked
+// KKT system solved independently; the two differ, so the test tells them
+// apart, and the Nash certificate finds no unilateral improvement.
+class FalconLqTerminalConstraint : public ::testing::TestWithParam<bool> {};
+
+TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
+  const bool is_private = GetParam();
+  Eigen::MatrixXd A(2, 2), B(2, 1);
+  A << 0, 1, 0, 0;
+  B << 0, 1;
+  test::LqPlayer p0{A,
+                    B,
+                    Eigen::MatrixXd::Zero(4, 4),
+                    d({0.5}),
+                    Eigen::MatrixXd::Zero(4, 4),
+                    Eigen::Vector2d(0.0, 0.0),
+                    Eigen::VectorXd::Zero(4)};
+  p0.Q(0, 0) = p0.Q(2, 2) = 1.0;
+  p0.Q(0, 2) = p0.Q(2, 0) = -1.0;  // (x0 - x1)^2
+  p0.Qf = 5.0 * p0.Q;
+  test::LqPlayer p1{A,
+                    B,
+                    d({0, 0, 2.0, 0.1}),
+                    d({1.0}),
+                    d({0, 0, 10.0, 1.0}),
+                    Eigen::Vector2d(1.0, 0.5),
+                    Eigen::VectorXd::Zero(4)};
+  p1.x_ref(2) = 3.0;
+  // The evader is pulled back by the pursuer's distance too, so that a
+  // multiplier in its rows moves the equilibrium.
+  p1.Q(0, 0) += 0.5;
+  p1.Q(2, 2) += 0.5;
+  p1.Q(0, 2) = p1.Q(2, 0) = -0.5;
+  const int K = 20;
+  const double dt = 0.25;
+  const Eigen::Vector4d a(1.0, 0.0, -1.0, 0.0);  // x_pursuer - x_evader <= -0.5
+  const double b = -0.5;
+
+  Game game = test::make_lq_game({p0, p1}, K, dt);
+  Constraint c;
+  c.name = "stay_behind";
+  c.function = std::make_shared<test::LinearStateConstraint>(a, b);
+  c.timing = Constraint::Timing::kTerminal;
+  if (is_private) c.owner = 0;
+  game.constraints.push_back(c);
+  game.finalize();
+
+  const test::LqConstrainedEquilibrium ref =
+      test::lq_terminal_constrained_equilibrium({p0, p1}, K, dt, a, b, is_private ? 0 : -1);
+  const test::LqConstrainedEquilibrium other =
+      test::lq_terminal_constrained_equilibrium({p0, p1}, K, dt, a, b, is_private ? -1 : 0);
+  ASSERT_GT(ref.multiplier, 0.1) << "the constraint must bind";
+  ASSERT_GT((ref.U - other.U).norm(), 1e-2 * ref.U.norm())
+      << "private and shared equilibria must differ for the test to tell them apart";
+
+  FalconSolver solver(game, tight_settings());
+  const FalconResult r = solver.solve(zero_control_rollout(game));
+  ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message << " after " << r.iterations;
+  const Eigen::MatrixXd U = joint_controls(r.trajectory);
+  EXPECT_LT((U - ref.U).norm(), 1e-6 * ref.U.norm()) << "FALCON\n" << U << "\nKKT\n" << ref.U;
+  ASSERT_EQ(r.inequality_multipliers.size(), 1);
+  EXPECT_NEAR(r.inequality_multipliers(0), ref.multiplier, 1e-5 * ref.multiplier);
+
+  GameEvaluator ev(game);
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert)) {
+    EXPECT_TRUE(succeeded(g.status)) << g.player << ": " << to_string(g.status);
+    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(PrivateAndShared, FalconLqTerminalConstraint, ::testing::Bool(),
+                         [](const auto& info) { return info.param ? "Private" : "Shared"; });
+
 }  // namespace
 }  // namespace wolf

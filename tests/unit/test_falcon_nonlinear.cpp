@@ -243,7 +243,12 @@ TEST(FalconNonlinear, SinglePlayerEqualsIpoptOnTheSameProblem) {
       layout, 0, Q, 10.0 * Eigen::Matrix3d::Identity(), Qf, Eigen::VectorXd::Zero(6)));
   game.finalize();
 
-  FalconSolver solver(game, FalconSettings{});
+  // The cost is accurate to about |lambda| chi: the terminal weights price a
+  // metre of dynamics defect at ~2e5, so matching Ipopt's optimum to 1e-6
+  // of the cost (6400) needs defects below ~1e-8, not the default eps_feas.
+  FalconSettings settings;
+  settings.scvx.eps_feas = 1e-9;
+  FalconSolver solver(game, settings);
   const FalconResult r = solver.solve(zero_control_rollout(game));
   ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message;
 
@@ -325,6 +330,30 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
   EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
 }
 
+// A budget no plan can keep (the delta-v spent is >= 0, the bound is -0.5):
+// the penalised model becomes stationary while the budget stays violated,
+// the multipliers and weight rise to w_max, and FALCON reports the game
+// locally infeasible, naming the row, instead of iterating to the limit.
+TEST(FalconNonlinear, AnImpossibleBudgetIsReportedInfeasible) {
+  Game game = crossing_game();
+  Constraint budget;
+  budget.name = "delta_v_budget";
+  budget.function =
+      std::make_shared<AutoDiffConstraint<DeltaVRate>>(DeltaVRate{game.layout.w_u_offset(0)});
+  budget.owner = 0;
+  budget.timing = Constraint::Timing::kIntegral;
+  budget.integral_bound = -0.5;
+  game.constraints.push_back(budget);
+  game.finalize();
+  FalconSettings settings;
+  settings.scvx.max_iterations = 300;
+  const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+  EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
+  EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+  EXPECT_GT(r.final_infeasibility, 0.4);  // the budget cannot be met by 0.5
+  EXPECT_NE(r.message.find("delta_v_budget over the horizon"), std::string::npos) << r.message;
+}
+
 TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
   const Game game = crossing_game();
   FalconSettings settings;
@@ -348,11 +377,15 @@ TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
 
 TEST(Scvx, AcceptanceRatioAndTrustRegion) {
   ScvxSettings s;
-  EXPECT_DOUBLE_EQ(acceptance_ratio(0.5, 1.0, 10.0), 0.5);
-  EXPECT_DOUBLE_EQ(acceptance_ratio(-0.1, 1e-20, 10.0), 1.0);  // nothing predicted
-  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.1, s), 0.5);    // rho < rho1: shrink
-  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.5, s), 1.0);    // keep
-  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.8, s), 3.0);    // rho >= rho2: grow
+  EXPECT_DOUBLE_EQ(acceptance_ratio(0.5, 1.0, 1e-9), 0.5);
+  // A prediction within the noise carries no information: accepted unless
+  // the merit rose beyond the noise.
+  EXPECT_DOUBLE_EQ(acceptance_ratio(-1e-12, -3e-10, 1e-9), 1.0);
+  EXPECT_DOUBLE_EQ(acceptance_ratio(2e-10, 5e-10, 1e-9), 1.0);
+  EXPECT_LT(acceptance_ratio(-0.1, 1e-20, 1e-9), s.rho0);
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.1, s), 0.5);  // rho < rho1: shrink
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.5, s), 1.0);  // keep
+  EXPECT_DOUBLE_EQ(updated_trust_radius(1.0, 0.8, s), 3.0);  // rho >= rho2: grow
   EXPECT_DOUBLE_EQ(updated_trust_radius(9.0, 0.9, s), s.r_max);
   EXPECT_DOUBLE_EQ(updated_trust_radius(1.5e-8, -1.0, s), s.r_min);
 }

@@ -4,8 +4,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "wolf/core/finite_difference.hpp"
+#include "wolf/falcon/scvx.hpp"
 
 namespace wolf {
 namespace {
@@ -82,6 +84,12 @@ ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
     }
   }
   constraints_ = row + static_cast<int>(convex_rows_.size());
+  for (const auto& b : evaluator.blocks()) {
+    const std::optional<int>& owner = game_.constraints[b.constraint].owner;
+    std::vector<bool> in(N, !owner);
+    if (owner) in[*owner] = true;
+    block_players_.push_back(std::move(in));
+  }
 
   walk_jacobian(nullptr, [&](int r, int c, double) { jacobian_pattern_.add(r, c); });
   walk_hessian(0.0, nullptr, [&](int r, int c, double) { hessian_pattern_.add(r, c); });
@@ -141,6 +149,14 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     evaluator_.block_jacobian(blocks[b], reference,
                               cbar_.segment(blocks[b].first_row, blocks[b].dim), Jc_[b]);
+    // A private row is linearised in its owner's variables only: the other
+    // players' columns are dropped (their variables stay at the reference).
+    for (int q = 0; q * layout_.nw() < Jc_[b].cols(); ++q)
+      for (int p = 0; p < layout_.players(); ++p) {
+        if (linearised_in(b, p)) continue;
+        Jc_[b].middleCols(q * layout_.nw() + layout_.x_offset(p), layout_.n(p)).setZero();
+        Jc_[b].middleCols(q * layout_.nw() + layout_.w_u_offset(p), layout_.m(p)).setZero();
+      }
     finite = finite && Jc_[b].allFinite();
   }
   finite = finite && cbar_.allFinite() && std::isfinite(cost_sum_);
@@ -155,8 +171,10 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 // r gets the weight nu_r = mu_r + w max(0, c_r), the derivative of the
 // penalty mu zeta + (w/2) zeta^2 at the reference; nu' Hess c at each knot the
 // block reads (an integral's integrand times dt, at the knots' stage vectors)
-// enters each player's own block by its PSD part only, so concave rows
-// (keep-outs) keep the inner linearisation of the convex-concave procedure.
+// enters the own block of each player the row is linearised in (every
+// player for a shared row, the owner for a private one) by its PSD part
+// only, so concave rows (keep-outs) keep the inner linearisation of the
+// convex-concave procedure.
 // The added terms vanish at a fixed point: the equilibrium does not move.
 void ConvexSubproblem::add_row_curvature() {
   const auto& blocks = evaluator_.blocks();
@@ -169,7 +187,8 @@ void ConvexSubproblem::add_row_curvature() {
     own_xu[i] = own_x[i];
     for (int j = 0; j < layout_.m(i); ++j) own_xu[i].push_back(layout_.w_u_offset(i) + j);
   }
-  for (const auto& b : blocks) {
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const InequalityBlock& b = blocks[bi];
     if (b.kind == InequalityBlock::Kind::kAccumulator) continue;
     const Eigen::VectorXd nu = penalty_->mu.segment(b.first_row, b.dim) +
                                penalty_->weight * cbar_.segment(b.first_row, b.dim).cwiseMax(0.0);
@@ -180,6 +199,7 @@ void ConvexSubproblem::add_row_curvature() {
       reference_.stage_vector(layout_, k, w_stage);
       const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu);
       for (int i = 0; i < layout_.players(); ++i) {
+        if (!linearised_in(bi, i)) continue;
         const std::vector<int>& own = k < K_ ? own_xu[i] : own_x[i];
         const Eigen::MatrixXd own_block = weight * H(own, own);
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
@@ -211,6 +231,7 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
       for (std::size_t q = 0; q < knots.size(); ++q) {
         const int k = knots[q], off = static_cast<int>(q) * layout_.nw();
         for (int p = 0; p < layout_.players(); ++p) {
+          if (!linearised_in(b, p)) continue;
           for (int c = 0; c < layout_.n(p); ++c)
             emit(row, x_var(p, k) + c, values ? Jc_[b](j, off + layout_.x_offset(p) + c) : 0.0);
           if (k < K_)
@@ -267,6 +288,35 @@ void ConvexSubproblem::trust_box(const Vec& center, const Vec& scale, const Vec&
     if (lo(j) > hi(j)) lo(j) = hi(j) = std::clamp(center(j), lower(j), upper(j));
 }
 
+double ConvexSubproblem::reference_infeasibility() const {
+  return residual_norm(defects_, cbar_);
+}
+
+double ConvexSubproblem::trust_region_usage(const Eigen::VectorXd& z) const {
+  double usage = 0.0;
+  auto add = [&](const Vec& value, const Vec& center, const Vec& scale, const Vec& lower,
+                 const Vec& upper) {
+    for (Eigen::Index j = 0; j < value.size(); ++j) {
+      const double reach = radius_ * scale(j);
+      const double step = value(j) - center(j);
+      // Only where the trust bound, not the box, limits the step.
+      if ((step > 0.0 && center(j) + reach < upper(j)) ||
+          (step < 0.0 && center(j) - reach > lower(j)))
+        usage = std::max(usage, std::abs(step) / reach);
+    }
+  };
+  for (int i = 0; i < layout_.players(); ++i) {
+    const Player& p = game_.players[i];
+    for (int k = 1; k <= K_; ++k)
+      add(z.segment(x_var(i, k), layout_.n(i)), reference_.X[i].col(k), p.state_scale, p.x_lower,
+          p.x_upper);
+    for (int k = 0; k < K_; ++k)
+      add(z.segment(u_var(i, k), layout_.m(i)), reference_.U[i].col(k), p.control_scale, p.u_lower,
+          p.u_upper);
+  }
+  return usage;
+}
+
 void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const {
   xl.setConstant(-kInf);
   xu.setConstant(kInf);
@@ -321,7 +371,27 @@ void ConvexSubproblem::initial_point(VecOut z) const {
 }
 
 double ConvexSubproblem::model_value(const Eigen::VectorXd& z) const {
-  return model_increment(z) + cost_sum_;
+  // xi and zeta as the linearised defects and rows of z's states and
+  // controls give them: the interior-point solution meets its equality rows
+  // only to its tolerance, and with a large weight w that residual, times
+  // lambda + w xi, would pass for a predicted reduction.
+  Eigen::VectorXd consistent = z;
+  Eigen::VectorXd g(constraints_);
+  constraint_values(z, g);
+  for (int i = 0; i < layout_.players(); ++i)
+    for (int k = 0; k < K_; ++k) {
+      const int n = layout_.n(i), row = dyn_row_offset_[i] + k * n;
+      // g = x_{k+1} - A x_k - B u_k - xi must equal rhs: xi += g - rhs.
+      consistent.segment(xi_var(i, k), n) += g.segment(row, n) - rhs_[i][k];
+    }
+  Eigen::VectorXd gl(constraints_), gu(constraints_), xl(variables_), xu(variables_);
+  bounds(xl, xu, gl, gu);
+  const int rows = evaluator_.inequality_rows();
+  // g = J w - zeta <= gu: the least slack is max(0, zeta + g - gu).
+  consistent.tail(rows) =
+      (z.tail(rows) + g.segment(ineq_row_offset_, rows) - gu.segment(ineq_row_offset_, rows))
+          .cwiseMax(0.0);
+  return model_increment(consistent) + cost_sum_;
 }
 
 double ConvexSubproblem::objective(const Vec& z) {
@@ -367,6 +437,10 @@ void ConvexSubproblem::gradient(const Vec& z, VecOut grad) {
 }
 
 void ConvexSubproblem::constraints(const Vec& z, VecOut g) {
+  constraint_values(z, g);
+}
+
+void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
   for (int i = 0; i < layout_.players(); ++i) {
     const int n = layout_.n(i), m = layout_.m(i);
     for (int k = 0; k < K_; ++k)
@@ -382,6 +456,7 @@ void ConvexSubproblem::constraints(const Vec& z, VecOut g) {
       for (std::size_t q = 0; q < knots.size(); ++q) {
         const int k = knots[q], off = static_cast<int>(q) * layout_.nw();
         for (int p = 0; p < layout_.players(); ++p) {
+          if (!linearised_in(b, p)) continue;
           v += Jc_[b]
                    .row(j)
                    .segment(off + layout_.x_offset(p), layout_.n(p))
@@ -421,16 +496,6 @@ GameTrajectory ConvexSubproblem::trajectory(const Eigen::VectorXd& z) const {
     for (int k = 0; k < K_; ++k) t.U[i].col(k) = z.segment(u_var(i, k), layout_.m(i));
   }
   return t;
-}
-
-std::vector<Eigen::MatrixXd> ConvexSubproblem::virtual_controls(const Eigen::VectorXd& z) const {
-  std::vector<Eigen::MatrixXd> xi;
-  for (int i = 0; i < layout_.players(); ++i) {
-    Eigen::MatrixXd v(layout_.n(i), K_);
-    for (int k = 0; k < K_; ++k) v.col(k) = z.segment(xi_var(i, k), layout_.n(i));
-    xi.push_back(std::move(v));
-  }
-  return xi;
 }
 
 Eigen::VectorXd ConvexSubproblem::slacks(const Eigen::VectorXd& z) const {

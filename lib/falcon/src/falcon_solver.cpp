@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace wolf {
 
@@ -14,6 +16,8 @@ const char* to_string(FalconStatus status) {
       return "max_iterations";
     case FalconStatus::kFailed:
       return "failed";
+    case FalconStatus::kInfeasible:
+      return "infeasible";
   }
   return "unknown";
 }
@@ -24,6 +28,17 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
+
+// A subproblem step at this fraction of the trust radius or beyond is
+// limited by the trust region (an interior-point solution stays just inside).
+constexpr double kTrustRegionBinds = 0.99;
+// A game whose penalised model stays stationary at w_max this many times
+// without the infeasibility falling is reported locally infeasible.
+constexpr int kStallsToInfeasible = 3;
+constexpr double kStall = 0.99;  // chi not falling by 1 %
+// An interior-point solution's objective is accurate to about this many times
+// its tolerance, relative to the objective's size.
+constexpr double kSubproblemAccuracy = 10.0;
 
 bool all_finite(const GameTrajectory& z) {
   for (const auto& X : z.X)
@@ -54,8 +69,11 @@ FalconSolver::Merit FalconSolver::merit(const GameTrajectory& candidate,
   std::vector<Eigen::MatrixXd> defects;
   Eigen::VectorXd h;
   evaluator_.residuals(candidate, defects, h);
-  return {J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h),
-          residual_norm(defects, h)};
+  const double chi = residual_norm(defects, h);
+  // Private rows enter the merit as the convexified game poses them: with
+  // only their owner moved (as the costs above); chi is the candidate's own.
+  evaluator_.unilateral_private_rows(candidate, reference, h);
+  return {J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h), chi};
 }
 
 FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
@@ -85,6 +103,8 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   double J_ref = reference_merit();
   double radius = s.r_init;
   DualUpdateSchedule duals;
+  double chi_at_update = std::numeric_limits<double>::infinity();
+  int stalls_at_w_max = 0;  // stationary, infeasible iterations at w_max without progress
   result.status = FalconStatus::kMaxIterations;
 
   for (int it = 1; it <= s.max_iterations; ++it) {
@@ -100,7 +120,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     rec.ipopt_status = sol.status;
     result.ipopt_iterations += sol.iterations;
 
-    bool accept = false, converged = false;
+    bool accept = false, converged = false, stationary = false, keep_reference = false;
     GameTrajectory candidate;
     if (!succeeded(sol.status)) {
       rec.event = std::string("subproblem ") + to_string(sol.status) +
@@ -116,44 +136,81 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
       if (!std::isfinite(J_new)) {
         rec.event = "non-finite merit at the candidate";
       } else {
-        rec.ratio = acceptance_ratio(rec.actual_reduction, rec.predicted_reduction, J_ref);
+        // The ratio is noise below eps_opt or the subproblem's own accuracy
+        // (its tolerance relative to the merit), whichever is coarser.
+        const double noise = std::max(
+            s.eps_opt, kSubproblemAccuracy * settings_.ipopt.tol * std::max(1.0, std::abs(J_ref)));
+        rec.ratio = acceptance_ratio(rec.actual_reduction, rec.predicted_reduction, noise);
         rec.infeasibility = m.infeasibility;  // from the residuals the merit just used
-        // SCvx* stops on the candidate before the ratio test: once the merit
-        // no longer changes, the ratio only measures the subproblem's noise.
-        converged = std::abs(rec.actual_reduction) <= s.eps_opt && rec.infeasibility <= s.eps_feas;
-        accept = converged || rec.ratio >= s.rho0;
+        rec.trust_region_usage = subproblem_.trust_region_usage(sol.x);
+        // The model, minimised inside a trust region that does not bind,
+        // predicts no reduction beyond eps_opt: the reference is stationary
+        // for the penalised game (SCvx* stops on the candidate before the
+        // ratio test: the ratio then measures only the subproblem's noise).
+        stationary =
+            rec.predicted_reduction <= s.eps_opt && rec.trust_region_usage < kTrustRegionBinds;
+        // Converged on the candidate, or on the reference when the
+        // candidate's feasibility is only the subproblem's accuracy worse.
+        const bool candidate_feasible = rec.infeasibility <= s.eps_feas;
+        converged = stationary &&
+                    (candidate_feasible || subproblem_.reference_infeasibility() <= s.eps_feas);
+        keep_reference = converged && !candidate_feasible;
+        accept = !keep_reference && (converged || rec.ratio >= s.rho0);
       }
     }
 
     if (accept) {
       if (!subproblem_.linearize(candidate)) {
-        accept = false;
+        accept = converged = false;
+        stationary = false;
         rec.event = "non-finite linearisation at the candidate";
         subproblem_.linearize(reference);
       }
     }
-    if (accept) {
-      reference = candidate;
+    if (accept) reference = candidate;
+    if (accept || keep_reference) {
       result.inequality_multipliers = subproblem_.inequality_multipliers(sol.lambda);
       if (converged) {
-        rec.accepted = true;
+        rec.accepted = accept;
         rec.wall_time_s = seconds_since(iteration_start);
         result.log.push_back(rec);
         result.iterations = it;
         result.status = FalconStatus::kConverged;
         break;
       }
-      if (duals.due(rec.actual_reduction)) {
-        update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
-                           subproblem_.reference_defects(), subproblem_.reference_inequalities(),
-                           s);
-        duals.advance(rec.actual_reduction, s);
-      }
-      J_ref = reference_merit();
+    }
+    // Stationary but infeasible: the penalty is too weak for this point (the
+    // augmented Lagrangian's inner problem is solved), so the multipliers are
+    // updated now, whatever the schedule; on an accepted step with |dJ| <
+    // delta they are updated as SCvx* does.
+    const bool update_duals = stationary || (accept && duals.due(rec.actual_reduction));
+    if (update_duals) {
+      const double chi = subproblem_.reference_infeasibility();
+      const bool progress = chi <= s.feasibility_progress * chi_at_update;
+      if (stationary && penalty.weight >= s.w_max && chi > kStall * chi_at_update)
+        ++stalls_at_w_max;
+      else
+        stalls_at_w_max = 0;
+      update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
+                         subproblem_.reference_defects(), subproblem_.reference_inequalities(), s,
+                         !progress);
+      chi_at_update = chi;
+      if (accept) duals.advance(rec.actual_reduction, s);
+    }
+    if (accept || update_duals) J_ref = reference_merit();
+    if (accept) {
       radius = updated_trust_radius(radius, rec.ratio, s);
-    } else {
+    } else if (!stationary) {
       // A rejected step (by the ratio or by a failure) shrinks the trust region.
       radius = std::max(radius / s.alpha1, s.r_min);
+    }
+    if (stalls_at_w_max >= kStallsToInfeasible) {
+      rec.accepted = accept;
+      rec.wall_time_s = seconds_since(iteration_start);
+      result.log.push_back(rec);
+      result.iterations = it;
+      result.status = FalconStatus::kInfeasible;
+      break;
     }
     rec.accepted = accept;
     rec.wall_time_s = seconds_since(iteration_start);
@@ -161,9 +218,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     result.iterations = it;
   }
   result.trajectory = reference;
-  // The subproblem is linearised at the final reference: reuse its residuals.
-  result.final_infeasibility =
-      residual_norm(subproblem_.reference_defects(), subproblem_.reference_inequalities());
+  result.final_infeasibility = evaluator_.infeasibility(reference);
   result.total_time_s = seconds_since(start);
   const bool none_accepted = std::none_of(result.log.begin(), result.log.end(),
                                           [](const IterationRecord& r) { return r.accepted; });
@@ -171,9 +226,20 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     result.message = "no step accepted; last: " + result.log.back().event +
                      " (an initial guess outside a hard constraint, e.g. |sigma| <= 1, makes "
                      "every subproblem infeasible)";
+  } else if (result.status == FalconStatus::kInfeasible) {
+    char chi[32];
+    std::snprintf(chi, sizeof chi, "%.3g", result.final_infeasibility);
+    const std::string worst = evaluator_.largest_residual(reference);
+    result.message = std::string(
+                         "locally infeasible: the penalised model is stationary at w_max with "
+                         "infeasibility ") +
+                     chi + (worst.empty() ? "" : "; largest: " + worst);
   } else if (result.status == FalconStatus::kMaxIterations) {
-    result.message = "iteration limit reached (infeasibility " +
-                     std::to_string(result.final_infeasibility) + ")";
+    char chi[32];
+    std::snprintf(chi, sizeof chi, "%.3g", result.final_infeasibility);
+    const std::string worst = evaluator_.largest_residual(reference);
+    result.message = std::string("iteration limit reached (infeasibility ") + chi +
+                     (worst.empty() ? "" : "; largest: " + worst) + ")";
   }
   return result;
 }

@@ -1,6 +1,8 @@
 #include "wolf/falcon/game_evaluator.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <optional>
 
 #include "wolf/falcon/scvx.hpp"
 
@@ -155,10 +157,11 @@ void GameEvaluator::block_value(const InequalityBlock& b, const GameTrajectory& 
   }
   if (b.kind == InequalityBlock::Kind::kIntegral) {
     integral(b, z, c, nullptr);
-    return;
+  } else {
+    z.stage_vector(game_.layout, b.knot, w_);
+    game_.constraints[b.constraint].function->value(game_.time(b.knot), w_, c);
   }
-  z.stage_vector(game_.layout, b.knot, w_);
-  game_.constraints[b.constraint].function->value(game_.time(b.knot), w_, c);
+  c.array() += game_.constraint_backoff;
 }
 
 void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c,
@@ -169,12 +172,13 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
   }
   if (b.kind == InequalityBlock::Kind::kIntegral) {
     integral(b, z, c, &J);
-    return;
+  } else {
+    z.stage_vector(game_.layout, b.knot, w_);
+    const auto& f = *game_.constraints[b.constraint].function;
+    f.value(game_.time(b.knot), w_, c);
+    f.jacobian(game_.time(b.knot), w_, J);
   }
-  z.stage_vector(game_.layout, b.knot, w_);
-  const auto& f = *game_.constraints[b.constraint].function;
-  f.value(game_.time(b.knot), w_, c);
-  f.jacobian(game_.time(b.knot), w_, J);
+  c.array() += game_.constraint_backoff;
 }
 
 // Increment of y' = max(0, c)^3 over [t_k, t_k+1], minus eps (so the row
@@ -249,6 +253,61 @@ void GameEvaluator::residuals(const GameTrajectory& z, std::vector<Eigen::Matrix
   }
   h.resize(rows_);
   for (const auto& b : blocks_) block_value(b, z, h.segment(b.first_row, b.dim));
+}
+
+void GameEvaluator::unilateral_private_rows(const GameTrajectory& candidate,
+                                            const GameTrajectory& reference, Eigen::VectorXd& h) {
+  GameTrajectory mixed;
+  for (const auto& b : blocks_) {
+    const std::optional<int>& owner = game_.constraints[b.constraint].owner;
+    if (!owner) continue;
+    if (mixed.X.empty()) mixed = reference;
+    const auto i = static_cast<std::size_t>(*owner);
+    mixed.X[i] = candidate.X[i];
+    mixed.U[i] = candidate.U[i];
+    block_value(b, mixed, h.segment(b.first_row, b.dim));
+    mixed.X[i] = reference.X[i];
+    mixed.U[i] = reference.U[i];
+  }
+}
+
+std::string GameEvaluator::largest_residual(const GameTrajectory& z) {
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  residuals(z, defects, h);
+  double worst = 0.0;
+  std::string where;
+  for (std::size_t i = 0; i < defects.size(); ++i)
+    for (Eigen::Index k = 0; k < defects[i].cols(); ++k)
+      if (const double v = defects[i].col(k).norm(); v > worst) {
+        Eigen::Index j = 0;
+        defects[i].col(k).cwiseAbs().maxCoeff(&j);
+        worst = v;
+        where = "dynamics of " + game_.players[i].name + " at knot " + std::to_string(k + 1) +
+                ", mostly " +
+                game_.players[i].model->state_layout().column_names()[static_cast<std::size_t>(j)];
+      }
+  for (const auto& b : blocks_) {
+    const double v = h.segment(b.first_row, b.dim).cwiseMax(0.0).norm();
+    if (v <= worst) continue;
+    worst = v;
+    where = game_.constraints[b.constraint].name;
+    switch (b.kind) {
+      case InequalityBlock::Kind::kNode:
+        where += " at knot " + std::to_string(b.knot);
+        break;
+      case InequalityBlock::Kind::kAccumulator:
+        where += " between knots " + std::to_string(b.knot) + " and " + std::to_string(b.knot + 1);
+        break;
+      case InequalityBlock::Kind::kIntegral:
+        where += " over the horizon";
+        break;
+    }
+  }
+  if (where.empty()) return where;
+  char value[32];
+  std::snprintf(value, sizeof value, " (%.3g)", worst);
+  return where + value;
 }
 
 double GameEvaluator::infeasibility(const GameTrajectory& z) {

@@ -5,9 +5,13 @@
 
 namespace wolf {
 
-double acceptance_ratio(double actual_reduction, double predicted_reduction, double scale) {
-  // Below roundoff of the merit the ratio carries no information.
-  if (std::abs(predicted_reduction) <= 1e-13 * std::max(1.0, std::abs(scale))) return 1.0;
+double acceptance_ratio(double actual_reduction, double predicted_reduction, double noise) {
+  // A prediction within the noise (below it, or negative: the convex
+  // subproblem, started at the reference, returned no better a point within
+  // its accuracy) carries no information: the step is judged by whether the
+  // merit rose beyond the noise.
+  if (predicted_reduction <= noise)
+    return actual_reduction >= -noise ? 1.0 : actual_reduction / noise;
   return actual_reduction / predicted_reduction;
 }
 
@@ -19,10 +23,11 @@ double updated_trust_radius(double radius, double rho, const ScvxSettings& s) {
 
 void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu, double& w,
                         const std::vector<Eigen::MatrixXd>& defects,
-                        const Eigen::VectorXd& inequalities, const ScvxSettings& s) {
+                        const Eigen::VectorXd& inequalities, const ScvxSettings& s,
+                        bool grow_weight) {
   for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] += w * defects[i];
   mu = (mu + w * inequalities).cwiseMax(0.0);
-  w = std::min(s.beta * w, s.w_max);
+  if (grow_weight) w = std::min(s.beta * w, s.w_max);
 }
 
 double residual_norm(const std::vector<Eigen::MatrixXd>& defects,

@@ -22,6 +22,7 @@ void Game::finalize() {
   constexpr double inf = std::numeric_limits<double>::infinity();
   if (players.empty()) throw std::invalid_argument("a game needs at least one player");
   if (intervals < 1 || !(dt_s > 0.0)) throw std::invalid_argument("horizon must be positive");
+  if (!(constraint_backoff >= 0.0)) throw std::invalid_argument("constraint back-off must be >= 0");
   for (auto& p : players) {
     const int n = p.model->state_dim(), m = p.model->control_dim();
     if (p.x0.size() != n) throw std::invalid_argument(p.name + ": x0 has wrong size");

@@ -494,6 +494,8 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     s.gamma = r.number("gamma", s.gamma, in_half_open(0.0, 1.0));
     s.w_init = r.number("w_init", s.w_init, positive());
     s.w_max = r.number("w_max", s.w_max, positive());
+    s.feasibility_progress =
+        r.number("feasibility_progress", s.feasibility_progress, in_range(0.0, 1.0));
     s.r_init = r.number("r_init", s.r_init, positive());
     s.r_min = r.number("r_min", s.r_min, positive());
     s.r_max = r.number("r_max", s.r_max, positive());
@@ -521,6 +523,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     rh.step_certificate =
         r.choice("nash_certificate", {"off", "every_step"}, "off") == "every_step";
     if (r.has("w_init")) rh.w_init = r.number("w_init", 0.0, positive());
+    rh.iteration_log = r.boolean("iteration_log", rh.iteration_log);
     r.finish();
   }
   {

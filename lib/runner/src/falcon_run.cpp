@@ -40,7 +40,7 @@ std::string solver_summary(const FalconResult& r, const std::vector<NashGap>& ga
 RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                      const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  const PreparedGame prepared = prepare_game(scenario);
+  const PreparedGame prepared = prepare_game(scenario, &config);
   const BuiltScenario& built = prepared.built;
   const Game& game = prepared.game;
   const SpaceGameModels& models = prepared.models;

@@ -11,6 +11,8 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
   p.game = build_game(
       scenario, p.built,
       tubes ? tube_augmentation(scenario, p.built, *config, *tubes) : PlayerAugmentation{});
+  // A plan converged to eps_feas keeps every row as written.
+  if (config) p.game.constraint_backoff = config->falcon.scvx.eps_feas;
   p.models = make_space_game_models(scenario, p.built, p.game.layout);
   add_space_game_terms(scenario, p.models, p.game);
   p.game.finalize();

@@ -87,7 +87,8 @@ struct StepRecord {
   FalconStatus status;
   double infeasibility;  // of the plan the solver returned
   bool fallback;
-  double nash_gap;  // largest relative Nash gap of the players; NaN when not certified
+  double nash_gap;      // largest relative Nash gap of the players; NaN when not certified
+  std::string message;  // FALCON's, when the step did not converge
 };
 
 // Wall times and SCP iteration counts of the steps, for their statistics.
@@ -120,7 +121,7 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.write_matrix("/solver/steps", m);
   h5.set_attribute("/solver/steps", "columns", columns);
   h5.set_attribute("/solver/steps", "status_names",
-                   std::vector<std::string>{"converged", "max_iterations", "failed"});
+                   std::vector<std::string>{"converged", "max_iterations", "failed", "infeasible"});
   h5.create_group("/solver/summary");
   h5.set_attribute("/solver/summary", "steps", static_cast<std::int64_t>(steps.size()));
   h5.set_attribute("/solver/summary", "median_step_time_s", percentile(times, 0.5));
@@ -242,7 +243,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const char* mode = robust ? "wolf" : "falcon-rh";
   // The scenario's game serves the metrics, the accounting and the truth's
   // coupled states; WOLF plans on its tube game.
-  const PreparedGame nominal = prepare_game(scenario);
+  const PreparedGame nominal = prepare_game(scenario, &config);
   TubeGame tube_game;
   const PreparedGame planning =
       robust ? prepare_game(scenario, &config, &tube_game) : PreparedGame{};
@@ -268,6 +269,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   Eigen::VectorXd worst_utilisation =
       Eigen::VectorXd::Zero(static_cast<Eigen::Index>(built.agents.size()));
   std::vector<StepRecord> steps;
+  std::vector<IterationRecord> step_iterations;  // with receding_horizon.iteration_log
+  std::vector<int> step_of_iteration;
   GameTrajectory previous;
   for (int k0 = 0; k0 < base.intervals; k0 += replan) {
     const auto step_start = std::chrono::steady_clock::now();
@@ -310,10 +313,16 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
         previous.X.empty() ? zero_control_rollout(game) : shifted_plan(previous, replan, game);
     FalconSolver solver(game, settings);
     const FalconResult result = solver.solve(guess);
-    // A step whose solve fails flies the previous plan, shifted; one that
-    // stops at the iteration limit flies its last iterate (the SCP's best
-    // compromise, e.g. when a budget can no longer be met in full).
-    const bool fallback = result.status == FalconStatus::kFailed && !previous.X.empty();
+    // A step flies its plan when FALCON converged, or stopped at the
+    // iteration limit on an iterate that meets the dynamics and every
+    // (tightened) constraint to eps_feas. Otherwise (failed, infeasible, or an
+    // infeasible last iterate) the fallback flies: the warm start, i.e. the
+    // previous plan shifted and rolled out from the measured state (at the
+    // first step the zero-control rollout).
+    const bool plan_feasible = result.status == FalconStatus::kConverged ||
+                               (result.status == FalconStatus::kMaxIterations &&
+                                result.final_infeasibility <= settings.scvx.eps_feas);
+    const bool fallback = !plan_feasible;
     const GameTrajectory plan = fallback ? guess : result.trajectory;
     const double solve_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
@@ -324,8 +333,14 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       for (const NashGap& g : nash_certificate(evaluator, plan, certificate_options(config.falcon)))
         nash_gap = std::max(nash_gap, g.relative_gap);
     }
+    if (rh.iteration_log)
+      for (const IterationRecord& it : result.log) {
+        step_iterations.push_back(it);
+        step_of_iteration.push_back(static_cast<int>(steps.size()));
+      }
     steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, solve_time_s,
-                     result.status, result.final_infeasibility, fallback, nash_gap});
+                     result.status, result.final_infeasibility, fallback, nash_gap,
+                     result.message});
 
     const int fly_intervals = std::min(replan, game.intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
@@ -370,6 +385,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
+    if (rh.iteration_log)
+      write_iteration_log(h5, "/solver/step_iterations", step_iterations, step_of_iteration);
     metrics_summary = write_run_metrics(h5, scenario, nominal, truth, truth_states);
     if (tubes)
       metrics_summary += write_tube_metrics(h5, built, truth, utilisation, worst_utilisation,
@@ -384,9 +401,16 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                 mode, steps.size(), rh.horizon_s, rh.replan_interval_s,
                 percentile(stats.iterations, 0.5), percentile(stats.times, 0.5),
                 percentile(stats.times, 0.9), stats.fallbacks);
+  std::string unconverged;
+  for (const StepRecord& s : steps) {
+    if (s.status == FalconStatus::kConverged) continue;
+    char head[80];
+    std::snprintf(head, sizeof head, "  step at t = %.0f s: %s: ", s.t_s, to_string(s.status));
+    unconverged += head + s.message + (s.fallback ? " (fallback flown)" : "") + "\n";
+  }
   const std::string summary = "scenario " + scenario.name + " (mode " + mode + ")\n" + line +
-                              truth_summary(built, truth) + metrics_summary + "wrote " +
-                              options.output_path + "\n";
+                              unconverged + truth_summary(built, truth) + metrics_summary +
+                              "wrote " + options.output_path + "\n";
   return {summary, wall_time_s};
 }
 

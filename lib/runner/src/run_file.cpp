@@ -83,25 +83,7 @@ void write_multipliers(Hdf5Writer& h5, const FalconRecord& f, bool shared,
 
 void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   const FalconResult& r = *f.result;
-  const std::vector<std::string> columns = {
-      "iteration",           "merit",        "actual_reduction",
-      "predicted_reduction", "ratio",        "trust_radius",
-      "infeasibility",       "accepted",     "penalty_weight",
-      "ipopt_iterations",    "ipopt_status", "wall_time_s"};
-  Eigen::MatrixXd log(static_cast<Eigen::Index>(r.log.size()), columns.size());
-  for (std::size_t j = 0; j < r.log.size(); ++j) {
-    const IterationRecord& it = r.log[j];
-    log.row(static_cast<Eigen::Index>(j)) << it.iteration, it.merit, it.actual_reduction,
-        it.predicted_reduction, it.ratio, it.trust_radius, it.infeasibility,
-        it.accepted ? 1.0 : 0.0, it.penalty_weight, it.ipopt_iterations,
-        static_cast<double>(it.ipopt_status), it.wall_time_s;
-  }
-  h5.write_matrix("/solver/iterations", log);
-  h5.set_attribute("/solver/iterations", "columns", columns);
-  std::vector<std::string> status_names;
-  for (int s = 0; s <= static_cast<int>(NlpStatus::kInternalError); ++s)
-    status_names.push_back(to_string(static_cast<NlpStatus>(s)));
-  h5.set_attribute("/solver/iterations", "ipopt_status_names", status_names);
+  write_iteration_log(h5, "/solver/iterations", r.log);
 
   h5.create_group("/solver/summary");
   h5.set_attribute("/solver/summary", "status", std::string(to_string(r.status)));
@@ -136,6 +118,34 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
 }
 
 }  // namespace
+
+void write_iteration_log(Hdf5Writer& h5, const std::string& path,
+                         const std::vector<IterationRecord>& log, const std::vector<int>& steps) {
+  std::vector<std::string> columns = {
+      "iteration",  "merit",          "actual_reduction",   "predicted_reduction",
+      "ratio",      "trust_radius",   "trust_region_usage", "infeasibility",
+      "accepted",   "penalty_weight", "ipopt_iterations",   "ipopt_status",
+      "wall_time_s"};
+  const bool with_steps = !steps.empty();
+  if (with_steps) columns.insert(columns.begin(), "step");
+  const int first = with_steps ? 1 : 0;
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(log.size()), columns.size());
+  for (std::size_t j = 0; j < log.size(); ++j) {
+    const IterationRecord& it = log[j];
+    const auto row = static_cast<Eigen::Index>(j);
+    if (with_steps) m(row, 0) = steps[j];
+    m.row(row).tail(columns.size() - first) << it.iteration, it.merit, it.actual_reduction,
+        it.predicted_reduction, it.ratio, it.trust_radius, it.trust_region_usage, it.infeasibility,
+        it.accepted ? 1.0 : 0.0, it.penalty_weight, it.ipopt_iterations,
+        static_cast<double>(it.ipopt_status), it.wall_time_s;
+  }
+  h5.write_matrix(path, m);
+  h5.set_attribute(path, "columns", columns);
+  std::vector<std::string> status_names;
+  for (int s = 0; s <= static_cast<int>(NlpStatus::kInternalError); ++s)
+    status_names.push_back(to_string(static_cast<NlpStatus>(s)));
+  h5.set_attribute(path, "ipopt_status_names", status_names);
+}
 
 void write_run_file(const std::string& path, const RunRecord& rec) {
   AtomicOutputPath output(path);

@@ -6,6 +6,8 @@
 //        + lambda' xi + (w/2)|xi|^2 + mu' zeta + (w/2)|zeta|^2  (AL penalty)
 //   s.t. x_{k+1} = F + A (x_k - xbar_k) + B (u_k - ubar_k) + xi_k   (dynamics)
 //        cbar + J (w_k - wbar_k) <= zeta, zeta >= 0       (nonconvex rows)
+//        (a private row of player i: J in player i's variables only, the
+//         others held at the reference)
 //        |u_block| <= max, |x_block| <= max                (kept hard)
 //        box bounds, |x - xbar|_j <= r scale_j (trust region on states)
 //
@@ -13,8 +15,11 @@
 // with the others held at the reference; its own-block Hessian at each knot
 // is made PSD by adding max(-lambda_min, 0) I, plus the convex part of the
 // penalised rows' curvature (add_row_curvature). The unique minimiser is the
-// variational equilibrium of the convexified sub-game (one multiplier per
-// shared row for all players).
+// variational equilibrium of the convexified sub-game: one multiplier per
+// shared row for all players; a private row of player i is linearised in
+// player i's variables only and its curvature enters player i's block only,
+// so its multiplier appears in player i's stationarity alone (the generalized
+// Nash KKT conditions at a fixed point, as the Nash certificate poses them).
 //
 // Variables: per player i and knot k < K the block [x_ik, u_ik, xi_ik], then
 // x_iK; after all players, one slack zeta per inequality row.
@@ -52,13 +57,16 @@ class ConvexSubproblem final : public SparseNlp {
   double reference_cost_sum() const { return cost_sum_; }
   const std::vector<Eigen::MatrixXd>& reference_defects() const { return defects_; }
   const Eigen::VectorXd& reference_inequalities() const { return cbar_; }
+  double reference_infeasibility() const;  // chi at the reference
 
   // Reading a solution vector.
   GameTrajectory trajectory(const Eigen::VectorXd& z) const;
-  std::vector<Eigen::MatrixXd> virtual_controls(const Eigen::VectorXd& z) const;  // xi
-  Eigen::VectorXd slacks(const Eigen::VectorXd& z) const;                         // zeta
+  Eigen::VectorXd slacks(const Eigen::VectorXd& z) const;  // zeta
   // Model value L(z) = sum_i Jhat_i + P(xi, zeta).
   double model_value(const Eigen::VectorXd& z) const;
+  // Largest |z_j - zbar_j| / (r scale_j) over the states and controls whose
+  // trust bound is tighter than their box: 1 where the trust region binds.
+  double trust_region_usage(const Eigen::VectorXd& z) const;
   // Multipliers of the inequality rows in a solver's multiplier vector.
   Eigen::VectorXd inequality_multipliers(const Eigen::VectorXd& lambda) const;
 
@@ -85,11 +93,15 @@ class ConvexSubproblem final : public SparseNlp {
   int xi_var(int i, int k) const { return u_var(i, k) + layout_.m(i); }
   int zeta_var(int row) const { return zeta_offset_ + row; }
   double model_increment(const Vec& z) const;  // L(z) - sum_i J_i(reference)
+  void constraint_values(const Vec& z, VecOut g) const;
   void trust_box(const Vec& center, const Vec& scale, const Vec& lower, const Vec& upper, VecOut lo,
                  VecOut hi) const;
   // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K).
   Eigen::VectorXd step(const Vec& z, int i, int k) const;
   int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
+  // Whether inequality block b is linearised in player p's variables (every
+  // player for a shared constraint, the owner only for a private one).
+  bool linearised_in(std::size_t b, int p) const { return block_players_[b][p]; }
   void add_row_curvature();
   // Emits every Jacobian entry (row, col, value) in the pattern's order.
   template <class Emit>
@@ -106,6 +118,7 @@ class ConvexSubproblem final : public SparseNlp {
   int variables_ = 0, constraints_ = 0;
   std::vector<ConvexRow> convex_rows_;
   std::vector<std::vector<std::vector<int>>> convex_rows_at_;  // [player][knot] -> rows
+  std::vector<std::vector<bool>> block_players_;               // [block][player]
   SparsityPattern jacobian_pattern_, hessian_pattern_;
 
   // Linearisation at the reference.

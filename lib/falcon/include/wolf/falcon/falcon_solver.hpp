@@ -6,8 +6,9 @@
 //
 // Merit (SCvx* J, adapted to a game): sum_i J_i(z_i, zbar_-i) + P(g(z), h(z)),
 // i.e. each player's cost when only that player moves, plus the penalty of the
-// nonlinear dynamics defects g and inequality rows h. The model L is the same
-// with the convexified costs and the linearised defects (xi, zeta).
+// nonlinear dynamics defects g and inequality rows h (a private row of player
+// i, too, read with only player i moved). The model L is the same with the
+// convexified costs and the linearised defects (xi, zeta).
 //
 // Failures (an Ipopt failure, a non-finite linearisation) never abort: the
 // step is rejected, the trust region shrinks, the event is logged.
@@ -36,6 +37,7 @@ struct IterationRecord {
   double ratio = 0.0;                // rho
   double trust_radius = 0.0;         // r used in this iteration
   double infeasibility = 0.0;        // chi of the candidate
+  double trust_region_usage = 0.0;   // ConvexSubproblem::trust_region_usage of the candidate
   bool accepted = false;
   double penalty_weight = 0.0;  // w used in this iteration
   int ipopt_iterations = 0;
@@ -44,7 +46,9 @@ struct IterationRecord {
   std::string event;  // why a step was rejected, if not by the ratio
 };
 
-enum class FalconStatus { kConverged, kMaxIterations, kFailed };
+// kInfeasible: the penalised model stayed stationary at w_max without the
+// infeasibility falling (e.g. a budget below what any plan can keep).
+enum class FalconStatus { kConverged, kMaxIterations, kFailed, kInfeasible };
 const char* to_string(FalconStatus status);
 
 struct FalconResult {

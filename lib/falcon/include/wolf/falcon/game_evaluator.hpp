@@ -5,6 +5,7 @@
 // accumulator increments). Shared by the SCP linearisation, the merit
 // function and the Nash certificate, so all three see the same numbers.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "wolf/dynamics/rk4.hpp"
@@ -59,6 +60,16 @@ class GameEvaluator {
                  Eigen::VectorXd& h);
   // |[g; h+]|_2 of those residuals (SCvx* chi).
   double infeasibility(const GameTrajectory& z);
+  // Which residual of `z` is largest: "dynamics of PLAYER at knot k" or
+  // "CONSTRAINT at knot k" / "between knots k and k+1" / "over the horizon",
+  // with its value; empty when every residual is zero.
+  std::string largest_residual(const GameTrajectory& z);
+  // Overwrites the rows of private constraints in h (laid out as residuals)
+  // with their values when only the owner moves: the owner's trajectory from
+  // `candidate`, the other players' from `reference` (the unilateral reading
+  // FALCON's merit and its convexified private rows take).
+  void unilateral_private_rows(const GameTrajectory& candidate, const GameTrajectory& reference,
+                               Eigen::VectorXd& h);
 
  private:
   void accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);

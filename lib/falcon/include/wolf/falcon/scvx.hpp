@@ -23,13 +23,29 @@ struct ScvxSettings {
   double r_init = 0.1;
   double r_min = 1e-8;
   double r_max = 10.0;
-  double eps_opt = 1e-5;   // stop when |dJ| <= eps_opt ...
-  double eps_feas = 1e-5;  // ... and chi <= eps_feas
+  // Stop on a candidate with chi <= eps_feas whose convex model, minimised
+  // with the trust region not binding, predicts a merit reduction of at most
+  // eps_opt: the reference is then stationary for the model (a first-order
+  // stationarity measure of the penalised game, not a step made small by a
+  // collapsed trust region).
+  // An equilibrium's Nash gap is about |multiplier| x chi: tighten eps_feas
+  // for certified gaps far below the costs' scale (configs/ground_truth.yaml).
+  double eps_opt = 1e-5;
+  double eps_feas = 1e-5;
+  // The penalty weight grows on a multiplier update only while the
+  // infeasibility chi did not fall below feasibility_progress times its
+  // value at the previous update (0: on every update, SCvx*'s schedule; 0.75
+  // is FALCON's). On strongly coupled games growing it while the
+  // multipliers converge makes (w/2)|g|^2 of second-order defects dominate
+  // the merit and the trust region collapse (configs/space_games.yaml).
+  double feasibility_progress = 0.0;
   int max_iterations = 100;
 };
 
-// rho = dJ / dL; 1 when the predicted reduction vanishes (nothing left to gain).
-double acceptance_ratio(double actual_reduction, double predicted_reduction, double scale);
+// rho = dJ / dL. A predicted reduction at or below `noise` (eps_opt) carries
+// no information: rho = 1 unless the merit rose by more than the noise (then
+// dJ / noise < -1, a rejection).
+double acceptance_ratio(double actual_reduction, double predicted_reduction, double noise);
 
 // r / alpha1 (not below r_min) when rho < rho1; alpha2 r (not above r_max) when rho >= rho2.
 double updated_trust_radius(double radius, double rho, const ScvxSettings& s);
@@ -51,10 +67,12 @@ class DualUpdateSchedule {
   bool first_ = true;
 };
 
-// lambda += w g; mu = max(0, mu + w h); w = min(beta w, w_max).
+// lambda += w g; mu = max(0, mu + w h); then, when grow_weight,
+// w = min(beta w, w_max).
 void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu, double& w,
                         const std::vector<Eigen::MatrixXd>& defects,
-                        const Eigen::VectorXd& inequalities, const ScvxSettings& s);
+                        const Eigen::VectorXd& inequalities, const ScvxSettings& s,
+                        bool grow_weight = true);
 
 // chi = |[g; h+]|_2 over all dynamics defects and inequality rows.
 double residual_norm(const std::vector<Eigen::MatrixXd>& defects,

@@ -112,6 +112,11 @@ struct Game {
   double dt_s = 0.0;
   double t0_s = 0.0;
   double continuous_time_eps = 1e-3;  // bound on each interval's accumulator increment
+  // Every row at a knot and every integral row is planned this far inside
+  // its bound (c + backoff <= 0): a plan that meets its rows to the solver's
+  // feasibility tolerance (set it to eps_feas) then keeps the constraints as
+  // written.
+  double constraint_backoff = 0.0;
   // RK4 sub-steps per interval for the accumulator quadrature: a close pass
   // between knots is seen only if the quadrature samples it.
   int continuous_time_substeps = 4;

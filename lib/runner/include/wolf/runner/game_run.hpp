@@ -22,7 +22,9 @@ struct PreparedGame {
   SpaceGameModels models;
 };
 
-// The scenario's game; with `tubes`, WOLF's planning game (tube_game.hpp).
+// The scenario's game; with `config`, planned falcon.eps_feas inside every
+// row's bound (Game::constraint_backoff); with `tubes` too, WOLF's planning
+// game (tube_game.hpp).
 PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config = nullptr,
                           TubeGame* tubes = nullptr);
 

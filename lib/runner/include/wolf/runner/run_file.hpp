@@ -38,4 +38,11 @@ struct RunRecord {
 
 void write_run_file(const std::string& path, const RunRecord& record);
 
+// FALCON's iteration log at `path` (one row per SCP iteration; attribute
+// `columns`); with `steps` (one per record) a leading column naming the
+// receding-horizon step of each iteration.
+void write_iteration_log(Hdf5Writer& h5, const std::string& path,
+                         const std::vector<IterationRecord>& log,
+                         const std::vector<int>& steps = {});
+
 }  // namespace wolf
