@@ -9,6 +9,7 @@
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/game/jamming.hpp"
+#include "wolf/game/keep_out.hpp"
 #include "wolf/game/sun_blocking.hpp"
 #include "wolf/runner/space_games.hpp"
 
@@ -40,6 +41,57 @@ Eigen::Vector3d pointing_mrp(const ChiefOrbit& chief, double t, const Eigen::Vec
   const double angle = std::acos(std::clamp(v_N.x(), -1.0, 1.0));
   if (axis.norm() < 1e-12) return Eigen::Vector3d::Zero();
   return mrp::from_axis_angle(axis.normalized(), angle);
+}
+
+// A term's value, gradient and Hessian (as FALCON takes them) are finite.
+void expect_finite_term(const CostTerm& term, double t, const Eigen::VectorXd& w,
+                        const std::string& where) {
+  Eigen::VectorXd g(w.size());
+  Eigen::MatrixXd H(w.size(), w.size());
+  term.stage_gradient(t, w, g);
+  term.stage_hessian(t, w, H);
+  EXPECT_TRUE(std::isfinite(term.stage_value(t, w))) << where;
+  EXPECT_TRUE(g.allFinite()) << where;
+  EXPECT_TRUE(H.allFinite()) << where;
+}
+
+void expect_finite_row(const ConstraintFunction& row, double t, const Eigen::VectorXd& w,
+                       const std::string& where) {
+  Eigen::VectorXd c(row.dim());
+  Eigen::MatrixXd J(row.dim(), w.size());
+  row.value(t, w, c);
+  row.jacobian(t, w, J);
+  EXPECT_TRUE(c.allFinite()) << where;
+  EXPECT_TRUE(J.allFinite()) << where;
+}
+
+// Stage vectors far outside what a game flies: separations up to 1e9 m,
+// MRPs up to 1e3 (a body near 360 deg), thrusts up to 1e6 N, body rates up
+// to 1e6 rad/s, around a base vector.
+std::vector<std::pair<std::string, Eigen::VectorXd>> extreme_stages(const Eigen::VectorXd& base,
+                                                                    int x_other, int x_self,
+                                                                    int u_self) {
+  std::vector<std::pair<std::string, Eigen::VectorXd>> out;
+  const Eigen::Vector3d dirs[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d(0.3, -1.0, 0.2)};
+  for (double d : {33.0, 100.0, 1e3, 1e6, 1e9})
+    for (const auto& dir : dirs) {
+      Eigen::VectorXd w = base;
+      w.segment<3>(x_other) += d * dir.normalized();
+      out.emplace_back("offset " + std::to_string(d) + " m", w);
+    }
+  for (double s : {0.999, 2.0, 1e3}) {
+    Eigen::VectorXd w = base;
+    w.segment<3>(x_self + 6) = s * Eigen::Vector3d(1.0, -2.0, 0.5).normalized();
+    w.segment<3>(x_other + 6) = -s * Eigen::Vector3d::UnitZ();
+    out.emplace_back("|sigma| " + std::to_string(s), w);
+  }
+  for (double f : {1e-12, 1.0, 1e6}) {
+    Eigen::VectorXd w = base;
+    w.segment<3>(u_self) = f * Eigen::Vector3d(0.6, 0.0, -0.8);
+    w.segment<3>(x_self + 9) = 1e6 * Eigen::Vector3d::UnitY();
+    out.emplace_back("thrust " + std::to_string(f) + " N", w);
+  }
+  return out;
 }
 
 TEST(Geometry, EarthShadowIsTheAntiSunCylinder) {
@@ -189,6 +241,18 @@ TEST_F(JammingFixture, DetectionIntensityIntegratesTheRate) {
   EXPECT_NEAR(r.coupled(r.t_s.size() - 1, 0), simpson, 1e-7 * simpson);
 }
 
+TEST_F(JammingFixture, TermsAreFiniteToSecondOrderAtExtremeGeometry) {
+  auto model = std::make_shared<JammingModel>(layout_, chief_, station_, params_);
+  const AutoDiffStageCost<SinrStage> sinr(SinrStage{model}, 1.0);
+  const AutoDiffConstraint<DetectionRate> rate(DetectionRate{model});
+  const double t = 100.0;
+  const Eigen::VectorXd base = stage(t, Eigen::Vector3d(-150.0, 250.0, 20.0));
+  for (const auto& [where, w] : extreme_stages(base, 12, 0, 24 + 6)) {
+    expect_finite_term(sinr, t, w, where);
+    expect_finite_row(rate, t, w, where);
+  }
+}
+
 class SunBlockingFixture : public ::testing::Test {
  protected:
   SunBlockingFixture()
@@ -263,6 +327,31 @@ TEST_F(SunBlockingFixture, PowerClosedFormWithoutOcclusion) {
   const double p_gen = 0.3 * 1361.0 * h1 * 1.0 * 2.0;
   EXPECT_NEAR(q.p_gen_W, p_gen, 1e-6);
   EXPECT_NEAR(q.p_net_W, p_gen - 150.0, 1e-6);  // no thrust: no thrust power
+}
+
+// Every sun-blocking term to second order far from the umbra: the
+// occlusion's sigmoids overflowed in their derivatives with the blocker 33 m
+// or more off the Sun line (the open-loop game's initial guess then had a
+// non-finite linearisation).
+TEST_F(SunBlockingFixture, TermsAreFiniteToSecondOrderAtExtremeGeometry) {
+  auto model = std::make_shared<SunBlockingModel>(layout_, chief_, params_);
+  const AutoDiffStageCost<NetPowerStage> power(NetPowerStage{model}, 1.0);
+  BatterySpec battery;
+  battery.capacity_J = 1e5;
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const KeepOutConstraint keep_out(layout_, 0, 0, 1, 0, 3, 5.0);
+  const double t = 50.0;
+  const Eigen::VectorXd base = stage(t, 20.0 * sun_H(t));
+  for (const auto& [where, w] : extreme_stages(base, 0, 12, 30)) {
+    expect_finite_term(power, t, w, where);
+    expect_finite_row(keep_out, t, w, where);
+    for (double E : {0.0, 1e-300, 5e4, 1e5, 1e300}) {
+      Eigen::VectorXd ydot(1);
+      energy.rate(t, {w.head(12), w.segment(12, 12)}, {w.segment(24, 6), w.segment(30, 6)},
+                  Eigen::VectorXd::Constant(1, E), ydot);
+      EXPECT_TRUE(ydot.allFinite()) << where << ", E = " << E;
+    }
+  }
 }
 
 TEST_F(SunBlockingFixture, OcclusionDerivativesAreSmoothAtTheUmbraEdge) {

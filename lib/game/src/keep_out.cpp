@@ -18,12 +18,12 @@ KeepOutConstraint::KeepOutConstraint(const JointLayout& layout, int player_a, in
 }
 
 void KeepOutConstraint::value(double, const VecRef& w, VecOut c) const {
-  c(0) = radius_m_ - (w.segment(index_a_, dim_) - w.segment(index_b_, dim_)).norm();
+  c(0) = radius_m_ - (w.segment(index_a_, dim_) - w.segment(index_b_, dim_)).stableNorm();
 }
 
 void KeepOutConstraint::jacobian(double, const VecRef& w, MatOut J) const {
   const Eigen::VectorXd d = w.segment(index_a_, dim_) - w.segment(index_b_, dim_);
-  const double r = std::max(d.norm(), 1e-12);
+  const double r = std::max(d.stableNorm(), 1e-12);
   J.setZero();
   J.block(0, index_a_, 1, dim_) = -d.transpose() / r;
   J.block(0, index_b_, 1, dim_) = d.transpose() / r;

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "wolf/game/smooth.hpp"
+
 namespace wolf {
 namespace {
 
@@ -114,9 +116,9 @@ void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
   for (std::size_t r = 0; r < bounds_.size(); ++r) {
     const NormBound& b = bounds_[r];
     const double eps = 1e-3 * b.max;
-    const double u2 = w.segment(tube_.u_offset + b.offset, b.size).squaredNorm();
+    const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
     c(static_cast<Eigen::Index>(r)) =
-        std::sqrt(u2 + eps * eps) + du.segment(b.offset, b.size).norm() - b.max;
+        smooth_magnitude(u, eps) + du.segment(b.offset, b.size).norm() - b.max;
   }
 }
 
@@ -134,8 +136,7 @@ void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
     const auto row = static_cast<Eigen::Index>(r);
     const double eps = 1e-3 * b.max;
     const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
-    J.block(row, tube_.u_offset + b.offset, 1, b.size) =
-        u.transpose() / std::sqrt(u.squaredNorm() + eps * eps);
+    J.block(row, tube_.u_offset + b.offset, 1, b.size) = u.transpose() / smooth_magnitude(u, eps);
     const Eigen::VectorXd du_b = du.segment(b.offset, b.size);
     const double norm = du_b.norm();
     if (norm == 0.0) continue;

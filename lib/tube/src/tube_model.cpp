@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "wolf/game/smooth.hpp"
+
 namespace wolf {
 namespace {
 
@@ -243,7 +245,7 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
     const double eps = kSmoothing * block.max;
     const Eigen::VectorXd u = u_star.segment(block.offset, block.size);
     const Eigen::VectorXd du_b = du.segment(block.offset, block.size);
-    const double u_norm = std::sqrt(u.squaredNorm() + eps * eps), du_norm = du_b.norm();
+    const double u_norm = smooth_magnitude(u, eps), du_norm = du_b.norm();
     a(row) = u_norm + du_norm;
     if (!J) continue;
     J->block(row, nz + block.offset, 1, block.size) = u.transpose() / u_norm;

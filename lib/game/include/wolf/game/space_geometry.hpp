@@ -13,6 +13,7 @@
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/mrp.hpp"
+#include "wolf/game/smooth.hpp"
 
 namespace wolf {
 
@@ -41,33 +42,6 @@ Vec3<T> body_axis_H(const Eigen::Matrix3d& dcm_HN, const Vec3<T>& sigma_BN,
                     const Eigen::Vector3d& axis_B) {
   const Eigen::Matrix<T, 3, 3> dcm_NB = mrp::dcm_BN<T>(sigma_BN).transpose();
   return dcm_HN.cast<T>() * (dcm_NB * axis_B.cast<T>());
-}
-
-template <class T>
-T sigmoid(const T& z) {
-  using std::exp;
-  return 1.0 / (1.0 + exp(-z));
-}
-
-// 0.5 (c + sqrt(c^2 + eps^2)): a smooth positive part.
-template <class T>
-T smooth_positive(const T& c, double eps) {
-  using std::sqrt;
-  return 0.5 * (c + sqrt(c * c + eps * eps));
-}
-
-// sqrt(|v|^2 + eps^2) - eps: a smooth norm, zero at v = 0.
-template <class T>
-T smooth_norm(const Vec3<T>& v, double eps) {
-  using std::sqrt;
-  return sqrt(v.squaredNorm() + eps * eps) - eps;
-}
-
-// Main-lobe antenna gain g(c) = g_min + (1 - g_min) exp(-beta (1 - c)).
-template <class T>
-T antenna_gain(const T& c, double g_min, double beta) {
-  using std::exp;
-  return g_min + (1.0 - g_min) * exp(-beta * (1.0 - c));
 }
 
 // The stage indices of two spacecraft's positions and MRPs (state offsets
