@@ -205,7 +205,12 @@ TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   ASSERT_GT((ref.U - other.U).norm(), 1e-2 * ref.U.norm())
       << "private and shared equilibria must differ for the test to tell them apart";
 
-  FalconSolver solver(game, tight_settings());
+  // FALCON's weight schedule: SCvx*'s (grow on every multiplier update)
+  // drives w to w_max = 1e8, where the subproblem's accuracy leaves the
+  // constraint at 1.2e-8 and eps_feas = 1e-9 is out of reach.
+  FalconSettings settings = tight_settings();
+  settings.scvx.feasibility_progress = 0.75;
+  FalconSolver solver(game, settings);
   const FalconResult r = solver.solve(zero_control_rollout(game));
   ASSERT_EQ(r.status, FalconStatus::kConverged) << r.message << " after " << r.iterations;
   const Eigen::MatrixXd U = joint_controls(r.trajectory);

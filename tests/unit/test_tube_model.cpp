@@ -63,13 +63,15 @@ VectorLayout phi_layout() {
 }
 
 VectorLayout bound_layout() {
-  return VectorLayout({{"position_bound_translation_m", 3, "m"}});
+  return VectorLayout({{"position_bound_translation_m", 3, "m"}, {"attitude_bound_mrp", 1, "1"}});
 }
 
-// The tube state [Phi; P; alpha] of a spacecraft: P for the three translations.
-Eigen::VectorXd tube_state(const Eigen::VectorXd& phi, const Eigen::Vector3d& bound, double alpha) {
-  Eigen::VectorXd z(10);
-  z << phi, bound, alpha;
+// The tube state [Phi; P; Gamma; alpha] of a spacecraft: P for the three
+// translations, Gamma for the MRP.
+Eigen::VectorXd tube_state(const Eigen::VectorXd& phi, const Eigen::Vector3d& bound,
+                           double attitude_bound, double alpha) {
+  Eigen::VectorXd z(11);
+  z << phi, bound, attitude_bound, alpha;
   return z;
 }
 
@@ -80,34 +82,44 @@ TEST(TubeModel, JacobiansMatchCentralDifferences) {
                         bound_layout());
   // The translations are kinematic (r' = v), the MRP is not.
   ASSERT_EQ(model.bounds().kinematic_pairs(), (std::vector<int>{0, 1, 2}));
-  ASSERT_EQ(model.state_dim(), 22);
+  ASSERT_EQ(model.state_dim(), 23);
   ASSERT_EQ(model.control_dim(), 7);
-  Eigen::VectorXd x(22), u(7);
-  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.2;
+  ASSERT_EQ(model.bounds().attitude_bound_index(), 9);
+  Eigen::VectorXd x(23), u(7);
+  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.03, 0.2;
   u << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.004;
-  Eigen::MatrixXd A(22, 22), B(22, 7);
+  Eigen::MatrixXd A(23, 23), B(23, 7);
   model.jacobians(100.0, x, u, A, B);
   auto f_x = [&](const Eigen::VectorXd& y) {
-    Eigen::VectorXd d(22);
+    Eigen::VectorXd d(23);
     model.dynamics(100.0, y, u, d);
     return d;
   };
   auto f_u = [&](const Eigen::VectorXd& v) {
-    Eigen::VectorXd d(22);
+    Eigen::VectorXd d(23);
     model.dynamics(100.0, x, v, d);
     return d;
   };
   EXPECT_LE(test::worst_excess(A, test::central_difference(f_x, x), 1e-10, 1e-6), 0.0);
   EXPECT_LE(test::worst_excess(B, test::central_difference(f_u, u), 1e-10, 1e-6), 0.0);
-  // Phi' = -alpha Phi + Delta + D + eta, P' = -lambda P + Phi, alpha' = v; D
-  // of a translational pair: 3 % of (|F*| + |dF|) over the mass.
-  Eigen::VectorXd xdot(22), D(6), du(6);
+  // Phi' = -alpha Phi + Delta + D + eta, P' = -lambda P + Phi, Gamma' of
+  // the attitude bound, alpha' = v; D of a translational pair: 3 % of
+  // (|F*| + |dF|) over the mass.
+  Eigen::VectorXd xdot(23), D(6), du(6);
   model.dynamics(0.0, x, u, xdot);
-  model.bounds().correction(x.segment(12, 10), du);
+  model.bounds().correction(x.segment(12, 11), du);
   const double applied_N = std::sqrt(u.head(3).squaredNorm() + 0.05 * 0.05) + du.head(3).norm();
   EXPECT_NEAR(xdot(12), -0.2 * 2e-3 + 1e-5 + 0.03 * applied_N / 100.0 + 1e-5, 1e-15);
   EXPECT_NEAR(xdot(20), -kLambdaT * 8e-3 + 3e-3, 1e-15);
-  EXPECT_DOUBLE_EQ(xdot(21), 0.004);
+  // Gamma' closed form: a = |sigma*|, w = |omega*| (smoothed by 1e-3), S = |Phi_att|.
+  const double a = std::hypot(spacecraft_state().segment<3>(6).norm(), 1e-3);
+  const double w = std::hypot(spacecraft_state().segment<3>(9).norm(), 1e-3);
+  const double S = Eigen::Vector3d(4e-3, 2e-3, 1e-3).norm(), G = 0.03, r = a + G;
+  EXPECT_NEAR(xdot(21),
+              -0.25 * kLambdaR * (1 - r * r) * G + 0.25 * (1 + r * r) * S +
+                  0.25 * (2 + 3 * (2 * a + G)) * w * G,
+              1e-15);
+  EXPECT_DOUBLE_EQ(xdot(22), 0.004);
 }
 
 // A fixed nominal (state, control, tube) for the controller.
@@ -141,20 +153,22 @@ TEST(TubeBounds, BoundTheSlidingControllersCorrectionAndTheErrorsInTheLayer) {
     const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
     const SlidingModeController controller(*model, pairs, nominal);
     // The translations' position bounds P, at and off the layer's steady
-    // Phi / lambda.
+    // Phi / lambda; the attitude bound at its steady value at sigma* = 0.
     const Eigen::Vector3d bound(phi(0) / kLambdaT, 0.5 * phi(1) / kLambdaT, 3e-3);
-    const Eigen::VectorXd z = tube_state(phi, bound, alpha);
+    const double attitude_bound = phi.tail(3).norm() / kLambdaR;
+    const Eigen::VectorXd z = tube_state(phi, bound, attitude_bound, alpha);
     Eigen::VectorXd du_bound(6), gamma(18);
     bounds.correction(z, du_bound);
     bounds.deviation(z, Eigen::VectorXd::Zero(6), gamma);
     double worst_ratio = 0.0;
     for (int trial = 0; trial < 2000; ++trial) {
       // A state in the layer, |s_j| <= Phi_j, with |p~_j| <= P_j
-      // (translations) or Phi_j / lambda_j (attitude).
+      // (translations) or |sigma~| <= Gamma (attitude: per component up to
+      // Gamma / sqrt(3)).
       Eigen::VectorXd x = x_star;
       for (int j = 0; j < 6; ++j) {
         const double s = phi(j) * unit(rng);
-        const double p_err = (j < 3 ? bound(j) : phi(j) / pairs.lambda(j)) * unit(rng);
+        const double p_err = (j < 3 ? bound(j) : attitude_bound / std::sqrt(3.0)) * unit(rng);
         x(pairs.position[j]) += p_err;
         x(pairs.velocity[j]) += s - pairs.lambda(j) * p_err;
       }
@@ -183,14 +197,16 @@ TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
   Eigen::VectorXd x_star = x0;
   x_star.segment<3>(6) << 0.5, 0.3, -0.4;
   x_star.segment<3>(9) << 0.12, -0.06, 0.09;
-  const TubeBounds covered(*model, pairs, spacecraft_reference_states(x0, 0.2), 1.0, kBlocks, 0.0);
+  const TubeBounds covered(*model, pairs, spacecraft_reference_states(x0, 0.2, 2.0), 1.0, kBlocks,
+                           0.0);
   const TubeBounds at_rest(*model, pairs, {x0}, 1.5, kBlocks, 0.0);
   Eigen::VectorXd phi = Eigen::VectorXd::Constant(6, 2e-3);
   const double alpha = 0.05;
   const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
   const SlidingModeController controller(*model, pairs, nominal);
   Eigen::VectorXd du_covered(6), du_at_rest(6);
-  const Eigen::VectorXd z = tube_state(phi, phi.head(3) / kLambdaT, alpha);
+  const Eigen::VectorXd z =
+      tube_state(phi, phi.head(3) / kLambdaT, phi.tail(3).norm() / kLambdaR, alpha);
   covered.correction(z, du_covered);
   at_rest.correction(z, du_at_rest);
   std::mt19937_64 rng(5);
@@ -200,7 +216,9 @@ TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
     Eigen::VectorXd x = x_star;
     for (int j = 0; j < 6; ++j) {
       const double s = phi(j) * (trial % 2 ? unit(rng) : (unit(rng) > 0 ? 1.0 : -1.0));
-      const double p_err = phi(j) / pairs.lambda(j) * unit(rng);
+      const double p_err =
+          (j < 3 ? phi(j) / pairs.lambda(j) : phi.tail(3).norm() / kLambdaR / std::sqrt(3.0)) *
+          unit(rng);
       x(pairs.position[j]) += p_err;
       x(pairs.velocity[j]) += s - pairs.lambda(j) * p_err;
     }
@@ -217,21 +235,22 @@ TEST(TubeBounds, DerivativesMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
   const auto model = spacecraft(chief);
   const auto bounds = tube_bounds(*model, 0.03);
-  Eigen::VectorXd z(16);  // [Phi; P; alpha; u*]
-  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.2, 0.3, -0.2, 0.1, 0.01, -0.02, 0.03;
+  Eigen::VectorXd z(17);  // [Phi; P; Gamma; alpha; u*]
+  z << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.03, 0.2, 0.3, -0.2, 0.1, 0.01, -0.02,
+      0.03;
   auto gamma_of = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd g(18);
-    bounds->deviation(y.head(10), y.tail(6), g);
+    bounds->deviation(y.head(11), y.tail(6), g);
     return g;
   };
   auto D_of = [&](const Eigen::VectorXd& y) {
     Eigen::VectorXd D(6);
-    bounds->disturbance(y.head(10), y.tail(6), D);
+    bounds->disturbance(y.head(11), y.tail(6), D);
     return D;
   };
-  Eigen::MatrixXd J(18, 16), JD(6, 16);
-  bounds->deviation_jacobian(z.head(10), z.tail(6), J);
-  bounds->disturbance_jacobian(z.head(10), z.tail(6), JD);
+  Eigen::MatrixXd J(18, 17), JD(6, 17);
+  bounds->deviation_jacobian(z.head(11), z.tail(6), J);
+  bounds->disturbance_jacobian(z.head(11), z.tail(6), JD);
   EXPECT_LE(test::worst_excess(J, test::central_difference(gamma_of, z), 1e-9, 1e-6), 0.0);
   EXPECT_LE(test::worst_excess(JD, test::central_difference(D_of, z), 1e-11, 1e-6), 0.0);
 }
@@ -263,7 +282,8 @@ struct TwoPlayers {
       w.segment<3>(x) = i == 0 ? r_a : r_b;
       w.segment(x + 12, 6) << 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3;
       w.segment(x + 18, 3) << 2e-2, 1e-2, 3e-2;
-      w(x + 21) = 0.1 + 0.05 * i;
+      w(x + 21) = 0.02;
+      w(x + 22) = 0.1 + 0.05 * i;
       w.segment(layout.w_u_offset(i), 7) << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.0;
     }
     return w;

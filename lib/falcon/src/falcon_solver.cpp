@@ -36,6 +36,9 @@ constexpr double kTrustRegionBinds = 0.99;
 // without the infeasibility falling is reported locally infeasible.
 constexpr int kStallsToInfeasible = 3;
 constexpr double kStall = 0.99;  // chi not falling by 1 %
+// ... while chi is this many times eps_feas: closer, a stall is the
+// subproblem's accuracy, not an infeasible game.
+constexpr double kInfeasibleAbove = 100.0;
 // An interior-point solution's objective is accurate to about this many times
 // its tolerance, relative to the objective's size.
 constexpr double kSubproblemAccuracy = 10.0;
@@ -187,7 +190,8 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     if (update_duals) {
       const double chi = subproblem_.reference_infeasibility();
       const bool progress = chi <= s.feasibility_progress * chi_at_update;
-      if (stationary && penalty.weight >= s.w_max && chi > kStall * chi_at_update)
+      if (stationary && penalty.weight >= s.w_max && chi > kStall * chi_at_update &&
+          chi > kInfeasibleAbove * s.eps_feas)
         ++stalls_at_w_max;
       else
         stalls_at_w_max = 0;

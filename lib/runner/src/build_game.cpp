@@ -78,11 +78,7 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
     p.x0 = a.x0;
     if (a.model == ModelKind::kSpacecraft) {
       p.control_norm_bounds = {{0, 3, a.thrust_max_N}, {3, 3, a.torque_max_N_m}};
-      // |sigma_BN| <= 2 while planning (rotations up to 253 deg from N): planning
-      // does not switch MRP sets, and a plan held at |sigma| <= 1 cannot carry
-      // a spinning body through 180 deg (its steps turn infeasible) while the
-      // truth switches there; the singularity is at 360 deg.
-      p.state_norm_bounds = {{6, 3, 2.0}};
+      p.state_norm_bounds = {{6, 3, kPlannedMrpBound}};
       p.state_scale = spacecraft_state_scale();
     } else if (a.model == ModelKind::kDoubleIntegrator && a.accel_max_m_s2 > 0.0) {
       p.control_norm_bounds = {{0, a.dim, a.accel_max_m_s2}};

@@ -13,7 +13,7 @@ namespace {
 // Sliding pairs and Phi names of an agent, or an error message.
 struct AgentPairs {
   SlidingPairs pairs;
-  VectorLayout phi_layout, bound_layout;  // Phi per pair, P per kinematic pair
+  VectorLayout phi_layout, bound_layout;  // Phi per pair; P per kinematic pair, Gamma
   Eigen::VectorXd eta, phi_initial;
 };
 
@@ -23,7 +23,8 @@ AgentPairs agent_pairs(const AgentSpec& a, const WolfConfig& w) {
     out.pairs = spacecraft_pairs(w.lambda_translation_1_s, w.lambda_rotation_1_s);
     out.phi_layout =
         VectorLayout({{"phi_translation_m_s", 3, "m/s"}, {"phi_rotation_rad_s", 3, "rad/s"}});
-    out.bound_layout = VectorLayout({{"position_bound_translation_m", 3, "m"}});
+    out.bound_layout =
+        VectorLayout({{"position_bound_translation_m", 3, "m"}, {"attitude_bound_mrp", 1, "1"}});
     out.eta.resize(6);
     out.eta << Eigen::Vector3d::Constant(w.eta_translation_m_s2),
         Eigen::Vector3d::Constant(w.eta_rotation_rad_s2);
@@ -131,7 +132,7 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
       auto bounds = std::make_shared<const TubeBounds>(
           *built.agents[i].model, ap.pairs,
           scenario.agents[i].model == ModelKind::kSpacecraft
-              ? spacecraft_reference_states(p.x0, w.rate_bound_rad_s)
+              ? spacecraft_reference_states(p.x0, w.rate_bound_rad_s, kPlannedMrpBound)
               : std::vector<Eigen::VectorXd>{p.x0},
           w.coupling_margin, p.control_norm_bounds, fraction);
       TubeParameters params;
@@ -166,6 +167,11 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
       const std::vector<int>& kinematic = bounds->kinematic_pairs();
       for (std::size_t k = 0; k < kinematic.size(); ++k)
         scale(q + static_cast<int>(k)) = scale(kinematic[k]) / ap.pairs.lambda(kinematic[k]);
+      // Gamma in units of its steady value at sigma* = 0, |Phi_attitude| / lambda.
+      if (const int g = bounds->attitude_bound_index(); g >= 0) {
+        const std::vector<int>& att = bounds->attitude_pairs();
+        scale(g) = scale(att).norm() / ap.pairs.lambda(att[0]);
+      }
       scale(nz - 1) = w.alpha_max_1_s - w.alpha_min_1_s;
       append(p.x_lower, n, -inf, lo);
       append(p.x_upper, n, inf, hi);

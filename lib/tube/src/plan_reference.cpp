@@ -27,23 +27,35 @@ PlanTubeReference::PlanTubeReference(const TubeModel& model, Eigen::MatrixXd X, 
   }
 }
 
-double PlanTubeReference::sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const {
+int PlanTubeReference::knot_before(double t) const {
   const auto K = static_cast<int>(U_.cols());
-  const int k = std::clamp(static_cast<int>(std::floor((t - t0_s_) / dt_s_)), 0, K - 1);
-  if (t != t_cached_) {
-    const double tau = t - (t0_s_ + k * dt_s_);
-    if (tau == 0.0) {
-      x_ = X_.col(k);
-    } else {
-      rk4_.step(t0_s_ + k * dt_s_, tau, X_.col(k), U_.col(k), x_);
-    }
-    t_cached_ = t;
+  return std::clamp(static_cast<int>(std::floor((t - t0_s_) / dt_s_)), 0, K - 1);
+}
+
+void PlanTubeReference::advance_to(double t) const {
+  if (t == t_cached_) return;
+  const int k = knot_before(t);
+  const double tau = t - (t0_s_ + k * dt_s_);
+  if (tau == 0.0) {
+    x_ = X_.col(k);
+  } else {
+    rk4_.step(t0_s_ + k * dt_s_, tau, X_.col(k), U_.col(k), x_);
   }
+  t_cached_ = t;
+}
+
+double PlanTubeReference::sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const {
+  advance_to(t);
   const int n = model_.core().state_dim(), m = model_.core().control_dim();
   x_star = x_.head(n);
-  u_star = U_.col(k).head(m);
+  u_star = U_.col(knot_before(t)).head(m);
   phi = x_.segment(model_.phi_offset(), model_.pairs());
   return x_(model_.alpha_offset());
+}
+
+Eigen::VectorXd PlanTubeReference::tube_state(double t) const {
+  advance_to(t);
+  return x_.segment(model_.tube_offset(), model_.bounds().tube_dim());
 }
 
 std::vector<double> PlanTubeReference::breakpoints() const {

@@ -14,6 +14,9 @@ namespace {
 // disturbance bound: its curvature 1 / (kSmoothing max_b) at u = 0 stays
 // within what a trust-region step of the controls resolves.
 constexpr double kSmoothing = 0.05;
+// Smoothing of |sigma*| and |omega*| in the attitude bound's rate (>= the
+// magnitudes: the bound stays valid).
+constexpr double kMagnitudeSmoothing = 1e-3;
 
 }  // namespace
 
@@ -28,11 +31,12 @@ SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation)
   return p;
 }
 
-std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound) {
+std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound,
+                                                         double sigma_bound) {
   std::vector<Eigen::Vector3d> sigmas = {x0.segment<3>(6)}, omegas = {x0.segment<3>(9)};
   for (int i = 0; i < 3; ++i)
     for (const double sign : {1.0, -1.0}) {
-      sigmas.push_back(sign * Eigen::Vector3d::Unit(i));
+      sigmas.push_back(sign * sigma_bound * Eigen::Vector3d::Unit(i));
       omegas.push_back(sign * rate_bound * Eigen::Vector3d::Unit(i));
     }
   std::vector<Eigen::VectorXd> states;
@@ -53,8 +57,10 @@ TubeModel::TubeModel(std::shared_ptr<const DynamicsModel> core,
   const int p = static_cast<int>(params_.eta.size());
   if (phi_layout.size() != p || params_.model_error_bound.size() != p || bounds_->pairs() != p)
     throw std::invalid_argument("tube parameters need one value per sliding pair");
-  if (bound_layout.size() != static_cast<int>(bounds_->kinematic_pairs().size()))
-    throw std::invalid_argument("tube needs one position bound per kinematic pair");
+  if (bound_layout.size() != static_cast<int>(bounds_->kinematic_pairs().size()) +
+                                 (bounds_->attitude_bound_index() >= 0 ? 1 : 0))
+    throw std::invalid_argument(
+        "tube needs one position bound per kinematic pair and one attitude bound per MRP block");
   if (!(params_.alpha_min > 0.0 && params_.alpha_max >= params_.alpha_min && params_.v_max > 0.0))
     throw std::invalid_argument("tube needs 0 < alpha_min <= alpha_max and v_max > 0");
   state_layout_ = core_->state_layout()
@@ -80,6 +86,8 @@ void TubeModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot
     const int row = n + p + static_cast<int>(k);
     xdot(row) = -lambda(kin[k]) * x(row) + z(kin[k]);
   }
+  if (const int g = bounds_->attitude_bound_index(); g >= 0)
+    bounds_->attitude_bound_rate(x.head(n), z, xdot(n + g), nullptr, nullptr);
   xdot(alpha_offset()) = u(v_offset());
 }
 
@@ -102,6 +110,13 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
     const int row = n + p + static_cast<int>(k);
     A(row, row) = -lambda(kin[k]);
     A(row, n + kin[k]) = 1.0;
+  }
+  if (const int g = bounds_->attitude_bound_index(); g >= 0) {
+    double rate = 0.0;
+    Eigen::RowVectorXd d_x, d_z;
+    bounds_->attitude_bound_rate(x.head(n), x.segment(n, nz), rate, &d_x, &d_z);
+    A.block(n + g, 0, 1, n) = d_x;
+    A.block(n + g, n, 1, nz) = d_z;
   }
   B(alpha_offset(), v_offset()) = 1.0;
 }
@@ -159,6 +174,25 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
       bound_of_[static_cast<std::size_t>(i)] = p + static_cast<int>(kinematic_.size());
       kinematic_.push_back(i);
     }
+  // The MRP pairs share the attitude bound Gamma (after the P's).
+  const int mrp = pairs_.mrp_offset;
+  for (int i = 0; i < p; ++i) {
+    if (kinematic[static_cast<std::size_t>(i)]) continue;
+    if (mrp < 0 || pos[i] < mrp || pos[i] >= mrp + 3)
+      throw std::invalid_argument(
+          "every sliding pair must be kinematic (position rate = velocity) or an MRP component");
+    attitude_pairs_.push_back(i);
+  }
+  if (!attitude_pairs_.empty()) {
+    if (attitude_pairs_.size() != 3)
+      throw std::invalid_argument("the MRP block needs its three sliding pairs");
+    for (int i : attitude_pairs_) {
+      if (pairs_.lambda(i) != pairs_.lambda(attitude_pairs_[0]))
+        throw std::invalid_argument("the MRP pairs need one sliding slope");
+      bound_of_[static_cast<std::size_t>(i)] = p + static_cast<int>(kinematic_.size());
+    }
+    attitude_bound_ = p + static_cast<int>(kinematic_.size());
+  }
   K_p_ = coupling_margin * (pairs_.lambda.asDiagonal() * PP + VP);
   K_v_ = coupling_margin * (pairs_.lambda.asDiagonal() * PV + VV);
   Eigen::MatrixXd B_a(p, m_);
@@ -180,8 +214,7 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
 
 void TubeBounds::error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
                               Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const {
-  const int p = pairs(), a = tube_dim() - 1;
-  const double alpha = z(a);
+  const int p = pairs();
   g_p.resize(p);
   g_v.resize(p);
   if (J_p) *J_p = Eigen::MatrixXd::Zero(p, tube_dim());
@@ -189,24 +222,57 @@ void TubeBounds::error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::Vect
   for (int j = 0; j < p; ++j) {
     const int b = bound_of_[static_cast<std::size_t>(j)];
     const double lambda = pairs_.lambda(j);
-    if (b >= 0) {  // |p~| <= P, |v~| <= Phi + lambda P
-      g_p(j) = z(b);
-      g_v(j) = z(j) + lambda * z(b);
-      if (J_p) (*J_p)(j, b) = 1.0;
-      if (J_v) {
-        (*J_v)(j, j) = 1.0;
-        (*J_v)(j, b) = lambda;
-      }
-    } else {  // |p~| <= Phi / alpha, |v~| <= 2 Phi
-      g_p(j) = z(j) / alpha;
-      g_v(j) = 2.0 * z(j);
-      if (J_p) {
-        (*J_p)(j, j) = 1.0 / alpha;
-        (*J_p)(j, a) = -z(j) / (alpha * alpha);
-      }
-      if (J_v) (*J_v)(j, j) = 2.0;
+    // |p~| <= P (or Gamma), |v~| = |s - lambda p~| <= Phi + lambda P.
+    g_p(j) = z(b);
+    g_v(j) = z(j) + lambda * z(b);
+    if (J_p) (*J_p)(j, b) = 1.0;
+    if (J_v) {
+      (*J_v)(j, j) = 1.0;
+      (*J_v)(j, b) = lambda;
     }
   }
+}
+
+// Gamma' = -(lambda / 4) (1 - r^2) Gamma + (1 / 4) (1 + r^2) S
+//          + (1 / 4) (2 + 3 (2 a + Gamma)) w Gamma,   r = a + Gamma,
+// with a >= |sigma*|, w >= |omega*| (smoothed magnitudes of the nominal's MRP
+// and body rate) and S = |Phi_attitude|_2 >= |s_attitude|_2. The derivation
+// (docs/method.md, "Attitude error bound"): e = sigma - sigma*,
+// omega~ = s - lambda e, e' = (1/4) B(sigma) omega~ + (1/4) (B(sigma) -
+// B(sigma*)) omega*; sym B(sigma) >= (1 - |sigma|^2) I, |B(sigma)| = 1 +
+// |sigma|^2, |B(sigma) - B(sigma*)| <= (2 + 3 (|sigma| + |sigma*|)) |e| and
+// |sigma| <= a + |e|, so d|e|/dt <= Gamma'(|e|) and |e| <= Gamma by the
+// comparison lemma (Gamma = 0 where the plan starts, at the measured state).
+void TubeBounds::attitude_bound_rate(const VecRef& x_star, const VecRef& z, double& rate,
+                                     Eigen::RowVectorXd* d_x, Eigen::RowVectorXd* d_z) const {
+  const int mrp = pairs_.mrp_offset;
+  const Eigen::Vector3d sigma = x_star.segment<3>(mrp);
+  Eigen::Vector3d omega, phi;
+  for (int c = 0; c < 3; ++c) {
+    omega(c) = x_star(pairs_.velocity[attitude_pairs_[c]]);
+    phi(c) = z(attitude_pairs_[c]);
+  }
+  const double lambda = pairs_.lambda(attitude_pairs_[0]);
+  const double gamma = z(attitude_bound_);
+  const double a = smooth_magnitude(sigma, kMagnitudeSmoothing);
+  const double w = smooth_magnitude(omega, kMagnitudeSmoothing);
+  const double S = phi.norm();
+  const double r = a + gamma;
+  rate = -0.25 * lambda * (1.0 - r * r) * gamma + 0.25 * (1.0 + r * r) * S +
+         0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * w * gamma;
+  if (!d_x) return;
+  const double dr = 0.5 * lambda * r * gamma + 0.5 * r * S;  // d rate / d r (r's part)
+  const double d_a = dr + 1.5 * w * gamma;
+  const double d_w = 0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * gamma;
+  const double d_gamma = dr - 0.25 * lambda * (1.0 - r * r) +
+                         0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * w + 0.75 * w * gamma;
+  *d_x = Eigen::RowVectorXd::Zero(x_star.size());
+  d_x->segment<3>(mrp) = d_a * sigma.transpose() / a;
+  for (int c = 0; c < 3; ++c) (*d_x)(pairs_.velocity[attitude_pairs_[c]]) = d_w * omega(c) / w;
+  *d_z = Eigen::RowVectorXd::Zero(z.size());
+  if (S > 0.0)
+    for (int c = 0; c < 3; ++c) (*d_z)(attitude_pairs_[c]) = 0.25 * (1.0 + r * r) * phi(c) / S;
+  (*d_z)(attitude_bound_) = d_gamma;
 }
 
 void TubeBounds::correction(const VecRef& z, VecOut du) const {

@@ -18,6 +18,8 @@ class PlanTubeReference final : public TubeReference {
   PlanTubeReference(const TubeModel& model, Eigen::MatrixXd X, Eigen::MatrixXd U, double t0_s,
                     double dt_s);
   double sample(double t, VecOut x_star, VecOut u_star, VecOut phi) const override;
+  // The tube state z(t) = [Phi; P; Gamma; alpha] of the nominal at t.
+  Eigen::VectorXd tube_state(double t) const;
   std::vector<double> breakpoints() const override;
 
  private:
@@ -27,6 +29,8 @@ class PlanTubeReference final : public TubeReference {
   mutable Rk4Discretization rk4_;
   mutable Eigen::VectorXd x_;
   mutable double t_cached_;
+  void advance_to(double t) const;  // x_ at t, one RK4 step from the knot before it
+  int knot_before(double t) const;
 };
 
 }  // namespace wolf

@@ -20,18 +20,22 @@
 //   state):  |p~_j| <= P_j,  |v~_j| = |s_j - lambda_j p~_j| <= Phi_j + lambda_j P_j.
 // The paper's gamma = Phi / alpha is not a bound there: while the layer
 // shrinks at alpha, the error follows at lambda only, and with alpha = lambda
-// it overshoots Phi / alpha by up to a factor 2 (test_sliding_mode.cpp). For
-// the other pairs (the MRP, whose rate B(sigma) omega / 4 admits no such
-// componentwise comparison) the paper's bounds are kept,
-//   |p~_j| <= Phi_j / alpha,  |v~_j| <= 2 Phi_j   (alpha <= lambda_j),
-// which hold where the layer is steady (|p~_j| -> Phi_j / lambda_j) and not
-// strictly while it shrinks.
+// it overshoots Phi / alpha by up to a factor 2 (test_sliding_mode.cpp).
+// For the MRP block, whose rate B(sigma) omega / 4 admits no componentwise
+// comparison, one attitude bound Gamma >= |sigma - sigma*|_2 is integrated
+// the same way from a comparison lemma on the error's norm (its rate reads
+// the nominal's |sigma*| and |omega*|: TubeBounds::attitude_bound_rate),
+//   |sigma~_j| <= Gamma,  |omega~_j| <= Phi_j + lambda Gamma,  Gamma(t0) = 0.
+// The paper's Phi / alpha is not a bound there either: on the sliding
+// manifold the error decays at lambda (1 - |sigma|^2) / 4 only, not at all at
+// |sigma| = 1, and grows beyond (the planner allows |sigma| <= 2).
 // The ancillary controller's correction of the control (sliding_mode.hpp) is
 //   |du| <= |B_a^-1| c,  c = alpha Phi + lambda o (|P_p| g_p + |P_v| g_v) + |A_p| g_p + |A_v| g_v,
 // where g_p, g_v are the position and velocity bounds and P_*, A_* the
 // pair-rate and free-acceleration Jacobians (blocks of df/dx at u = 0).
 //
-// The tube state of an agent is z = [Phi (pairs); P (kinematic pairs); alpha].
+// The tube state of an agent is z = [Phi (pairs); P (kinematic pairs);
+// Gamma (an MRP block); alpha].
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -56,10 +60,12 @@ struct SlidingPairs {
 SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation);
 
 // Reference states for TubeBounds spanning a spacecraft's attitude region:
-// x0 with sigma_BN in {sigma_0, +-e_i} (|sigma| = 1 doubles the MRP rate
-// matrix) and omega_BN_B in {omega_0, +-rate_bound e_i} (the gyroscopic
-// coupling grows with the rate): 49 states.
-std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound);
+// x0 with sigma_BN in {sigma_0, +-sigma_bound e_i} (the planning bound on
+// |sigma|: the MRP rate matrix |B(sigma)| / 4 = (1 + |sigma|^2) / 4 is 5
+// times larger at |sigma| = 2 than at 0) and omega_BN_B in {omega_0,
+// +-rate_bound e_i} (the gyroscopic coupling grows with the rate): 49 states.
+std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound,
+                                                         double sigma_bound);
 
 // Component-wise bounds on an agent's deviation from its nominal (states and
 // applied controls) as functions of (Phi, alpha) and the nominal control u*,
@@ -88,8 +94,18 @@ class TubeBounds {
   // The largest |p''| of the kinematic pairs' positions the bounded controls
   // give (sum over the blocks of the largest singular value times the bound).
   double control_acceleration() const { return control_acceleration_; }
-  // Size of the tube state z = [Phi; P; alpha].
-  int tube_dim() const { return pairs() + static_cast<int>(kinematic_.size()) + 1; }
+  // The pairs of the MRP block (empty without one); they share one attitude
+  // bound Gamma in the tube state, at attitude_bound_index() (-1: none).
+  const std::vector<int>& attitude_pairs() const { return attitude_pairs_; }
+  int attitude_bound_index() const { return attitude_bound_; }
+  // Size of the tube state z = [Phi; P; Gamma; alpha].
+  int tube_dim() const {
+    return pairs() + static_cast<int>(kinematic_.size()) + (attitude_bound_ >= 0 ? 1 : 0) + 1;
+  }
+  // Gamma' at the nominal's core state x* and tube state z (with its
+  // gradients in x* and z when asked): attitude_bound_rate's comment.
+  void attitude_bound_rate(const VecRef& x_star, const VecRef& z, double& rate,
+                           Eigen::RowVectorXd* d_x, Eigen::RowVectorXd* d_z) const;
 
   // |du| <= correction: the ancillary controller's worst correction (m) and
   // its Jacobian in z (m x tube_dim).
@@ -115,7 +131,9 @@ class TubeBounds {
   int n_, m_;
   SlidingPairs pairs_;
   std::vector<int> kinematic_;
-  std::vector<int> bound_of_;  // pair -> index of its P in the tube state, or -1
+  std::vector<int> attitude_pairs_;
+  int attitude_bound_ = -1;
+  std::vector<int> bound_of_;  // pair -> index of its P or Gamma in the tube state
   Eigen::MatrixXd K_p_, K_v_;  // c = alpha Phi + K_p g_p + K_v g_v (pairs x pairs)
   Eigen::MatrixXd B_inv_abs_;  // |B_a^-1| (m x pairs)
   Eigen::MatrixXd B_abs_;      // |B_a| (pairs x m)
@@ -132,13 +150,13 @@ struct TubeParameters {
   double v_max = 0.0;  // |alpha'| bound [1/s^2]
 };
 
-// The agent's model with the tube state z = [Phi; P; alpha] appended to the
-// state and v to the control: Phi' = -alpha Phi + Delta + D(z, u*) + eta,
-// P_j' = -lambda_j P_j + Phi_j (kinematic pairs), alpha' = v.
+// The agent's model with the tube state z = [Phi; P; Gamma; alpha] appended to
+// the state and v to the control: Phi' = -alpha Phi + Delta + D(z, u*) + eta,
+// P_j' = -lambda_j P_j + Phi_j (kinematic pairs), Gamma' as above, alpha' = v.
 class TubeModel final : public DynamicsModel {
  public:
   // `phi_layout` names the Phi blocks (one component per pair),
-  // `bound_layout` the P blocks (one per kinematic pair).
+  // `bound_layout` the P blocks (one per kinematic pair) and Gamma.
   TubeModel(std::shared_ptr<const DynamicsModel> core, std::shared_ptr<const TubeBounds> bounds,
             TubeParameters params, const VectorLayout& phi_layout,
             const VectorLayout& bound_layout);
