@@ -15,6 +15,11 @@ integrator:
   # Most internal steps CVODE may take between two outputs before it gives up
   # with "too_much_work" (the run then fails with exit status 1).
   max_steps: 100000
+  # true: each agent's plant receives its input u + d clipped to the actuator
+  # limits (thrust_max_N, torque_max_N_m, accel_max_m_s2). Off by default:
+  # the unclipped input is what the truth audits (/metrics/constraints rows
+  # thrust_bound_<agent>, torque_bound_<agent>, accel_bound_<agent>).
+  saturate_inputs: false
 
 output:
   # Interval of the recorded truth samples in seconds (> 0); the final time is

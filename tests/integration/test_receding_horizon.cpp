@@ -100,11 +100,20 @@ TEST(ConstraintAccounting, KeepOutMarginOnTheTruthSamples) {
                         b = h5.read_matrix("/agents/b/truth/x");
   const double min_separation = (a.leftCols(2) - b.leftCols(2)).rowwise().norm().minCoeff();
   const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
-  ASSERT_EQ(table.rows(), 1);
+  // The keep-out, then each double integrator's acceleration limit.
+  ASSERT_EQ(table.rows(), 3);
+  ASSERT_EQ(table.cols(), 4);
   EXPECT_NEAR(table(0, 0), min_separation - 1.0, 1e-12);
-  EXPECT_EQ(table(0, 1), table(0, 0) < 0.0 ? 1.0 : 0.0);
+  // Violated beyond the integrator's tolerance only (10 (rtol |c| + atol)).
+  EXPECT_GT(table(0, 3), 0.0);
+  EXPECT_LT(table(0, 3), 1e-6);
+  EXPECT_EQ(table(0, 1), table(0, 0) < -table(0, 3) ? 1.0 : 0.0);
   EXPECT_EQ(h5.string_list_attribute("/metrics/constraints", "constraints"),
-            std::vector<std::string>{"keep_out_a_b"});
+            (std::vector<std::string>{"keep_out_a_b", "accel_bound_a", "accel_bound_b"}));
+  // The plan's accelerations on the truth, no disturbance: the limit 2 m/s^2.
+  const Eigen::MatrixXd u_a = h5.read_matrix("/agents/a/truth/u");
+  EXPECT_NEAR(table(1, 0), 2.0 - u_a.rowwise().norm().maxCoeff(), 1e-12);
+  EXPECT_GE(table(1, 0), -table(1, 3));
   std::filesystem::remove_all(dir);
 }
 

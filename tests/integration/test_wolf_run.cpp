@@ -92,9 +92,23 @@ TEST_F(WolfRun, CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube) {
     EXPECT_EQ(steps(j, 6), 0.0) << "step " << j;   // no fallback
   }
   const Eigen::MatrixXd constraints = h5.read_matrix("/metrics/constraints");
-  ASSERT_EQ(constraints.rows(), 1);   // the keep-out
+  ASSERT_EQ(constraints.rows(), 3);   // the keep-out, both acceleration limits
   EXPECT_EQ(constraints(0, 1), 0.0);  // not violated on the truth
   EXPECT_GT(constraints(0, 0), 0.0);  // worst margin
+  // What the actuators delivered, u + d (the worst-case disturbance at 3 %
+  // of the control), stayed within the limits: the authority rows hold
+  // (1 + f) (|u*| + |du|) within them.
+  for (Eigen::Index r = 1; r < 3; ++r) {
+    EXPECT_EQ(constraints(r, 1), 0.0) << r;
+    EXPECT_GE(constraints(r, 0), 0.0) << r;
+  }
+  // Every bound the tightening assumed held on the truth.
+  const Eigen::MatrixXd ratios = h5.read_matrix("/metrics/tube/worst_bound_ratios");
+  const std::vector<std::string> columns =
+      h5.string_list_attribute("/metrics/tube/worst_bound_ratios", "columns");
+  ASSERT_EQ(ratios.cols(), 10);
+  for (Eigen::Index c = 0; c < ratios.cols(); ++c)
+    EXPECT_LE(ratios(0, c), 1.0) << columns[static_cast<std::size_t>(c)];
   const Eigen::MatrixXd worst = h5.read_matrix("/metrics/tube/worst_utilisation");
   ASSERT_EQ(worst.cols(), 2);
   for (Eigen::Index i = 0; i < 2; ++i) {
@@ -156,7 +170,7 @@ TEST_F(WolfRun, ABindingBudgetIsPacedKeptAndSpentByTheRecedingHorizon) {
   const Eigen::MatrixXd steps = with.read_matrix("/solver/steps");
   for (Eigen::Index j = 0; j < steps.rows(); ++j) EXPECT_EQ(steps(j, 4), 0.0) << "step " << j;
   const Eigen::MatrixXd constraints = with.read_matrix("/metrics/constraints");
-  ASSERT_EQ(constraints.rows(), 2);  // keep-out, detection budget
+  ASSERT_EQ(constraints.rows(), 6);  // keep-out, detection budget, thrust and torque limits
   EXPECT_EQ(constraints(1, 1), 0.0);
   const double bound = -std::log(1.0 - 0.06);
   const Eigen::MatrixXd lambda = with.read_matrix("/metrics/jamming/lambda_detection");

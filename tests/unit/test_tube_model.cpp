@@ -296,7 +296,7 @@ TEST(RobustConstraints, JacobiansMatchCentralDifferences) {
   const Eigen::VectorXd h = Eigen::VectorXd::Constant(g.layout.nw(), keep_out_hessian_bound(2.5));
   const TightenedConstraint tightened(keep_out, g.tubes, h),
       smoothed(keep_out, g.tubes, h, /*gradient_smoothing=*/0.5);
-  const AncillaryAuthority authority(g.tubes[0], {{0, 3, 1.0}, {3, 3, 0.1}});
+  const AncillaryAuthority authority(g.tubes[0], {{0, 3, 1.0}, {3, 3, 0.1}}, 0.03);
   const Eigen::VectorXd w = g.stage({10.0, 3.0, -2.0}, {4.0, -1.0, 1.0});
   for (const ConstraintFunction* c :
        std::initializer_list<const ConstraintFunction*>{&tightened, &smoothed, &authority}) {

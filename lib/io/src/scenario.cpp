@@ -471,6 +471,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     spec.integrator.rtol = r.number("rtol", 1e-9, in_range(1e-14, 1e-2));
     spec.integrator.atol = r.number("atol", 1e-9, positive());
     spec.integrator.max_steps = r.integer("max_steps", 100000, 1, 1000000000);
+    spec.integrator.saturate_inputs = r.boolean("saturate_inputs", false);
     r.finish();
   }
   {

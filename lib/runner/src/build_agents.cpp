@@ -27,9 +27,12 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
     switch (a.model) {
       case ModelKind::kSpacecraft:
         agent.model = make_spacecraft_model(*built.chief, a.spacecraft);
+        agent.actuator_limits = {{"thrust", 0, 3, a.thrust_max_N},
+                                 {"torque", 3, 3, a.torque_max_N_m}};
         break;
       case ModelKind::kDoubleIntegrator:
         agent.model = std::make_unique<LinearModel>(make_double_integrator(a.dim));
+        if (a.accel_max_m_s2 > 0.0) agent.actuator_limits = {{"accel", 0, a.dim, a.accel_max_m_s2}};
         break;
       case ModelKind::kLinear:
         agent.model = std::make_unique<LinearModel>(a.A, a.B);

@@ -71,7 +71,7 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                    "falcon",  wall_time_s, &falcon, {}};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    metrics_summary = write_run_metrics(h5, scenario, prepared, truth, truth_states);
+    metrics_summary = write_run_metrics(h5, scenario, config, prepared, truth, truth_states);
   };
   write_run_file(options.output_path, record);
   char tail[256];

@@ -59,10 +59,14 @@ std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& 
 }
 
 std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
-                              const PreparedGame& prepared, const TruthResult& truth,
-                              const GameTruthStates& states) {
+                              const ConfigSpec& config, const PreparedGame& prepared,
+                              const TruthResult& truth, const GameTruthStates& states) {
+  std::vector<ConstraintAccount> accounts =
+      account_constraints(prepared.game, truth, states, config.integrator);
+  for (ConstraintAccount& a : account_actuators(prepared.built, truth))
+    accounts.push_back(std::move(a));
   return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
-         write_constraint_metrics(h5, account_constraints(prepared.game, truth, states));
+         write_constraint_metrics(h5, accounts);
 }
 
 }  // namespace wolf

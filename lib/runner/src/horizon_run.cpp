@@ -13,6 +13,7 @@
 #include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/runner/tube_audit.hpp"
 #include "wolf/tube/plan_reference.hpp"
 #include "wolf/tube/sliding_mode.hpp"
 
@@ -129,85 +130,6 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.set_attribute("/solver/summary", "median_scp_iterations", percentile(iterations, 0.5));
 }
 
-// Appends the rows of a segment's matrix with the junction rule of append_truth.
-void append_rows(Eigen::MatrixXd& all, const Eigen::MatrixXd& segment) {
-  if (all.rows() == 0) {
-    all = segment;
-    return;
-  }
-  const Eigen::Index K0 = all.rows() - 1;
-  all.conservativeResize(K0 + segment.rows(), Eigen::NoChange);
-  all.bottomRows(segment.rows()) = segment;
-}
-
-// The tube's utilisation max_j |s_j| / Phi_j of each agent at the segment's
-// samples; NaN once the agent is disabled by a safe mode (it no longer tracks).
-Eigen::MatrixXd tube_utilisation(const std::vector<std::unique_ptr<SlidingModeController>>& c,
-                                 const TruthResult& segment, const GameTruthStates& states) {
-  Eigen::MatrixXd u(segment.t_s.size(), static_cast<Eigen::Index>(c.size()));
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const int q = static_cast<int>(c[i]->control_dim());
-    Eigen::VectorXd s(q), phi(q);
-    for (Eigen::Index k = 0; k < segment.t_s.size(); ++k) {
-      const double t = segment.t_s(k);
-      const auto& safe = states.safe_mode()->t_s;
-      if (states.safe_mode_agent() == static_cast<int>(i) && safe && t >= *safe) {
-        u(k, static_cast<Eigen::Index>(i)) = std::numeric_limits<double>::quiet_NaN();
-        continue;
-      }
-      c[i]->sliding_state(t, segment.agents[i].x.row(k).transpose(), s, phi);
-      u(k, static_cast<Eigen::Index>(i)) = s.cwiseAbs().cwiseQuotient(phi).maxCoeff();
-    }
-  }
-  return u;
-}
-
-// `utilisation` at the run's samples; `worst` per agent over every segment's
-// samples, including each segment's last (replaced at the junction by the
-// next plan's first, where the error is zero).
-std::string write_tube_metrics(Hdf5Writer& h5, const BuiltScenario& built, const TruthResult& truth,
-                               const Eigen::MatrixXd& utilisation, const Eigen::VectorXd& worst,
-                               double rate_bound_rad_s) {
-  std::vector<std::string> names;
-  for (const auto& a : built.agents) names.push_back(a.name);
-  h5.create_group("/metrics/tube");
-  h5.write_matrix("/metrics/tube/utilisation", utilisation);
-  h5.set_attribute("/metrics/tube/utilisation", "columns", names);
-  h5.set_attribute("/metrics/tube/utilisation", "description",
-                   std::string("max over sliding pairs of |s_j| / Phi_j: the true error's "
-                               "distance to the tube boundary (1 = on it); NaN once disabled"));
-  h5.write_matrix("/metrics/tube/worst_utilisation", worst.transpose());
-  h5.set_attribute("/metrics/tube/worst_utilisation", "columns", names);
-  std::string summary = "tube utilisation (worst, median over the samples):";
-  for (Eigen::Index i = 0; i < utilisation.cols(); ++i) {
-    std::vector<double> v;
-    for (Eigen::Index k = 0; k < utilisation.rows(); ++k)
-      if (!std::isnan(utilisation(k, i))) v.push_back(utilisation(k, i));
-    char part[160];
-    std::snprintf(part, sizeof part, " %s %.3f, %.3f;", names[static_cast<std::size_t>(i)].c_str(),
-                  worst(i), v.empty() ? 0.0 : percentile(v, 0.5));
-    summary += part;
-  }
-  h5.set_attribute("/metrics/tube", "worst_utilisation", worst.size() ? worst.maxCoeff() : 0.0);
-  summary.back() = '\n';
-  // The correction bound covers body rates up to wolf.rate_bound_rad_s.
-  double rate = 0.0;
-  for (std::size_t i = 0; i < built.agents.size(); ++i)
-    if (built.agents[i].model_kind == "spacecraft")
-      rate = std::max(rate, truth.agents[i].x.rightCols(3).rowwise().norm().maxCoeff());
-  h5.set_attribute("/metrics/tube", "largest_body_rate_rad_s", rate);
-  h5.set_attribute("/metrics/tube", "rate_bound_rad_s", rate_bound_rad_s);
-  if (rate > rate_bound_rad_s) {
-    char line[200];
-    std::snprintf(line, sizeof line,
-                  "  warning: a body rate of %.3f rad/s exceeds wolf.rate_bound_rad_s = %.3f: the "
-                  "correction bound did not cover it\n",
-                  rate, rate_bound_rad_s);
-    summary += line;
-  }
-  return summary;
-}
-
 // One replanning step's flown laws: the plan's zero-order hold (falcon-rh) or
 // each agent's sliding controller tracking it (wolf).
 struct StepLaws {
@@ -265,9 +187,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   for (const CoupledState* c : truth_states.states()) coupled_values.push_back(c->initial_value());
   std::vector<double> alpha(built.agents.size(), config.wolf.alpha_initial_1_s);
   TruthResult truth;
-  Eigen::MatrixXd utilisation;
-  Eigen::VectorXd worst_utilisation =
-      Eigen::VectorXd::Zero(static_cast<Eigen::Index>(built.agents.size()));
+  TubeAudit audit(built);
   std::vector<StepRecord> steps;
   std::vector<IterationRecord> step_iterations;  // with receding_horizon.iteration_log
   std::vector<int> step_of_iteration;
@@ -350,11 +270,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
         truth_states.states(), game.t0_s, game.time(fly_intervals), x_measured, coupled_values);
     append_truth(truth, segment);
     if (tubes) {
-      const Eigen::MatrixXd u = tube_utilisation(laws.controllers, segment, truth_states);
-      for (Eigen::Index i = 0; i < u.cols(); ++i)
-        for (Eigen::Index k = 0; k < u.rows(); ++k)
-          if (!std::isnan(u(k, i))) worst_utilisation(i) = std::max(worst_utilisation(i), u(k, i));
-      append_rows(utilisation, u);
+      audit.add_segment(laws.controllers, laws.references, tubes->models, segment, truth_states);
       for (std::size_t i = 0; i < alpha.size(); ++i)
         alpha[i] = plan.X[i](tubes->models[i]->alpha_offset(), fly_intervals);
     }
@@ -387,10 +303,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     write_steps(h5, steps);
     if (rh.iteration_log)
       write_iteration_log(h5, "/solver/step_iterations", step_iterations, step_of_iteration);
-    metrics_summary = write_run_metrics(h5, scenario, nominal, truth, truth_states);
-    if (tubes)
-      metrics_summary += write_tube_metrics(h5, built, truth, utilisation, worst_utilisation,
-                                            config.wolf.rate_bound_rad_s);
+    metrics_summary = write_run_metrics(h5, scenario, config, nominal, truth, truth_states);
+    if (tubes) metrics_summary += audit.write(h5, truth, config.wolf.rate_bound_rad_s);
   };
   write_run_file(options.output_path, record);
   const StepStatistics stats(steps);

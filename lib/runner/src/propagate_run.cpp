@@ -39,8 +39,12 @@ TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
       disturbances.push_back(
           std::make_unique<SampledDisturbance>(model.control_layout(), *scenario.disturbance, seed,
                                                static_cast<int>(i), scenario.duration_s));
-    agents.push_back(
-        {&model, laws[i], disturbances.empty() ? nullptr : disturbances.back().get(), x0[i], {}});
+    agents.push_back({&model,
+                      laws[i],
+                      disturbances.empty() ? nullptr : disturbances.back().get(),
+                      x0[i],
+                      {},
+                      built.agents[i].actuator_limits});
     if (scenario.model_error)
       agents.back().input_scale =
           control_effectiveness(model.control_layout(),

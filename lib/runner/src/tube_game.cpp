@@ -121,6 +121,7 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
   const double f_d = scenario.disturbance ? scenario.disturbance->fraction : 0.0;
   const double f_e = scenario.model_error ? effectiveness_error_bound(*scenario.model_error) : 0.0;
   const double fraction = f_d + f_e * (1.0 + f_d);
+  tubes.disturbance_fraction = f_d;
   return [&scenario, &built, &tubes, w, fraction](std::vector<Player>& players) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     tubes.models.clear();
@@ -229,8 +230,8 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
     Player& p = game.players[static_cast<std::size_t>(i)];
     Constraint authority;
     authority.name = "ancillary_authority_" + p.name;
-    authority.function =
-        std::make_shared<AncillaryAuthority>(tubes.views[i], p.control_norm_bounds);
+    authority.function = std::make_shared<AncillaryAuthority>(tubes.views[i], p.control_norm_bounds,
+                                                              tubes.disturbance_fraction);
     authority.owner = i;
     authority.timing = Constraint::Timing::kControl;
     game.constraints.push_back(std::move(authority));

@@ -71,8 +71,8 @@ using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDelete
 class JointSystem {
  public:
   JointSystem(const std::vector<TruthAgent>& agents,
-              const std::vector<const CoupledState*>& coupled)
-      : agents_(agents), coupled_(coupled) {
+              const std::vector<const CoupledState*>& coupled, bool saturate)
+      : agents_(agents), coupled_(coupled), saturate_(saturate) {
     int x_offset = 0, g_offset = 0;
     for (const auto& a : agents_) {
       offsets_.push_back({x_offset, g_offset});
@@ -134,6 +134,12 @@ class JointSystem {
       const auto x_i = Y.segment(offsets_[i].state, n);
       evaluate_inputs(i, t, x_i);
       plant_input_[i] = u_[i] + d_[i];
+      if (saturate_)
+        for (const InputLimit& l : agents_[i].limits) {
+          auto block = plant_input_[i].segment(l.offset, l.size);
+          const double norm = block.stableNorm();
+          if (norm > l.max) block *= l.max / norm;
+        }
       if (agents_[i].input_scale.size()) plant_input_[i].array() *= agents_[i].input_scale.array();
       agents_[i].model->dynamics(t, x_i, plant_input_[i], Ydot.segment(offsets_[i].state, n));
       x_[i] = x_i;
@@ -193,6 +199,7 @@ class JointSystem {
   };
   const std::vector<TruthAgent>& agents_;
   const std::vector<const CoupledState*>& coupled_;
+  bool saturate_ = false;
   std::vector<Offsets> offsets_, coupled_offsets_;
   std::vector<Eigen::VectorXd> u_, d_, plant_input_, x_;
   int agent_state_dim_ = 0;
@@ -325,7 +332,7 @@ TruthResult simulate_truth(const std::vector<TruthAgent>& agents,
   if (!coupled_initial.empty() && coupled_initial.size() != coupled.size())
     throw std::invalid_argument("one initial value per coupled state");
   validate(agents, t0, tf, dt_out, settings);
-  JointSystem sys(agents, coupled);
+  JointSystem sys(agents, coupled, settings.saturate_inputs);
 
   std::vector<double> outputs;
   for (long j = 0;; ++j) {

@@ -102,8 +102,11 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
   }
 }
 
-AncillaryAuthority::AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds)
-    : tube_(std::move(tube)), bounds_(std::move(control_bounds)) {
+AncillaryAuthority::AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds,
+                                       double disturbance_fraction)
+    : tube_(std::move(tube)), bounds_(std::move(control_bounds)), fraction_(disturbance_fraction) {
+  if (!(fraction_ >= 0.0 && fraction_ < 1.0))
+    throw std::invalid_argument("disturbance fraction must be in [0, 1)");
   for (const NormBound& b : bounds_)
     if (!(b.max > 0.0) || b.offset + b.size > tube_.bounds->control_dim())
       throw std::invalid_argument("authority bound outside the player's controls");
@@ -118,7 +121,8 @@ void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
     const double eps = 1e-3 * b.max;
     const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
     c(static_cast<Eigen::Index>(r)) =
-        smooth_magnitude(u, eps) + du.segment(b.offset, b.size).norm() - b.max;
+        (1.0 + fraction_) * (smooth_magnitude(u, eps) + du.segment(b.offset, b.size).norm()) -
+        b.max;
   }
 }
 
@@ -136,12 +140,13 @@ void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
     const auto row = static_cast<Eigen::Index>(r);
     const double eps = 1e-3 * b.max;
     const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
-    J.block(row, tube_.u_offset + b.offset, 1, b.size) = u.transpose() / smooth_magnitude(u, eps);
+    J.block(row, tube_.u_offset + b.offset, 1, b.size) =
+        (1.0 + fraction_) * u.transpose() / smooth_magnitude(u, eps);
     const Eigen::VectorXd du_b = du.segment(b.offset, b.size);
     const double norm = du_b.norm();
     if (norm == 0.0) continue;
     const Eigen::RowVectorXd d_norm = du_b.transpose() * ddu.middleRows(b.offset, b.size) / norm;
-    J.block(row, tube_.tube_offset, 1, nz) = d_norm;
+    J.block(row, tube_.tube_offset, 1, nz) = (1.0 + fraction_) * d_norm;
   }
 }
 

@@ -65,6 +65,12 @@ void SlidingModeController::sliding_state(double t, const VecRef& x, VecOut s, V
   s = sliding_error(aligned(x));
 }
 
+void SlidingModeController::tracking_error(double t, const VecRef& x, VecOut error,
+                                           VecOut u_star) const {
+  reference_.sample(t, x_star_, u_star, phi_);
+  error = aligned(x) - x_star_;
+}
+
 void SlidingModeController::control(double t, const VecRef& x, VecOut u) const {
   const int q = pairs_.size();
   const double alpha = reference_.sample(t, x_star_, u_star_, phi_);

@@ -9,6 +9,7 @@
 #include "wolf/dynamics/model.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/sim/control_law.hpp"
+#include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
 
@@ -18,6 +19,9 @@ struct BuiltAgent {
   std::unique_ptr<DynamicsModel> model;
   std::unique_ptr<ControlLaw> schedule;  // the scripted open-loop controls
   Eigen::VectorXd x0;
+  // Actuator limits (spacecraft: thrust, torque; a double integrator's
+  // acceleration bound): audited on the truth, optionally saturated.
+  std::vector<InputLimit> actuator_limits;
 };
 
 struct BuiltScenario {

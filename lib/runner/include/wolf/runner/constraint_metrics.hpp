@@ -11,21 +11,35 @@
 
 #include "wolf/game/game.hpp"
 #include "wolf/io/hdf5_file.hpp"
+#include "wolf/runner/build_agents.hpp"
 #include "wolf/runner/space_games.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {
 
+// A violation counts only beyond `tolerance`, the numerical accuracy of the
+// margin: for path and integral constraints 10 (rtol |c| + atol) of the
+// truth integrator (CVODE's local error control on the states and on the
+// integrating truth state), for actuator limits 1e-9 of the limit (rounding
+// of the controller's arithmetic). The raw worst margin is kept.
 struct ConstraintAccount {
   std::string name;
   double worst_margin = 0.0;
   bool violated = false;
   double first_violation_s = 0.0;  // NaN when never violated
+  double tolerance = 0.0;
 };
 
 // Throws std::logic_error for an integral constraint no truth state integrates.
 std::vector<ConstraintAccount> account_constraints(const Game& game, const TruthResult& truth,
-                                                   const GameTruthStates& states);
+                                                   const GameTruthStates& states,
+                                                   const IntegratorSettings& integrator);
+
+// Each agent's actuator limits on the input its plant was asked for, u + d
+// (the law's output plus the disturbance, before any saturation): rows
+// `<limit>_bound_<agent>` (thrust, torque, accel), margin limit - |u + d|.
+std::vector<ConstraintAccount> account_actuators(const BuiltScenario& built,
+                                                 const TruthResult& truth);
 
 // Writes /metrics/constraints and returns summary lines.
 std::string write_constraint_metrics(Hdf5Writer& h5,

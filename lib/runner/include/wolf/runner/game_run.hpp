@@ -40,9 +40,11 @@ std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& 
                                           const GameTruthStates& states,
                                           std::vector<std::unique_ptr<SafeModeGate>>& gates);
 
-// The game metrics and the constraint accounting of a run; returns their summary lines.
+// The game metrics and the constraint accounting of a run (the game's
+// constraints, then every agent's actuator limits); returns their summary
+// lines.
 std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
-                              const PreparedGame& prepared, const TruthResult& truth,
-                              const GameTruthStates& states);
+                              const ConfigSpec& config, const PreparedGame& prepared,
+                              const TruthResult& truth, const GameTruthStates& states);
 
 }  // namespace wolf

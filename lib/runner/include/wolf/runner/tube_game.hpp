@@ -19,8 +19,12 @@ struct TubeGame {
   std::vector<std::shared_ptr<const TubeModel>> models;  // per player
   std::vector<Eigen::VectorXd> phi_initial;              // Phi at the start of every plan
   std::vector<PlayerTube> views;                         // filled by make_robust
+  // The truth's disturbance fraction f: the actuator delivers u + d with
+  // |d_b| <= f |u_b|, so the authority rows keep (1 + f) |u*_b + du_b| within
+  // the limit.
+  double disturbance_fraction = 0.0;
 
-  // [Phi_0; P = 0; alpha]: player i's tube state at the start of a plan (it
+  // [Phi_0; P = 0; Gamma = 0; alpha]: player i's tube state at the start of a plan (it
   // starts at the measured state, where the error is zero).
   Eigen::VectorXd initial_state(int player, double alpha) const;
 };

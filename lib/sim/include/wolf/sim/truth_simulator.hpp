@@ -26,6 +26,18 @@ struct IntegratorSettings {
   double rtol = 1e-9;
   double atol = 1e-9;
   long max_steps = 100000;  // per output interval
+  // Clip each agent's plant input u + d to its actuator limits (the recorded
+  // u and d stay the unclipped law output and disturbance).
+  bool saturate_inputs = false;
+};
+
+// |input[offset .. offset+size)|_2 <= max: an actuator's limit (thrust,
+// torque, acceleration).
+struct InputLimit {
+  std::string name;
+  int offset = 0;
+  int size = 0;
+  double max = 0.0;
 };
 
 enum class SimStatus {
@@ -49,6 +61,8 @@ struct TruthAgent {
   // Per control component, the factor s of the plant input s (u + d): the
   // truth's control effectiveness (model_error.hpp); empty means 1.
   Eigen::VectorXd input_scale{};
+  // Applied with IntegratorSettings::saturate_inputs.
+  std::vector<InputLimit> limits{};
 };
 
 // States that read several agents (detection intensity, battery energy),

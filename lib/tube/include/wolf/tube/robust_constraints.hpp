@@ -64,13 +64,16 @@ class TightenedConstraint final : public ConstraintFunction {
 };
 
 // Rows, one per control norm bound |u_b| <= max_b of the player:
-//   sqrt(|u_b|^2 + eps_b^2) + |du_b(z)| - max_b <= 0,
-// du the ancillary controller's worst correction, so that the applied
-// control u* + du stays within the bound. eps_b = 1e-3 max_b smooths the
-// origin, where the row is far from active.
+//   (1 + f) (sqrt(|u_b|^2 + eps_b^2) + |du_b(z)|) - max_b <= 0,
+// du the ancillary controller's worst correction and f the disturbance's
+// fraction of the applied control (the actuator delivers u + d, |d_b| <= f
+// |u_b|), so that what the actuator delivers, u* + du + d, stays within the
+// bound. eps_b = 1e-3 max_b smooths the origin, where the row is far from
+// active.
 class AncillaryAuthority final : public ConstraintFunction {
  public:
-  AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds);
+  AncillaryAuthority(PlayerTube tube, std::vector<NormBound> control_bounds,
+                     double disturbance_fraction = 0.0);
   int dim() const override { return static_cast<int>(bounds_.size()); }
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
@@ -78,6 +81,7 @@ class AncillaryAuthority final : public ConstraintFunction {
  private:
   PlayerTube tube_;
   std::vector<NormBound> bounds_;  // offsets within the player's core control
+  double fraction_;                // f
 };
 
 }  // namespace wolf

@@ -44,6 +44,9 @@ class SlidingModeController final : public ControlLaw {
 
   // s(t, x) and Phi(t) for the pairs (the tube's utilisation is |s| / Phi).
   void sliding_state(double t, const VecRef& x, VecOut s, VecOut phi) const;
+  // The error x - x*(t), its MRP (if any) taken in the set nearer the
+  // nominal's, and the nominal control u*(t).
+  void tracking_error(double t, const VecRef& x, VecOut error, VecOut u_star) const;
 
  private:
   Eigen::VectorXd sliding_error(const VecRef& x) const;  // s against x_star_
