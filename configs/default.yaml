@@ -157,6 +157,9 @@ wolf:
   # summary reports the largest true body rate against the bound.
   coupling_margin: 1.5
   rate_bound_rad_s: 0.2
+  # planned_disturbance_fraction: the disturbance fraction the tubes are
+  # sized for, in [0, 1); unset, the scenario's disturbance.fraction_of_control.
+  # Set it below the flown one to see the truth audit flag the broken bounds.
   # Hessian bounds per constraint name: a number (H_max on every component,
   # the paper's theorem) or a map of PLAYER.BLOCK: h with 'other' for the
   # rest (a diagonal bound diag(h) >= Hess C). Keep-outs have a computed

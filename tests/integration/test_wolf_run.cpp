@@ -132,6 +132,21 @@ TEST_F(WolfRun, TheBaselineViolatesWhereWolfDoesNot) {
   EXPECT_LT(rh.read_matrix("/metrics/constraints")(0, 0), 0.0);
 }
 
+// Tubes sized for a tenth of the flown disturbance (0.3 % planned, 3 % worst
+// case flown): the truth leaves the boundary layer, the audit reports a
+// ratio above 1 and the summary flags it.
+TEST_F(WolfRun, TheAuditFlagsATubeSizedBelowTheFlownDisturbance) {
+  const Crossing c =
+      crossing(source_, /*certify=*/false, {"wolf.planned_disturbance_fraction=0.003"});
+  const RunReport report = run_wolf(c.scenario, c.config, {path("wolf.h5"), 5});
+  const Hdf5Reader h5(path("wolf.h5"));
+  const Eigen::MatrixXd ratios = h5.read_matrix("/metrics/tube/worst_bound_ratios");
+  EXPECT_GT(ratios(0, 0), 1.0);  // a.sliding
+  EXPECT_GT(ratios(0, 5), 1.0);  // b.sliding
+  EXPECT_NE(report.summary.find("EXCEEDED"), std::string::npos) << report.summary;
+  EXPECT_NE(report.summary.find("a.sliding"), std::string::npos) << report.summary;
+}
+
 // A truth 10 % lighter than planned on top of the worst-case disturbance: the
 // applied control is off by up to 3 % + 11 % (1.03) = 14.4 %, almost five
 // times the disturbance alone (whose worst utilisation is already ~0.9), and

@@ -36,6 +36,7 @@ constexpr double kTrustRegionBinds = 0.99;
 // without the infeasibility falling is reported locally infeasible.
 constexpr int kStallsToInfeasible = 3;
 constexpr double kStall = 0.99;  // chi not falling by 1 %
+constexpr int kStagnation = 10;
 // ... while chi is this many times eps_feas: closer, a stall is the
 // subproblem's accuracy, not an infeasible game.
 constexpr double kInfeasibleAbove = 100.0;
@@ -108,6 +109,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   DualUpdateSchedule duals;
   double chi_at_update = std::numeric_limits<double>::infinity();
   int stalls_at_w_max = 0;  // stationary, infeasible iterations at w_max without progress
+  int accepted_since_update = 0;
   result.status = FalconStatus::kMaxIterations;
 
   for (int it = 1; it <= s.max_iterations; ++it) {
@@ -184,17 +186,25 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     }
     // Stationary but infeasible: the penalty is too weak for this point (the
     // augmented Lagrangian's inner problem is solved), so the multipliers are
-    // updated now, whatever the schedule; on an accepted step with |dJ| <
-    // delta they are updated as SCvx* does.
-    const bool update_duals = stationary || (accept && duals.due(rec.actual_reduction));
+    // updated now, whatever the schedule. So they are when kStagnation
+    // accepted steps since the last update left chi within 1 % (the inner
+    // loop creeps without making the point feasible: a trust region pinned
+    // at a mid ratio). Otherwise, on an accepted step with |dJ| < delta, as
+    // SCvx* does.
+    if (accept) ++accepted_since_update;
+    const double chi_now = subproblem_.reference_infeasibility();
+    const bool stagnant = accepted_since_update >= kStagnation && chi_now > s.eps_feas &&
+                          chi_now > kStall * chi_at_update;
+    const bool update_duals = stationary || stagnant || (accept && duals.due(rec.actual_reduction));
     if (update_duals) {
-      const double chi = subproblem_.reference_infeasibility();
+      const double chi = chi_now;
       const bool progress = chi <= s.feasibility_progress * chi_at_update;
-      if (stationary && penalty.weight >= s.w_max && chi > kStall * chi_at_update &&
+      if ((stationary || stagnant) && penalty.weight >= s.w_max && chi > kStall * chi_at_update &&
           chi > kInfeasibleAbove * s.eps_feas)
         ++stalls_at_w_max;
       else
         stalls_at_w_max = 0;
+      accepted_since_update = 0;
       update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
                          subproblem_.reference_defects(), subproblem_.reference_inequalities(), s,
                          !progress);

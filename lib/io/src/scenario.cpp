@@ -559,6 +559,9 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     w.v_weight = r.number("v_weight", w.v_weight, positive());
     w.coupling_margin = r.number("coupling_margin", w.coupling_margin, in_range(1.0, 100.0));
     w.rate_bound_rad_s = r.number("rate_bound_rad_s", w.rate_bound_rad_s, positive());
+    if (r.has("planned_disturbance_fraction"))
+      w.planned_disturbance_fraction =
+          r.number("planned_disturbance_fraction", 0.0, in_half_open(0.0, 1.0));
     if (r.has("hessian_bounds")) {
       MapReader h = r.map("hessian_bounds");
       if (h.node().IsMap())

@@ -118,7 +118,9 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
   // s (u + d) - u = (s - 1) (u + d) + d, at most (f_e (1 + f_d) + f_d) |u|.
   // Both are proportional to the control, so they enter D; the uniform mass
   // and inertia scale leaves the drift exact (Delta = 0).
-  const double f_d = scenario.disturbance ? scenario.disturbance->fraction : 0.0;
+  const double f_d = config.wolf.planned_disturbance_fraction
+                         ? *config.wolf.planned_disturbance_fraction
+                         : (scenario.disturbance ? scenario.disturbance->fraction : 0.0);
   const double f_e = scenario.model_error ? effectiveness_error_bound(*scenario.model_error) : 0.0;
   const double fraction = f_d + f_e * (1.0 + f_d);
   tubes.disturbance_fraction = f_d;

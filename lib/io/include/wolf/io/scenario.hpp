@@ -146,6 +146,9 @@ struct WolfConfig {
   double v_weight = 1.0;  // cost per (1/s^2)^2 per second on the tube control v
   double coupling_margin = 1.5;
   double rate_bound_rad_s = 0.2;                           // body rates the correction bound covers
+  // The disturbance fraction the tubes are sized for; none: the scenario's
+  // (a robustness study flies another one than it plans for).
+  std::optional<double> planned_disturbance_fraction;
   std::map<std::string, HessianBoundSpec> hessian_bounds;  // per constraint name
 };
 
