@@ -76,7 +76,7 @@ std::vector<ConstraintAccount> account_constraints(const Game& game, const Truth
 }
 
 std::vector<ConstraintAccount> account_actuators(const BuiltScenario& built,
-                                                 const TruthResult& truth) {
+                                                 const TruthResult& truth, double cone_tolerance) {
   std::vector<ConstraintAccount> accounts;
   const Eigen::Index K = truth.t_s.size();
   for (std::size_t i = 0; i < built.agents.size(); ++i) {
@@ -89,8 +89,10 @@ std::vector<ConstraintAccount> account_actuators(const BuiltScenario& built,
         values.push_back(input.stableNorm() - l.max);
         at.push_back(k);
       }
+      // A plan meets |u|^2 <= max^2 to the subproblem's tolerance: |u| to
+      // cone_tolerance / (2 max).
       accounts.push_back(account(l.name + "_bound_" + built.agents[i].name, truth.t_s, values, at,
-                                 kActuatorTolerance * l.max));
+                                 kActuatorTolerance * l.max + cone_tolerance / (2.0 * l.max)));
     }
   }
   return accounts;

@@ -63,7 +63,7 @@ std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
                               const TruthResult& truth, const GameTruthStates& states) {
   std::vector<ConstraintAccount> accounts =
       account_constraints(prepared.game, truth, states, config.integrator);
-  for (ConstraintAccount& a : account_actuators(prepared.built, truth))
+  for (ConstraintAccount& a : account_actuators(prepared.built, truth, config.falcon.ipopt_tol))
     accounts.push_back(std::move(a));
   return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
          write_constraint_metrics(h5, accounts);

@@ -21,7 +21,9 @@ namespace wolf {
 // margin: for path and integral constraints 10 (rtol |c| + atol) of the
 // truth integrator (CVODE's local error control on the states and on the
 // integrating truth state), for actuator limits 1e-9 of the limit (rounding
-// of the controller's arithmetic). The raw worst margin is kept.
+// of the controller's arithmetic) plus what the planner's hard cone |u|^2 <=
+// max^2, met to the subproblem's tolerance, leaves: cone_tolerance / (2 max).
+// The raw worst margin is kept.
 struct ConstraintAccount {
   std::string name;
   double worst_margin = 0.0;
@@ -39,7 +41,7 @@ std::vector<ConstraintAccount> account_constraints(const Game& game, const Truth
 // (the law's output plus the disturbance, before any saturation): rows
 // `<limit>_bound_<agent>` (thrust, torque, accel), margin limit - |u + d|.
 std::vector<ConstraintAccount> account_actuators(const BuiltScenario& built,
-                                                 const TruthResult& truth);
+                                                 const TruthResult& truth, double cone_tolerance);
 
 // Writes /metrics/constraints and returns summary lines.
 std::string write_constraint_metrics(Hdf5Writer& h5,
