@@ -25,7 +25,8 @@ inline Game make_lq_game(const std::vector<LqPlayer>& players, int K, double dt)
   game.dt_s = dt;
   for (std::size_t i = 0; i < players.size(); ++i) {
     Player p;
-    p.name = "p" + std::to_string(i);
+    p.name = "p";  // appended, not "p" + ...: GCC 12 warns falsely (-Wrestrict) on that
+    p.name += std::to_string(i);
     p.model = std::make_shared<LinearModel>(players[i].A, players[i].B);
     p.x0 = players[i].x0;
     game.players.push_back(p);

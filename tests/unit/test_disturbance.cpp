@@ -39,8 +39,9 @@ TEST(SampledDisturbance, BoundedByTheFractionOfEachControlBlock) {
       for (int b = 0; b < 2; ++b) {
         const double bound = 0.03 * u.segment<3>(3 * b).norm();
         EXPECT_LE(dk.segment<3>(3 * b).norm(), bound * (1.0 + 1e-12)) << t;
-        if (process == DisturbanceSettings::Process::kWorstCase)
+        if (process == DisturbanceSettings::Process::kWorstCase) {
           EXPECT_NEAR(dk.segment<3>(3 * b).norm(), bound, 1e-12 * (1.0 + bound));
+        }
       }
     }
   }

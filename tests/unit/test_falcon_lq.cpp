@@ -58,8 +58,8 @@ void expect_nash(const std::vector<test::LqPlayer>& players, int K, double dt) {
   }
 }
 
-TEST(FalconLq, TwoPlayerPursuit) {
-  // Player 0 chases player 1 (double integrators in 1-D); player 1 heads to 3.
+// Player 0 chases player 1 (double integrators in 1-D); player 1 heads to 3.
+std::vector<test::LqPlayer> pursuit() {
   Eigen::MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
@@ -81,7 +81,11 @@ TEST(FalconLq, TwoPlayerPursuit) {
                     Eigen::Vector2d(1.0, 0.5),
                     Eigen::VectorXd::Zero(4)};
   p1.x_ref(2) = 3.0;
-  expect_nash({p0, p1}, 20, 0.25);
+  return {p0, p1};
+}
+
+TEST(FalconLq, TwoPlayerPursuit) {
+  expect_nash(pursuit(), 20, 0.25);
 }
 
 TEST(FalconLq, ThreePlayerConsensus) {
@@ -157,27 +161,8 @@ class FalconLqTerminalConstraint : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   const bool is_private = GetParam();
-  Eigen::MatrixXd A(2, 2), B(2, 1);
-  A << 0, 1, 0, 0;
-  B << 0, 1;
-  test::LqPlayer p0{A,
-                    B,
-                    Eigen::MatrixXd::Zero(4, 4),
-                    d({0.5}),
-                    Eigen::MatrixXd::Zero(4, 4),
-                    Eigen::Vector2d(0.0, 0.0),
-                    Eigen::VectorXd::Zero(4)};
-  p0.Q(0, 0) = p0.Q(2, 2) = 1.0;
-  p0.Q(0, 2) = p0.Q(2, 0) = -1.0;  // (x0 - x1)^2
-  p0.Qf = 5.0 * p0.Q;
-  test::LqPlayer p1{A,
-                    B,
-                    d({0, 0, 2.0, 0.1}),
-                    d({1.0}),
-                    d({0, 0, 10.0, 1.0}),
-                    Eigen::Vector2d(1.0, 0.5),
-                    Eigen::VectorXd::Zero(4)};
-  p1.x_ref(2) = 3.0;
+  std::vector<test::LqPlayer> players = pursuit();
+  test::LqPlayer& p1 = players[1];
   // The evader is pulled back by the pursuer's distance too, so that a
   // multiplier in its rows moves the equilibrium.
   p1.Q(0, 0) += 0.5;
@@ -188,7 +173,7 @@ TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   const Eigen::Vector4d a(1.0, 0.0, -1.0, 0.0);  // x_pursuer - x_evader <= -0.5
   const double b = -0.5;
 
-  Game game = test::make_lq_game({p0, p1}, K, dt);
+  Game game = test::make_lq_game(players, K, dt);
   Constraint c;
   c.name = "stay_behind";
   c.function = std::make_shared<test::LinearStateConstraint>(a, b);
@@ -198,9 +183,9 @@ TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   game.finalize();
 
   const test::LqConstrainedEquilibrium ref =
-      test::lq_terminal_constrained_equilibrium({p0, p1}, K, dt, a, b, is_private ? 0 : -1);
+      test::lq_terminal_constrained_equilibrium(players, K, dt, a, b, is_private ? 0 : -1);
   const test::LqConstrainedEquilibrium other =
-      test::lq_terminal_constrained_equilibrium({p0, p1}, K, dt, a, b, is_private ? -1 : 0);
+      test::lq_terminal_constrained_equilibrium(players, K, dt, a, b, is_private ? -1 : 0);
   ASSERT_GT(ref.multiplier, 0.1) << "the constraint must bind";
   ASSERT_GT((ref.U - other.U).norm(), 1e-2 * ref.U.norm())
       << "private and shared equilibria must differ for the test to tell them apart";

@@ -28,8 +28,12 @@ Game crossing_game(int K = 20, double dt = 0.5) {
   game.intervals = K;
   game.dt_s = dt;
   const auto model = std::make_shared<LinearModel>(make_double_integrator(2));
-  Player a{"a", model, Eigen::Vector4d(-3.0, 0.05, 0.0, 0.0)};
-  Player b{"b", model, Eigen::Vector4d(3.0, -0.05, 0.0, 0.0)};
+  Player a, b;
+  a.name = "a";
+  b.name = "b";
+  a.model = b.model = model;
+  a.x0 = Eigen::Vector4d(-3.0, 0.05, 0.0, 0.0);
+  b.x0 = Eigen::Vector4d(3.0, -0.05, 0.0, 0.0);
   a.control_norm_bounds.push_back({0, 2, 2.0});
   b.control_norm_bounds.push_back({0, 2, 2.0});
   game.players = {a, b};
@@ -205,7 +209,9 @@ TEST(FalconNonlinear, CrossingGameWithSharedContinuousTimeKeepOut) {
     const double mu = r.inequality_multipliers(b.first_row);
     EXPECT_GE(mu, -1e-8);
     if (c(0) > -1e-6) largest_active = std::max(largest_active, mu);
-    if (c(0) < -0.1) EXPECT_LT(mu, 1e-6) << "inactive row at knot " << b.knot;
+    if (c(0) < -0.1) {
+      EXPECT_LT(mu, 1e-6) << "inactive row at knot " << b.knot;
+    }
   }
   EXPECT_GT(largest_active, 1e-3);
 
@@ -294,7 +300,8 @@ struct DeltaVRate {
 // and within 1 % of an equilibrium by each player's best response (after 150
 // iterations its merit still creeps, ~6e-5 per iteration: the model is
 // pessimistic where the row is slack, so it does not reach eps_opt).
-TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls) {
+// The crossing game with player a's private delta-v budget (m/s).
+Game crossing_game_with_budget(double delta_v_m_s) {
   Game game = crossing_game();
   Constraint budget;
   budget.name = "delta_v_budget";
@@ -302,9 +309,14 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
       std::make_shared<AutoDiffConstraint<DeltaVRate>>(DeltaVRate{game.layout.w_u_offset(0)});
   budget.owner = 0;
   budget.timing = Constraint::Timing::kIntegral;
-  budget.integral_bound = 2.5;  // m/s
+  budget.integral_bound = delta_v_m_s;
   game.constraints.push_back(budget);
   game.finalize();
+  return game;
+}
+
+TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls) {
+  const Game game = crossing_game_with_budget(2.5);
   GameEvaluator ev(game);
   auto solve = [&](bool curvature) {
     FalconSettings settings;
@@ -320,9 +332,11 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
   std::vector<Eigen::MatrixXd> defects;
   Eigen::VectorXd h;
   ev.residuals(with.trajectory, defects, h);
-  for (const auto& b : ev.blocks())
-    if (game.constraints[b.constraint].name == "delta_v_budget")
+  for (const auto& b : ev.blocks()) {
+    if (game.constraints[b.constraint].name == "delta_v_budget") {
       EXPECT_NEAR(h(b.first_row), 0.0, 1e-5);  // the budget is active
+    }
+  }
   IpoptOptions cert;
   cert.tol = 1e-9;
   for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
@@ -335,16 +349,7 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
 // the multipliers and weight rise to w_max, and FALCON reports the game
 // locally infeasible, naming the row, instead of iterating to the limit.
 TEST(FalconNonlinear, AnImpossibleBudgetIsReportedInfeasible) {
-  Game game = crossing_game();
-  Constraint budget;
-  budget.name = "delta_v_budget";
-  budget.function =
-      std::make_shared<AutoDiffConstraint<DeltaVRate>>(DeltaVRate{game.layout.w_u_offset(0)});
-  budget.owner = 0;
-  budget.timing = Constraint::Timing::kIntegral;
-  budget.integral_bound = -0.5;
-  game.constraints.push_back(budget);
-  game.finalize();
+  const Game game = crossing_game_with_budget(-0.5);
   FalconSettings settings;
   settings.scvx.max_iterations = 300;
   const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));

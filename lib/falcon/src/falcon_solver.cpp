@@ -115,6 +115,12 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   for (int it = 1; it <= s.max_iterations; ++it) {
     const auto iteration_start = Clock::now();
     IterationRecord rec;
+    auto log_iteration = [&](bool accepted) {
+      rec.accepted = accepted;
+      rec.wall_time_s = seconds_since(iteration_start);
+      result.log.push_back(rec);
+      result.iterations = it;
+    };
     rec.iteration = it;
     rec.merit = J_ref;
     rec.trust_radius = radius;
@@ -176,10 +182,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     if (accept || keep_reference) {
       result.inequality_multipliers = subproblem_.inequality_multipliers(sol.lambda);
       if (converged) {
-        rec.accepted = accept;
-        rec.wall_time_s = seconds_since(iteration_start);
-        result.log.push_back(rec);
-        result.iterations = it;
+        log_iteration(accept);
         result.status = FalconStatus::kConverged;
         break;
       }
@@ -218,18 +221,11 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
       // A rejected step (by the ratio or by a failure) shrinks the trust region.
       radius = std::max(radius / s.alpha1, s.r_min);
     }
+    log_iteration(accept);
     if (stalls_at_w_max >= kStallsToInfeasible) {
-      rec.accepted = accept;
-      rec.wall_time_s = seconds_since(iteration_start);
-      result.log.push_back(rec);
-      result.iterations = it;
       result.status = FalconStatus::kInfeasible;
       break;
     }
-    rec.accepted = accept;
-    rec.wall_time_s = seconds_since(iteration_start);
-    result.log.push_back(rec);
-    result.iterations = it;
   }
   result.trajectory = reference;
   result.final_infeasibility = evaluator_.infeasibility(reference);

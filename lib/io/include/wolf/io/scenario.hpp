@@ -145,7 +145,7 @@ struct WolfConfig {
   double eta_translation_m_s2 = 1e-6, eta_rotation_rad_s2 = 1e-6;
   double v_weight = 1.0;  // cost per (1/s^2)^2 per second on the tube control v
   double coupling_margin = 1.5;
-  double rate_bound_rad_s = 0.2;                           // body rates the correction bound covers
+  double rate_bound_rad_s = 0.2;  // body rates the correction bound covers
   // The disturbance fraction the tubes are sized for; none: the scenario's
   // (a robustness study flies another one than it plans for).
   std::optional<double> planned_disturbance_fraction;
