@@ -25,6 +25,10 @@ output:
   # Interval of the recorded truth samples in seconds (> 0); the final time is
   # always recorded as well.
   dt_s: 1.0
+  # The constraint accounting (/metrics/constraints) samples the truth at
+  # least this often (s, > 0), between the recorded samples too: a keep-out
+  # dip between two recorded samples is seen whatever dt_s is.
+  check_dt_s: 0.1
 
 falcon:
   # FALCON (--mode falcon): sequential convexification with the SCvx* trust

@@ -11,8 +11,10 @@ duration_s: 10.0
 
 game:
   dt_s: 0.5
-  # Each interval's integral of max(0, r_min - |p_a - p_b|)^3 [m^3 s] is kept below this.
-  continuous_time_eps: 1.0e-3
+  # Between knots the players may enter the keep-out by at most 5 cm: each
+  # interval's integral of max(0, r_min - |p_a - p_b|)^3 is kept below the
+  # bound that depth gives for their 2 + 2 m/s^2 (9.0e-6 m^3 s).
+  continuous_time_depth_m: 0.05
   continuous_time_substeps: 4
   constraints:
     - type: keep_out

@@ -85,6 +85,41 @@ TEST_F(RecedingHorizon, IntervalsMustBeWholeKnots) {
 namespace wolf {
 namespace {
 
+// The shipped crossing game states the keep-out's continuous-time tolerance
+// as a depth (5 cm): the open-loop plan flown on the truth enters the
+// keep-out between the knots by no more, and the accounting sees that dip at
+// the default output spacing (1 s, where the recorded samples miss it): its
+// check grid (output.check_dt_s) finds what a 0.01 s output finds.
+TEST(ConstraintAccounting, SeesTheDipBetweenRecordedSamplesWithinTheStatedDepth) {
+  const std::string source = WOLF_SOURCE_DIR;
+  const auto dir = std::filesystem::temp_directory_path() / "wolf_dip_accounting";
+  std::filesystem::create_directories(dir);
+  auto run = [&](const std::vector<std::string>& sets, const std::string& name) {
+    std::vector<Override> o;
+    for (std::size_t j = 0; j < sets.size(); ++j)
+      o.push_back(parse_override(sets[j], static_cast<int>(j) + 1));
+    const ScenarioSpec scenario = load_scenario(source + "/scenarios/crossing_game.yaml", o);
+    const ConfigSpec config = load_config(std::nullopt, o);
+    const std::string path = (dir / name).string();
+    run_falcon(scenario, config, {path, 0});
+    return path;
+  };
+  const Hdf5Reader coarse(run({"falcon.nash_certificate=off"}, "coarse.h5"));
+  const Hdf5Reader fine(run(
+      {"falcon.nash_certificate=off", "output.dt_s=0.01", "output.check_dt_s=0.01"}, "fine.h5"));
+  const double depth = 0.05;
+  const double margin = coarse.read_matrix("/metrics/constraints")(0, 0);
+  EXPECT_LT(margin, 0.0);     // the plan dips between knots
+  EXPECT_GT(margin, -depth);  // by less than the stated depth
+  EXPECT_NEAR(margin, fine.read_matrix("/metrics/constraints")(0, 0), 1e-3);
+  EXPECT_EQ(coarse.read_matrix("/metrics/constraints")(0, 1), 1.0);  // and counts it
+  // The recorded 1 s samples alone miss the dip.
+  const Eigen::MatrixXd a = coarse.read_matrix("/agents/a/truth/x"),
+                        b = coarse.read_matrix("/agents/b/truth/x");
+  EXPECT_GT((a.leftCols(2) - b.leftCols(2)).rowwise().norm().minCoeff() - 1.0, margin + 0.02);
+  std::filesystem::remove_all(dir);
+}
+
 // /metrics/constraints: the keep-out's worst margin is the smallest
 // separation on the recorded truth minus the radius.
 TEST(ConstraintAccounting, KeepOutMarginOnTheTruthSamples) {

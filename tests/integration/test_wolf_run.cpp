@@ -63,7 +63,7 @@ Crossing crossing(const std::string& source, bool certify,
       "wolf.alpha_max_1_s=1.0",
       "wolf.alpha_initial_1_s=1.0",
       "wolf.v_max_1_s2=0.1",
-      "game.continuous_time_eps=1e-8",
+      "game.continuous_time_depth_m=0.007",  // the accumulator's eps 9.6e-9
       std::string("receding_horizon.nash_certificate=") + (certify ? "every_step" : "off")};
   settings.insert(settings.end(), extra.begin(), extra.end());
   const auto o = overrides(settings);

@@ -224,6 +224,24 @@ TEST(FalconNonlinear, CrossingGameWithSharedContinuousTimeKeepOut) {
   }
 }
 
+// keep_out_accumulator_eps is the integral of the shallowest half-dip of
+// depth delta that the relative acceleration allows, c = delta - a tau^2 / 2:
+// a deeper dip integrates to more (the bound is tight, not loose).
+TEST(KeepOut, AccumulatorEpsIsTheIntegralOfTheSlowestHalfDip) {
+  for (const double a : {0.02, 4.0})
+    for (const double depth : {0.01, 0.05}) {
+      const double half_width = std::sqrt(2.0 * depth / a);
+      const int n = 200000;
+      double integral = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double tau = (j + 0.5) * half_width / n;
+        integral += std::pow(depth - 0.5 * a * tau * tau, 3) * half_width / n;
+      }
+      EXPECT_NEAR(keep_out_accumulator_eps(depth, a), integral, 1e-6 * integral);
+      EXPECT_GT(keep_out_accumulator_eps(1.1 * depth, a), integral);
+    }
+}
+
 TEST(FalconNonlinear, SinglePlayerEqualsIpoptOnTheSameProblem) {
   // Rendezvous on an elliptic chief: nonlinear, time-varying relative motion
   // with a thrust bound that is active early on.

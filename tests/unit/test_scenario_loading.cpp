@@ -188,7 +188,7 @@ TEST(ConfigLoading, DefaultsAndErrors) {
     EXPECT_STREQ(e.what(),
                  "--set[1]:1:19: integrator.method: must be one of adams, bdf; got 'rk45'\n"
                  "--set[2]:1:13: output.dt_s: must be positive, got 0\n"
-                 "--set[3]:1:16: output.every_s: unknown key (allowed: dt_s)");
+                 "--set[3]:1:16: output.every_s: unknown key (allowed: check_dt_s, dt_s)");
   }
 }
 

@@ -1,8 +1,15 @@
 #include "wolf/game/keep_out.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace wolf {
+
+double keep_out_accumulator_eps(double depth_m, double relative_accel_m_s2) {
+  if (!(depth_m > 0.0) || !(relative_accel_m_s2 > 0.0))
+    throw std::invalid_argument("keep-out depth and relative acceleration must be positive");
+  return 16.0 / 35.0 * std::sqrt(2.0 / relative_accel_m_s2) * std::pow(depth_m, 3.5);
+}
 
 KeepOutConstraint::KeepOutConstraint(const JointLayout& layout, int player_a, int position_offset_a,
                                      int player_b, int position_offset_b, int position_dim,

@@ -327,7 +327,13 @@ GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double dur
       r.error("dt_s", "duration_s (" + std::to_string(duration_s) +
                           " s) must be a whole number of intervals");
   }
+  const bool eps_given = r.has("continuous_time_eps");
   g.continuous_time_eps = r.number("continuous_time_eps", 1e-3, positive());
+  if (r.has("continuous_time_depth_m")) {
+    if (eps_given)
+      r.error("continuous_time_depth_m", "give continuous_time_eps or continuous_time_depth_m");
+    g.continuous_time_depth_m = r.number("continuous_time_depth_m", 0.0, positive());
+  }
   g.continuous_time_substeps = static_cast<int>(r.integer("continuous_time_substeps", 4, 1, 64));
   for (const auto& [node, path] : r.sequence("constraints", /*optional=*/true)) {
     MapReader c(node, path, r.diagnostics());
@@ -477,6 +483,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   {
     MapReader r = root.map("output", /*optional=*/true);
     spec.output_dt_s = r.number("dt_s", 1.0, positive());
+    spec.output_check_dt_s = r.number("check_dt_s", 0.1, positive());
     r.finish();
   }
   {

@@ -1,6 +1,8 @@
 #include "wolf/runner/build_game.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "wolf/core/error.hpp"
 #include "wolf/game/keep_out.hpp"
@@ -19,6 +21,13 @@ Eigen::VectorXd spacecraft_state_scale() {
 
 int position_dim(const AgentSpec& a) {
   return a.model == ModelKind::kSpacecraft ? 3 : a.dim;
+}
+
+// The largest acceleration the agent's controls give its position (m/s^2;
+// 0: unbounded).
+double acceleration_bound(const AgentSpec& a) {
+  if (a.model == ModelKind::kSpacecraft) return a.thrust_max_N / a.spacecraft.mass_kg;
+  return a.model == ModelKind::kDoubleIntegrator ? a.accel_max_m_s2 : 0.0;
 }
 
 // A joint-state matrix or vector of the scenario's players, placed into the
@@ -64,7 +73,9 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
   Game game;
   game.dt_s = spec.game->dt_s;
   game.intervals = static_cast<int>(std::lround(spec.duration_s / spec.game->dt_s));
-  game.continuous_time_eps = spec.game->continuous_time_eps;
+  game.continuous_time_eps = spec.game->continuous_time_depth_m
+                                 ? std::numeric_limits<double>::infinity()
+                                 : spec.game->continuous_time_eps;
   game.continuous_time_substeps = spec.game->continuous_time_substeps;
   for (std::size_t i = 0; i < spec.agents.size(); ++i) {
     const AgentSpec& a = spec.agents[i];
@@ -114,7 +125,20 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
         layout, k.player_a, 0, k.player_b, 0, position_dim(spec.agents[k.player_a]), k.radius_m);
     con.continuous_time = k.continuous_time;
     game.constraints.push_back(std::move(con));
+    if (spec.game->continuous_time_depth_m && k.continuous_time) {
+      const double a =
+          acceleration_bound(spec.agents[k.player_a]) + acceleration_bound(spec.agents[k.player_b]);
+      if (a > 0.0) {
+        game.continuous_time_eps =
+            std::min(game.continuous_time_eps,
+                     keep_out_accumulator_eps(*spec.game->continuous_time_depth_m, a));
+      } else {
+        error("game.continuous_time_depth_m",
+              "needs both keep-out players' acceleration bounds (thrust_max_N, accel_max_m_s2)");
+      }
+    }
   }
+  if (!errors.empty()) throw InputError(errors);
   game.finalize();
   return game;
 }

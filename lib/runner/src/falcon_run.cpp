@@ -62,7 +62,9 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const GameTruthStates truth_states(scenario, models, game.layout);
   std::vector<std::unique_ptr<SafeModeGate>> gates;
   const std::vector<const ControlLaw*> laws = gated_laws(plan_laws, truth_states, gates);
-  const TruthResult truth = fly(scenario, config, built, laws, options.seed, truth_states.states());
+  const TruthResult checked = fly(scenario, config, built, laws, options.seed,
+                                  truth_states.states(), check_subdivision(config));
+  const TruthResult truth = every_nth(checked, check_subdivision(config));
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -71,7 +73,8 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                    "falcon",  wall_time_s, &falcon, {}};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    metrics_summary = write_run_metrics(h5, scenario, config, prepared, truth, truth_states);
+    metrics_summary =
+        write_run_metrics(h5, scenario, config, prepared, truth, checked, truth_states);
   };
   write_run_file(options.output_path, record);
   char tail[256];

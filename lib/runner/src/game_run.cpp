@@ -60,10 +60,11 @@ std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& 
 
 std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
                               const ConfigSpec& config, const PreparedGame& prepared,
-                              const TruthResult& truth, const GameTruthStates& states) {
+                              const TruthResult& truth, const TruthResult& checked,
+                              const GameTruthStates& states) {
   std::vector<ConstraintAccount> accounts =
-      account_constraints(prepared.game, truth, states, config.integrator);
-  for (ConstraintAccount& a : account_actuators(prepared.built, truth, config.falcon.ipopt_tol))
+      account_constraints(prepared.game, checked, states, config.integrator);
+  for (ConstraintAccount& a : account_actuators(prepared.built, checked, config.falcon.ipopt_tol))
     accounts.push_back(std::move(a));
   return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
          write_constraint_metrics(h5, accounts);

@@ -186,7 +186,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   for (const auto& a : built.agents) x_measured.push_back(a.x0);
   for (const CoupledState* c : truth_states.states()) coupled_values.push_back(c->initial_value());
   std::vector<double> alpha(built.agents.size(), config.wolf.alpha_initial_1_s);
-  TruthResult truth;
+  TruthResult truth, checked;  // at output.dt_s; at the accounting's finer grid
+  const int check = check_subdivision(config);
   TubeAudit audit(built);
   std::vector<StepRecord> steps;
   std::vector<IterationRecord> step_iterations;  // with receding_horizon.iteration_log
@@ -265,10 +266,13 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     const int fly_intervals = std::min(replan, game.intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
     std::vector<std::unique_ptr<SafeModeGate>> gates;
-    const TruthResult segment = fly_segment(
-        scenario, config, built, gated_laws(laws.laws, truth_states, gates), options.seed,
-        truth_states.states(), game.t0_s, game.time(fly_intervals), x_measured, coupled_values);
+    const TruthResult checked_segment =
+        fly_segment(scenario, config, built, gated_laws(laws.laws, truth_states, gates),
+                    options.seed, truth_states.states(), game.t0_s, game.time(fly_intervals),
+                    x_measured, coupled_values, check);
+    const TruthResult segment = every_nth(checked_segment, check);
     append_truth(truth, segment);
+    append_truth(checked, checked_segment);
     if (tubes) {
       audit.add_segment(laws.controllers, laws.references, tubes->models, segment, truth_states);
       for (std::size_t i = 0; i < alpha.size(); ++i)
@@ -303,7 +307,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     write_steps(h5, steps);
     if (rh.iteration_log)
       write_iteration_log(h5, "/solver/step_iterations", step_iterations, step_of_iteration);
-    metrics_summary = write_run_metrics(h5, scenario, config, nominal, truth, truth_states);
+    metrics_summary =
+        write_run_metrics(h5, scenario, config, nominal, truth, checked, truth_states);
     if (tubes) metrics_summary += audit.write(h5, truth, config.wolf.rate_bound_rad_s);
   };
   write_run_file(options.output_path, record);

@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "wolf/core/error.hpp"
@@ -19,18 +21,40 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
                 const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
-                const std::vector<const CoupledState*>& coupled) {
+                const std::vector<const CoupledState*>& coupled, int subdivision) {
   std::vector<Eigen::VectorXd> x0;
   for (const auto& a : built.agents) x0.push_back(a.x0);
-  return fly_segment(scenario, config, built, laws, seed, coupled, 0.0, scenario.duration_s, x0,
-                     {});
+  return fly_segment(scenario, config, built, laws, seed, coupled, 0.0, scenario.duration_s, x0, {},
+                     subdivision);
+}
+
+int check_subdivision(const ConfigSpec& config) {
+  return std::max(
+      1, static_cast<int>(std::ceil(config.output_dt_s / config.output_check_dt_s - 1e-9)));
+}
+
+TruthResult every_nth(const TruthResult& fine, int m) {
+  if (m == 1) return fine;
+  const Eigen::Index K = fine.t_s.size();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index k = 0; k < K; k += m) keep.push_back(k);
+  if (keep.back() != K - 1) keep.push_back(K - 1);
+  TruthResult coarse = fine;
+  coarse.t_s = fine.t_s(keep);
+  for (std::size_t i = 0; i < fine.agents.size(); ++i) {
+    coarse.agents[i].x = fine.agents[i].x(keep, Eigen::all);
+    coarse.agents[i].u = fine.agents[i].u(keep, Eigen::all);
+    coarse.agents[i].d = fine.agents[i].d(keep, Eigen::all);
+  }
+  coarse.coupled = fine.coupled(keep, Eigen::all);
+  return coarse;
 }
 
 TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
                         const BuiltScenario& built, const std::vector<const ControlLaw*>& laws,
                         std::uint64_t seed, const std::vector<const CoupledState*>& coupled,
                         double t0, double tf, const std::vector<Eigen::VectorXd>& x0,
-                        const std::vector<Eigen::VectorXd>& coupled_initial) {
+                        const std::vector<Eigen::VectorXd>& coupled_initial, int subdivision) {
   std::vector<std::unique_ptr<SampledDisturbance>> disturbances;
   std::vector<TruthAgent> agents;
   for (std::size_t i = 0; i < built.agents.size(); ++i) {
@@ -50,8 +74,8 @@ TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
           control_effectiveness(model.control_layout(),
                                 draw_model_error(*scenario.model_error, seed, static_cast<int>(i)));
   }
-  TruthResult truth = simulate_truth(agents, coupled, t0, tf, config.output_dt_s, config.integrator,
-                                     coupled_initial);
+  TruthResult truth = simulate_truth(agents, coupled, t0, tf, config.output_dt_s / subdivision,
+                                     config.integrator, coupled_initial);
   if (truth.status != SimStatus::kSuccess) {
     throw RunError("truth propagation failed at t = " + std::to_string(truth.t_reached_s) + " s (" +
                    to_string(truth.status) + "): " + truth.message);

@@ -7,6 +7,18 @@
 
 namespace wolf {
 
+// The accumulator bound eps (integral over a knot interval of
+// max(0, c)^3, m^3 s) that keeps a keep-out dip between knots shallower than
+// `depth_m`, for players whose relative acceleration is at most
+// `relative_accel_m_s2` (the sum of their acceleration bounds): c = r - |d|
+// has c'' <= |d''| <= a, so a dip of depth delta peaks with
+// c(tau) >= delta - a tau^2 / 2, and its half on either side of the peak
+// integrates to at least (16/35) sqrt(2 / a) delta^(7/2). The interval
+// holding the peak holds one such half for dips narrower than an interval;
+// the accumulator's quadrature (RK4 stage states) resolves depths down to a
+// few centimetres on the crossing game (docs/method.md).
+double keep_out_accumulator_eps(double depth_m, double relative_accel_m_s2);
+
 class KeepOutConstraint final : public ConstraintFunction {
  public:
   // position_offset_*: offset of the position block inside each player's state.

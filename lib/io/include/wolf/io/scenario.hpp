@@ -83,6 +83,9 @@ struct SunBlockingSpec {
 struct GameSpec {
   double dt_s = 0.0;
   double continuous_time_eps = 1e-3;
+  // The depth (m) a keep-out may be entered between knots; when given, the
+  // accumulator's eps follows from it (keep_out_accumulator_eps).
+  std::optional<double> continuous_time_depth_m;
   int continuous_time_substeps = 4;
   std::vector<KeepOutSpec> keep_out;
   std::optional<JammingSpec> jamming;
@@ -156,6 +159,7 @@ struct ConfigSpec {
   std::string file;  // empty when the built-in defaults are used
   IntegratorSettings integrator;
   double output_dt_s = 1.0;
+  double output_check_dt_s = 0.1;  // the constraint accounting's sample spacing (at most)
   FalconConfig falcon;
   RecedingHorizonConfig receding_horizon;
   WolfConfig wolf;

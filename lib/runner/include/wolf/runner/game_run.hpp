@@ -40,11 +40,13 @@ std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& 
                                           const GameTruthStates& states,
                                           std::vector<std::unique_ptr<SafeModeGate>>& gates);
 
-// The game metrics and the constraint accounting of a run (the game's
-// constraints, then every agent's actuator limits); returns their summary
+// The game metrics on the recorded samples `truth` and the constraint
+// accounting (the game's constraints, then every agent's actuator limits) on
+// the finer `checked` ones (fly's check_subdivision); returns their summary
 // lines.
 std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
                               const ConfigSpec& config, const PreparedGame& prepared,
-                              const TruthResult& truth, const GameTruthStates& states);
+                              const TruthResult& truth, const TruthResult& checked,
+                              const GameTruthStates& states);
 
 }  // namespace wolf

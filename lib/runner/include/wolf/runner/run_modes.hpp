@@ -46,17 +46,26 @@ RunReport run_wolf(const ScenarioSpec& scenario, const ConfigSpec& config,
 
 // Shared by the modes: fly the agents under `laws` (one per agent) through the
 // truth simulation over the scenario's duration; throws RunError on failure.
-// The scenario's disturbance (if any) is sampled from `seed`.
+// The scenario's disturbance (if any) is sampled from `seed`. Samples every
+// output.dt_s / subdivision (the accounting's finer grid: check_subdivision).
 TruthResult fly(const ScenarioSpec& scenario, const ConfigSpec& config, const BuiltScenario& built,
                 const std::vector<const ControlLaw*>& laws, std::uint64_t seed,
-                const std::vector<const CoupledState*>& coupled = {});
+                const std::vector<const CoupledState*>& coupled = {}, int subdivision = 1);
 // The same over [t0, tf] from the agents' states x0 (and the coupled states'
 // values, empty: their initial values): one segment of a receding-horizon run.
 TruthResult fly_segment(const ScenarioSpec& scenario, const ConfigSpec& config,
                         const BuiltScenario& built, const std::vector<const ControlLaw*>& laws,
                         std::uint64_t seed, const std::vector<const CoupledState*>& coupled,
                         double t0, double tf, const std::vector<Eigen::VectorXd>& x0,
-                        const std::vector<Eigen::VectorXd>& coupled_initial);
+                        const std::vector<Eigen::VectorXd>& coupled_initial, int subdivision = 1);
+// How many accounting samples per recorded one: output.dt_s over at most
+// output.check_dt_s (the path constraints are checked between the recorded
+// samples too, whatever output.dt_s is).
+int check_subdivision(const ConfigSpec& config);
+// Every m-th sample of a run flown with subdivision m, and its last: the
+// samples at output.dt_s (CVODE's step sequence does not depend on the output
+// times, so they are the ones a run at output.dt_s records).
+TruthResult every_nth(const TruthResult& fine, int m);
 std::string truth_summary(const BuiltScenario& built, const TruthResult& truth);
 
 }  // namespace wolf
