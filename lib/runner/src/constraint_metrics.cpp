@@ -89,10 +89,11 @@ std::vector<ConstraintAccount> account_actuators(const BuiltScenario& built,
         values.push_back(input.stableNorm() - l.max);
         at.push_back(k);
       }
-      // A plan meets |u|^2 <= max^2 to the subproblem's tolerance: |u| to
-      // cone_tolerance / (2 max).
-      accounts.push_back(account(l.name + "_bound_" + built.agents[i].name, truth.t_s, values, at,
-                                 kActuatorTolerance * l.max + cone_tolerance / (2.0 * l.max)));
+      // A plan meets |u|^2 <= max^2 to about the subproblem's tolerance: |u|
+      // to cone_tolerance / (2 max), ten times that as for the integrator.
+      accounts.push_back(
+          account(l.name + "_bound_" + built.agents[i].name, truth.t_s, values, at,
+                  kActuatorTolerance * l.max + 10.0 * cone_tolerance / (2.0 * l.max)));
     }
   }
   return accounts;

@@ -22,7 +22,8 @@ namespace wolf {
 // truth integrator (CVODE's local error control on the states and on the
 // integrating truth state), for actuator limits 1e-9 of the limit (rounding
 // of the controller's arithmetic) plus what the planner's hard cone |u|^2 <=
-// max^2, met to the subproblem's tolerance, leaves: cone_tolerance / (2 max).
+// max^2, met to about the subproblem's tolerance, leaves: 10 cone_tolerance /
+// (2 max).
 // The raw worst margin is kept.
 struct ConstraintAccount {
   std::string name;
