@@ -90,6 +90,10 @@ int main(int argc, char** argv) {
                   "Seed of every random draw of the run, recorded in the result file "
                   "(default 0)");
   run->add_flag("--quiet", quiet, "Print nothing but errors");
+  bool force = false;
+  run->add_flag("--force", force,
+                "Replace an output path that is a symbolic link (the link, not its target) or "
+                "a read-only file; devices, pipes, sockets and directories are never replaced");
   run->add_option("--mode", mode,
                   "wolf (default for scenarios with a game): receding-horizon FALCON with "
                   "dynamic tubes, tightened constraints and the sliding-mode ancillary "
@@ -112,6 +116,7 @@ int main(int argc, char** argv) {
       ->required();
   summarize->add_flag("--json", json, "Machine-readable output");
 
+  wolf::install_interrupt_cleanup();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -139,8 +144,9 @@ int main(int argc, char** argv) {
       return 0;
     }
     const LoadedInput in = load(run_in);
-    if (output.empty()) output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
-    wolf::check_output_writable(output);
+    if (run->count("--output") == 0)
+      output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";
+    wolf::check_output_writable(output, force);
     const wolf::RunOptions options{output, seed, /*progress=*/!quiet};
     if (mode.empty()) mode = in.scenario.game ? "wolf" : "propagate";
     const wolf::RunReport report =

@@ -129,6 +129,34 @@ expect_status 2 "falcon mode without a game" "$wolf" run "$demo" --mode falcon -
 expect_in "$work/stderr" "--mode falcon needs a 'game' section" "mode error"
 expect_status 2 "unknown mode" "$wolf" run "$demo" --mode wolfpack -o "$work/x.h5"
 
+# Output paths: only regular files are written; devices, pipes and
+# directories are refused always, symbolic links and read-only files without
+# --force; an empty -o is an error, not the current directory.
+expect_status 2 "empty output path" "$wolf" run "$demo" -o ''
+expect_in "$work/stderr" "output path is empty" "empty path named"
+mkfifo "$work/pipe"
+expect_status 2 "output onto a pipe" "$wolf" run "$demo" -o "$work/pipe"
+expect_in "$work/stderr" "not a regular file" "pipe refused"
+[[ -p "$work/pipe" ]] || { echo "FAIL: the pipe was replaced"; failures=$((failures + 1)); }
+if [[ $(id -u) -eq 0 ]]; then
+  mknod "$work/device" c 1 3  # a second /dev/null
+  expect_status 2 "output onto a device node" "$wolf" run "$demo" -o "$work/device" --force
+  [[ -c "$work/device" ]] || { echo "FAIL: the device node was replaced"; failures=$((failures + 1)); }
+fi
+echo "keep" >"$work/target.txt"
+ln -s "$work/target.txt" "$work/link.h5"
+expect_status 2 "output onto a symbolic link" "$wolf" run "$demo" -o "$work/link.h5"
+expect_in "$work/stderr" "symbolic link" "link refused"
+expect_status 0 "--force replaces the link" "$wolf" run "$demo" -o "$work/link.h5" --force --quiet
+[[ -f "$work/link.h5" && ! -L "$work/link.h5" && $(cat "$work/target.txt") == keep ]] ||
+  { echo "FAIL: --force should replace the link, not its target"; failures=$((failures + 1)); }
+cp "$work/demo.h5" "$work/readonly.h5"
+chmod a-w "$work/readonly.h5"
+expect_status 2 "output onto a read-only file" "$wolf" run "$demo" -o "$work/readonly.h5"
+expect_in "$work/stderr" "read-only" "read-only refused"
+expect_status 0 "--force replaces a read-only file" "$wolf" run "$demo" -o "$work/readonly.h5" \
+  --force --quiet
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"
   exit 1

@@ -3,6 +3,8 @@
 // file behind.
 #include <gtest/gtest.h>
 
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 
 #include "wolf/core/error.hpp"
@@ -111,6 +113,27 @@ TEST_F(RunFile, UnwritableOutputIsAnInputError) {
   EXPECT_THROW(check_output_writable((dir_ / "no_such_dir" / "run.h5").string()), InputError);
   EXPECT_THROW(check_output_writable(dir_.string()), InputError);
   EXPECT_NO_THROW(check_output_writable((dir_ / "run.h5").string()));
+}
+
+// SIGTERM and SIGINT while a result file is written remove its temporary
+// and exit with 128 + the signal; nothing is left under any name.
+TEST_F(RunFile, ASignalDuringTheWriteRemovesTheTemporary) {
+  const std::string target = (dir_ / "interrupted.h5").string();
+  for (const int signal : {SIGTERM, SIGINT}) {
+    EXPECT_EXIT(
+        {
+          install_interrupt_cleanup();
+          AtomicOutputPath output(target);
+          std::FILE* f = std::fopen(output.temporary().c_str(), "w");
+          std::fputs("partial", f);
+          std::fclose(f);
+          std::raise(signal);
+        },
+        ::testing::ExitedWithCode(128 + signal), "");
+    for (const auto& entry : std::filesystem::directory_iterator(dir_))
+      EXPECT_EQ(entry.path().filename().string().rfind("interrupted.h5", 0), std::string::npos)
+          << entry.path();
+  }
 }
 
 }  // namespace

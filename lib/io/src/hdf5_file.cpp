@@ -3,7 +3,9 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <system_error>
 
@@ -229,11 +231,39 @@ double Hdf5Reader::double_attribute(const std::string& object, const std::string
   return read_scalar_attribute<double>(file_, object, name, H5T_NATIVE_DOUBLE);
 }
 
+namespace {
+
+// The temporary a signal handler removes: a fixed buffer, written only while
+// no temporary is active (the handler reads it only while one is).
+char g_temporary[4096];
+volatile std::sig_atomic_t g_temporary_active = 0;
+
+extern "C" void remove_temporary_and_exit(int signal) {
+  if (g_temporary_active) ::unlink(g_temporary);
+  ::_exit(128 + signal);
+}
+
+}  // namespace
+
+void install_interrupt_cleanup() {
+  struct sigaction action {};
+  action.sa_handler = remove_temporary_and_exit;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
 AtomicOutputPath::AtomicOutputPath(std::string target) : target_(std::move(target)) {
   temporary_ = target_ + ".tmp." + std::to_string(::getpid());
+  g_temporary_active = 0;
+  if (temporary_.size() < sizeof g_temporary) {
+    std::memcpy(g_temporary, temporary_.c_str(), temporary_.size() + 1);
+    g_temporary_active = 1;
+  }
 }
 
 AtomicOutputPath::~AtomicOutputPath() {
+  g_temporary_active = 0;
   if (!committed_) std::remove(temporary_.c_str());
 }
 
@@ -242,21 +272,35 @@ void AtomicOutputPath::commit() {
   std::filesystem::rename(temporary_, target_, ec);
   if (ec) throw RunError("cannot rename " + temporary_ + " to " + target_ + ": " + ec.message());
   committed_ = true;
+  g_temporary_active = 0;
 }
 
-void check_output_writable(const std::string& path) {
+void check_output_writable(const std::string& path, bool force) {
   namespace fs = std::filesystem;
+  auto refuse = [&](const std::string& why) { throw InputError({{path, 0, 0, "", why}}); };
+  if (path.empty()) refuse("output path is empty");
   const fs::path target(path);
-  if (target.filename().empty())
-    throw InputError({{path, 0, 0, "", "output path names a directory"}});
+  if (target.filename().empty()) refuse("output path names a directory");
   const fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError({{path, 0, 0, "", "output directory '" + dir.string() + "' does not exist"}});
+  if (!fs::is_directory(dir, ec)) refuse("output directory '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError({{path, 0, 0, "", "output directory '" + dir.string() + "' is not writable"}});
-  if (fs::is_directory(target, ec))
-    throw InputError({{path, 0, 0, "", "output path is a directory"}});
+    refuse("output directory '" + dir.string() + "' is not writable");
+  const fs::file_status status = fs::symlink_status(target, ec);
+  if (ec || !fs::exists(status)) return;
+  if (fs::is_directory(status)) refuse("output path is a directory");
+  if (fs::is_symlink(status)) {
+    if (!force)
+      refuse("output path is a symbolic link (--force replaces the link, not its target)");
+    return;
+  }
+  if (!fs::is_regular_file(status))
+    refuse("output path exists and is not a regular file (a device, pipe or socket): refused");
+  // Read-only by its mode (root's access() would say writable).
+  const fs::perms write = fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write;
+  if (!force &&
+      ((status.permissions() & write) == fs::perms::none || ::access(target.c_str(), W_OK) != 0))
+    refuse("output file exists and is read-only (--force replaces it)");
 }
 
 }  // namespace wolf

@@ -57,7 +57,8 @@ class Hdf5Reader {
 
 // A result file written under a temporary name in the target's directory and
 // renamed onto the target only by commit(), so a failed or killed run never
-// leaves a file that looks complete. The temporary is removed otherwise.
+// leaves a file that looks complete. The temporary is removed otherwise, on
+// SIGINT and SIGTERM too (install_interrupt_cleanup).
 class AtomicOutputPath {
  public:
   explicit AtomicOutputPath(std::string target);
@@ -75,7 +76,14 @@ class AtomicOutputPath {
   bool committed_ = false;
 };
 
-// Throws InputError when `path` cannot be created (missing or unwritable directory).
-void check_output_writable(const std::string& path);
+// Throws InputError when `path` cannot take a result file: empty, a missing
+// or unwritable directory, a directory, a device, pipe or socket (never
+// replaced); without `force` also a symbolic link (replaced, not followed) or
+// a read-only file.
+void check_output_writable(const std::string& path, bool force = false);
+
+// SIGINT and SIGTERM remove the temporary of the AtomicOutputPath being
+// written (if any) and exit with 128 + the signal (130, 143).
+void install_interrupt_cleanup();
 
 }  // namespace wolf
