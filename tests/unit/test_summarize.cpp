@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "wolf/core/error.hpp"
 #include "wolf/io/hdf5_file.hpp"
@@ -32,6 +33,8 @@ class Summarize : public ::testing::Test {
     Hdf5Writer h5(path);
     h5.set_attribute("/", "mode", std::string("falcon"));
     h5.set_attribute("/", "complete", static_cast<std::int64_t>(1));
+    h5.create_group("/run");  // what every run's file has
+    h5.create_group("/agents");
     Eigen::MatrixXd table(2, 3);
     table << 5.0, 0.0, NAN, (violated ? -0.2 : 0.1), (violated ? 1.0 : 0.0), 12.0;
     h5.write_matrix("/metrics/constraints", table);
@@ -47,6 +50,71 @@ class Summarize : public ::testing::Test {
   }
   std::filesystem::path dir_;
 };
+
+// Damaged or forged result files count as failed runs, once each, whatever
+// their datasets' shapes: never a crash, an out-of-bounds read or a success.
+TEST_F(Summarize, DamagedFilesAreFailedRunsNotCrashes) {
+  auto file = [&](const std::string& name, const std::function<void(Hdf5Writer&)>& fill) {
+    const std::string path = (dir_ / name).string();
+    Hdf5Writer h5(path);
+    h5.set_attribute("/", "mode", std::string("wolf"));
+    h5.set_attribute("/", "complete", static_cast<std::int64_t>(1));
+    fill(h5);
+    h5.close();
+    return path;
+  };
+  auto run = [](Hdf5Writer& h5) {
+    h5.create_group("/run");
+    h5.create_group("/agents");
+  };
+  const std::vector<std::string> damaged = {
+      file("only_flags.h5", [](Hdf5Writer&) {}),
+      file("empty_p_det.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_vector("/metrics/jamming/sinr_dB", Eigen::VectorXd::Constant(3, 1.0));
+             h5.write_vector("/metrics/jamming/p_det", Eigen::VectorXd(0));
+           }),
+      file("empty_utilisation.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_matrix("/metrics/tube/worst_utilisation", Eigen::MatrixXd(0, 2));
+           }),
+      file("narrow_steps.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_matrix("/solver/steps", Eigen::MatrixXd::Ones(200000, 1));
+           }),
+      file("narrow_constraints.h5", [&](Hdf5Writer& h5) {
+        run(h5);
+        h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 1));
+      })};
+  for (const std::string& path : damaged) {
+    const std::vector<ModeSummary> s = summarize_runs({path});
+    ASSERT_EQ(s.size(), 1u) << path;
+    EXPECT_EQ(s[0].runs, 1) << path;
+    EXPECT_EQ(s[0].failures, 1) << path;
+    EXPECT_EQ(s[0].accounted, 0) << path;
+    EXPECT_TRUE(s[0].scp_iterations.empty()) << path;
+  }
+  // A mode name that needs escaping stays valid JSON.
+  const std::string quoted = file("quoted.h5", [&](Hdf5Writer& h5) {
+    run(h5);
+    h5.set_attribute("/", "mode", std::string("w\"o\\lf\n"));
+  });
+  const std::string json = format_summary_json(summarize_runs({quoted}));
+  EXPECT_NE(json.find(R"("mode": "w\"o\\lf\u000a")"), std::string::npos) << json;
+  // A malformed manifest line is a located error, not skipped.
+  const std::string manifest = (dir_ / "manifest.csv").string();
+  std::ofstream(manifest) << "index,seed,mode,status,path,wall_time_s\n"
+                          << "0,7,wolf,ok\n";
+  try {
+    summarize_runs({manifest});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("manifest.csv:2:1"), std::string::npos) << e.what();
+  }
+}
 
 TEST_F(Summarize, StatisticsMatchHandComputedValues) {
   const std::string a = falcon_file(0, true, 10, 1.0, Eigen::Vector3d(2.0, 4.0, 6.0), 0.1);

@@ -29,13 +29,20 @@ std::vector<RunEntry> read_manifest(const std::string& path) {
     throw InputError({{path, 1, 1, "",
                        "not a WOLF manifest (expected header index,seed,mode,status,path,...)"}});
   std::vector<RunEntry> entries;
-  while (std::getline(in, line)) {
+  std::vector<Diagnostic> errors;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
     std::vector<std::string> fields;
     std::stringstream ss(line);
     for (std::string f; std::getline(ss, f, ',');) fields.push_back(f);
-    if (fields.size() < 5) continue;
+    if (fields.size() < 5 || fields[4].empty()) {
+      errors.push_back({path, number, 1, "",
+                        "malformed manifest line (expected index,seed,mode,status,path,...)"});
+      continue;
+    }
     entries.push_back({fields[4], fields[3] == "ok", fields[2]});
   }
+  if (!errors.empty()) throw InputError(errors);
   return entries;
 }
 
@@ -43,60 +50,114 @@ double mean(const Eigen::MatrixXd& v) {
   return v.size() ? v.mean() : NAN;
 }
 
+// A dataset of a result file with at least `rows` rows and `cols` columns;
+// otherwise the file is damaged and its run counts as failed.
+Eigen::MatrixXd read_table(const Hdf5Reader& h5, const std::string& path, Eigen::Index rows,
+                           Eigen::Index cols) {
+  const Eigen::MatrixXd m = h5.read_matrix(path);
+  if (m.rows() < rows || m.cols() < cols)
+    throw RunError(path + " is damaged: " + std::to_string(m.rows()) + " x " +
+                   std::to_string(m.cols()));
+  return m;
+}
+
+// What one result file adds to its mode's summary; read whole before it
+// counts, so a damaged file counts once, as a failure.
+ModeSummary read_run(const std::string& path) {
+  const Hdf5Reader h5(path);
+  if (h5.int_attribute("/", "complete") != 1) throw RunError("incomplete");
+  if (!h5.exists("/run") || !h5.exists("/agents")) throw RunError("not a run's result file");
+  ModeSummary s;
+  s.mode = h5.string_attribute("/", "mode");
+  s.runs = 1;
+  if (h5.exists("/metrics/constraints")) {
+    const Eigen::MatrixXd table = read_table(h5, "/metrics/constraints", 0, 2);
+    s.accounted = 1;
+    if (table.rows() > 0 && table.col(1).maxCoeff() > 0.0) s.violations = 1;
+  }
+  if (h5.exists("/metrics/tube/worst_utilisation"))
+    s.worst_tube_utilisation.push_back(
+        read_table(h5, "/metrics/tube/worst_utilisation", 1, 1).maxCoeff());
+  if (h5.exists("/solver/steps")) {
+    const Eigen::MatrixXd steps = read_table(h5, "/solver/steps", 1, 4);
+    for (Eigen::Index k = 0; k < steps.rows(); ++k) {
+      s.scp_iterations.push_back(steps(k, 1));
+      s.step_times_s.push_back(steps(k, 3));
+    }
+  } else if (h5.exists("/solver/summary")) {
+    s.scp_iterations.push_back(
+        static_cast<double>(h5.int_attribute("/solver/summary", "iterations")));
+    s.step_times_s.push_back(h5.double_attribute("/solver/summary", "total_time_s"));
+  }
+  if (h5.exists("/metrics/jamming")) {
+    const Eigen::MatrixXd sinr = read_table(h5, "/metrics/jamming/sinr_dB", 1, 1);
+    const Eigen::MatrixXd p = read_table(h5, "/metrics/jamming/p_det", 1, 1);
+    s.sinr_min_dB.push_back(sinr.minCoeff());
+    s.sinr_mean_dB.push_back(mean(sinr));
+    s.final_p_det.push_back(p(p.rows() - 1, 0));
+  }
+  if (h5.exists("/metrics/sun_blocking")) {
+    const Eigen::MatrixXd soc = read_table(h5, "/metrics/sun_blocking/state_of_charge", 1, 1);
+    s.final_soc.push_back(soc(soc.rows() - 1, 0));
+    s.mean_panel_gain.push_back(mean(read_table(h5, "/metrics/sun_blocking/panel_gain", 1, 1)));
+    const double t = h5.double_attribute("/metrics/sun_blocking", "safe_mode_time_s");
+    if (std::isfinite(t)) {
+      s.safe_mode_runs = 1;
+      s.safe_mode_time_s.push_back(t);
+    }
+  }
+  return s;
+}
+
+void append(std::vector<double>& to, const std::vector<double>& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
 void add_run(std::map<std::string, ModeSummary>& by_mode, const RunEntry& entry) {
-  std::string mode = entry.mode;
   try {
-    if (!entry.listed_ok || !std::filesystem::exists(entry.path)) throw RunError("failed");
-    const Hdf5Reader h5(entry.path);
-    if (h5.int_attribute("/", "complete") != 1) throw RunError("incomplete");
-    mode = h5.string_attribute("/", "mode");
+    if (!entry.listed_ok || !std::filesystem::is_regular_file(entry.path)) throw RunError("failed");
+    const ModeSummary r = read_run(entry.path);
+    ModeSummary& s = by_mode[r.mode];
+    s.mode = r.mode;
+    s.runs += r.runs;
+    s.accounted += r.accounted;
+    s.violations += r.violations;
+    s.safe_mode_runs += r.safe_mode_runs;
+    append(s.worst_tube_utilisation, r.worst_tube_utilisation);
+    append(s.scp_iterations, r.scp_iterations);
+    append(s.step_times_s, r.step_times_s);
+    append(s.sinr_min_dB, r.sinr_min_dB);
+    append(s.sinr_mean_dB, r.sinr_mean_dB);
+    append(s.final_p_det, r.final_p_det);
+    append(s.final_soc, r.final_soc);
+    append(s.mean_panel_gain, r.mean_panel_gain);
+    append(s.safe_mode_time_s, r.safe_mode_time_s);
+  } catch (const std::exception&) {  // unreadable, incomplete or damaged: a failed run
+    const std::string mode = entry.mode.empty() ? "unknown" : entry.mode;
     ModeSummary& s = by_mode[mode];
     s.mode = mode;
     ++s.runs;
-    if (h5.exists("/metrics/constraints")) {
-      ++s.accounted;
-      const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
-      if (table.rows() > 0 && table.col(1).maxCoeff() > 0.0) ++s.violations;
-    }
-    if (h5.exists("/metrics/tube/worst_utilisation"))
-      s.worst_tube_utilisation.push_back(
-          h5.read_matrix("/metrics/tube/worst_utilisation").maxCoeff());
-    if (h5.exists("/solver/steps")) {
-      const Eigen::MatrixXd steps = h5.read_matrix("/solver/steps");
-      for (Eigen::Index k = 0; k < steps.rows(); ++k) {
-        s.scp_iterations.push_back(steps(k, 1));
-        s.step_times_s.push_back(steps(k, 3));
-      }
-    } else if (h5.exists("/solver/summary")) {
-      s.scp_iterations.push_back(
-          static_cast<double>(h5.int_attribute("/solver/summary", "iterations")));
-      s.step_times_s.push_back(h5.double_attribute("/solver/summary", "total_time_s"));
-    }
-    if (h5.exists("/metrics/jamming/sinr_dB") &&
-        h5.read_matrix("/metrics/jamming/sinr_dB").size()) {
-      const Eigen::MatrixXd sinr = h5.read_matrix("/metrics/jamming/sinr_dB");
-      s.sinr_min_dB.push_back(sinr.minCoeff());
-      s.sinr_mean_dB.push_back(mean(sinr));
-      const Eigen::MatrixXd p = h5.read_matrix("/metrics/jamming/p_det");
-      s.final_p_det.push_back(p(p.rows() - 1, 0));
-    }
-    if (h5.exists("/metrics/sun_blocking/state_of_charge") &&
-        h5.read_matrix("/metrics/sun_blocking/state_of_charge").size()) {
-      const Eigen::MatrixXd soc = h5.read_matrix("/metrics/sun_blocking/state_of_charge");
-      s.final_soc.push_back(soc(soc.rows() - 1, 0));
-      s.mean_panel_gain.push_back(mean(h5.read_matrix("/metrics/sun_blocking/panel_gain")));
-      const double t = h5.double_attribute("/metrics/sun_blocking", "safe_mode_time_s");
-      if (std::isfinite(t)) {
-        ++s.safe_mode_runs;
-        s.safe_mode_time_s.push_back(t);
-      }
-    }
-  } catch (const RunError&) {
-    ModeSummary& s = by_mode[mode.empty() ? "unknown" : mode];
-    s.mode = mode.empty() ? "unknown" : mode;
-    ++s.runs;
     ++s.failures;
   }
+}
+
+// A JSON string literal of `text` (quotes, backslashes and control
+// characters escaped).
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (const unsigned char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+    } else if (c < 0x20) {
+      char code[8];
+      std::snprintf(code, sizeof code, "\\u%04x", c);
+      out += code;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out + "\"";
 }
 
 std::string number(double v, const char* fmt = "%.4g") {
@@ -178,9 +239,8 @@ std::string format_summary_json(const std::vector<ModeSummary>& summaries) {
              ", \"p90\": " + number(percentile(v, 0.9), "%.17g") + "}";
     };
     json +=
-        std::string(j ? ", " : "") + "{\"mode\": \"" + s.mode +
-        "\", \"runs\": " + std::to_string(s.runs) +
-        ", \"failures\": " + std::to_string(s.failures) +
+        std::string(j ? ", " : "") + "{\"mode\": " + json_string(s.mode) +
+        ", \"runs\": " + std::to_string(s.runs) + ", \"failures\": " + std::to_string(s.failures) +
         ", \"accounted\": " + std::to_string(s.accounted) +
         ", \"violations\": " + std::to_string(s.violations) + ", \"violation_rate\": " +
         number(s.accounted ? double(s.violations) / s.accounted : NAN, "%.17g") +
