@@ -4,6 +4,7 @@
 // Exit status: 0 success, 1 the run failed, 2 invalid input (scenario,
 // config or arguments).
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -66,6 +67,19 @@ LoadedInput load(const InputOptions& in) {
   return loaded;
 }
 
+// --seed as an unsigned 64-bit integer: no sign, no overflow (which would
+// saturate or wrap into another seed than the one asked for).
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, seed);
+  if (text.empty() || ec != std::errc() || ptr != end)
+    throw wolf::InputError(
+        {{"--seed", 0, 0, "",
+          "expected an integer in [0, 18446744073709551615], got '" + text + "'"}});
+  return seed;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -77,7 +91,7 @@ int main(int argc, char** argv) {
 
   InputOptions run_in;
   std::string output;
-  std::uint64_t seed = 0;
+  std::string seed_text = "0";
   bool quiet = false;
   std::string mode;
   CLI::App* run = app.add_subcommand(
@@ -86,7 +100,7 @@ int main(int argc, char** argv) {
       "truth simulation and write an HDF5 result file");
   add_input_options(*run, run_in);
   run->add_option("-o,--output", output, "Result file (HDF5); default: <scenario stem>.h5");
-  run->add_option("--seed", seed,
+  run->add_option("--seed", seed_text,
                   "Seed of every random draw of the run, recorded in the result file "
                   "(default 0)");
   run->add_flag("--quiet", quiet, "Print nothing but errors");
@@ -143,6 +157,7 @@ int main(int argc, char** argv) {
                 << in.scenario.duration_s << " s)\n";
       return 0;
     }
+    const std::uint64_t seed = parse_seed(seed_text);
     const LoadedInput in = load(run_in);
     if (run->count("--output") == 0)
       output = std::filesystem::path(run_in.scenario).stem().string() + ".h5";

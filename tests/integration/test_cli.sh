@@ -129,6 +129,22 @@ expect_status 2 "falcon mode without a game" "$wolf" run "$demo" --mode falcon -
 expect_in "$work/stderr" "--mode falcon needs a 'game' section" "mode error"
 expect_status 2 "unknown mode" "$wolf" run "$demo" --mode wolfpack -o "$work/x.h5"
 
+# Inputs: regular files of an input's size, one YAML document; --seed an
+# unsigned 64-bit integer.
+expect_status 2 "validate /dev/zero" "$wolf" validate /dev/zero
+expect_in "$work/stderr" "not a regular file" "device input refused"
+expect_status 2 "a directory as the config" "$wolf" validate "$demo" --config "$project/configs"
+expect_in "$work/stderr" "not a regular file" "directory config refused"
+printf 'name: two\n---\nfoo: [\n' >"$work/two.yaml"
+expect_status 2 "a syntax error after a second document" "$wolf" validate "$work/two.yaml"
+expect_in "$work/stderr" "two.yaml:4:1: YAML syntax error" "second document parsed"
+printf 'name: two\n---\nname: three\n' >"$work/two_docs.yaml"
+expect_status 2 "two documents" "$wolf" validate "$work/two_docs.yaml"
+expect_in "$work/stderr" "a second YAML document" "second document refused"
+expect_status 2 "an overflowing seed" "$wolf" run "$demo" --seed 99999999999999999999999 -o "$work/s.h5"
+expect_in "$work/stderr" "--seed: expected an integer" "seed overflow refused"
+expect_status 2 "a negative seed" "$wolf" run "$demo" --seed -1 -o "$work/s.h5"
+
 # Output paths: only regular files are written; devices, pipes and
 # directories are refused always, symbolic links and read-only files without
 # --force; an empty -o is an error, not the current directory.

@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace wolf {
 namespace {
+
+// The largest scenario or config file read (bytes).
+constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{16} << 20;
 
 std::string format_number(double v) {
   std::ostringstream s;
@@ -79,6 +83,17 @@ Override parse_override(const std::string& argument, int index) {
 
 YamlDocument YamlDocument::load_file(const std::string& path,
                                      const std::vector<Override>& overrides) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError({{path, 0, 0, "", "no such file"}});
+  // Regular files only (a directory read as an empty document; /dev/zero
+  // never ends), and of a size an input file can have.
+  if (!fs::is_regular_file(path, ec))
+    throw InputError({{path, 0, 0, "", "not a regular file (a directory, device or pipe)"}});
+  if (fs::file_size(path, ec) > kMaxInputBytes)
+    throw InputError({{path, 0, 0, "",
+                       "larger than " + std::to_string(kMaxInputBytes >> 20) +
+                           " MiB: not a scenario or config"}});
   std::ifstream in(path);
   if (!in) throw InputError({{path, 0, 0, "", "cannot open file"}});
   std::stringstream text;
@@ -91,7 +106,13 @@ YamlDocument YamlDocument::load_string(const std::string& text, const std::strin
   YamlDocument doc;
   doc.file_ = name;
   try {
-    doc.root_ = YAML::Load(text);
+    // Every document is parsed (a syntax error after a '---' is an error
+    // too); a file holds one.
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw InputError({{name, documents[1].Mark().line + 1, documents[1].Mark().column + 1, "",
+                         "a second YAML document: a file holds one scenario or config"}});
+    if (!documents.empty()) doc.root_ = documents[0];
   } catch (const YAML::ParserException& e) {
     throw InputError(
         {{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
