@@ -145,6 +145,15 @@ expect_status 2 "an overflowing seed" "$wolf" run "$demo" --seed 999999999999999
 expect_in "$work/stderr" "--seed: expected an integer" "seed overflow refused"
 expect_status 2 "a negative seed" "$wolf" run "$demo" --seed -1 -o "$work/s.h5"
 
+# An empty mapping is an error, not a mapping of unread required keys (the
+# battery's NaN state of charge; a zeroed initial state).
+expect_status 2 "an empty battery" "$wolf" validate "$project/scenarios/sun_blocking.yaml" \
+  --set game.sun_blocking.battery=
+expect_in "$work/stderr" "game.sun_blocking.battery: is empty" "empty battery located"
+expect_status 2 "an empty initial state" "$wolf" validate "$project/scenarios/jamming.yaml" \
+  --set agents.target.initial_state=
+expect_in "$work/stderr" "agents[0].initial_state: is empty" "empty state located"
+
 # Output paths: only regular files are written; devices, pipes and
 # directories are refused always, symbolic links and read-only files without
 # --force; an empty -o is an error, not the current directory.

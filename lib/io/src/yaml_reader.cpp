@@ -480,6 +480,10 @@ bool MapReader::boolean(const std::string& key, bool default_value) {
 MapReader MapReader::map(const std::string& key, bool optional) {
   const YAML::Node value = get(key);
   if (valid_ && !value && !optional) diag_.add(node_, child_path(key), "missing required key");
+  // A key written with nothing after it is an empty mapping by mistake, not
+  // a mapping of defaults ({} says that): its required keys would go unread.
+  if (valid_ && value && value.IsNull())
+    diag_.add(value, child_path(key), "is empty (write {} for a mapping of defaults)");
   return MapReader(value, child_path(key), diag_, /*optional=*/true);
 }
 
