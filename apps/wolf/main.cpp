@@ -13,6 +13,7 @@
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
+#include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/runner/summarize.hpp"
 
@@ -121,6 +122,12 @@ int main(int argc, char** argv) {
   CLI::App* validate =
       app.add_subcommand("validate", "Check a scenario and config; print every located error");
   add_input_options(*validate, validate_in);
+  std::string validate_mode;
+  validate
+      ->add_option("--mode", validate_mode,
+                   "The mode to check for (as `run`; default: wolf for a game, else propagate): "
+                   "builds what that mode builds before it solves")
+      ->check(CLI::IsMember({"propagate", "falcon", "falcon-rh", "wolf"}));
 
   std::vector<std::string> summarize_inputs;
   bool json = false;
@@ -153,6 +160,8 @@ int main(int argc, char** argv) {
     }
     if (validate->parsed()) {
       const LoadedInput in = load(validate_in);
+      if (validate_mode.empty()) validate_mode = in.scenario.game ? "wolf" : "propagate";
+      wolf::validate_run(in.scenario, in.config, validate_mode);
       std::cout << validate_in.scenario << ": valid (" << in.scenario.agents.size() << " agents, "
                 << in.scenario.duration_s << " s)\n";
       return 0;

@@ -145,6 +145,18 @@ expect_status 2 "an overflowing seed" "$wolf" run "$demo" --seed 999999999999999
 expect_in "$work/stderr" "--seed: expected an integer" "seed overflow refused"
 expect_status 2 "a negative seed" "$wolf" run "$demo" --seed -1 -o "$work/s.h5"
 
+# validate builds what run builds for its mode: errors run found only
+# (a missing Hessian bound, replan intervals off the knots) are found there.
+expect_status 2 "validate: WOLF without the detection budget's Hessian bound" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml"
+expect_in "$work/stderr" "wolf.hessian_bounds.detection_budget" "hessian bound error"
+expect_status 0 "validate: the same for falcon" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml" --mode falcon
+expect_status 2 "validate: replan off the knots" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --config "$project/configs/space_games.yaml" \
+  --set receding_horizon.replan_interval_s=0.3
+expect_in "$work/stderr" "receding_horizon.replan_interval_s: must be a whole number" "interval error"
+
 # An empty mapping is an error, not a mapping of unread required keys (the
 # battery's NaN state of charge; a zeroed initial state).
 expect_status 2 "an empty battery" "$wolf" validate "$project/scenarios/sun_blocking.yaml" \

@@ -1,5 +1,9 @@
 #include "wolf/runner/game_run.hpp"
 
+#include <algorithm>
+#include <cmath>
+
+#include "wolf/core/error.hpp"
 #include "wolf/runner/build_game.hpp"
 #include "wolf/runner/constraint_metrics.hpp"
 
@@ -18,6 +22,27 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
   p.game.finalize();
   if (tubes) make_robust(p.game, *config, *tubes);
   return p;
+}
+
+int whole_intervals(double span_s, double dt_s, const std::string& key, const std::string& file) {
+  const double n = span_s / dt_s;
+  if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || n < 0.5)
+    throw InputError({{file, 0, 0, key, "must be a whole number of game.dt_s intervals"}});
+  return static_cast<int>(std::lround(n));
+}
+
+void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const std::string& mode) {
+  if (mode == "propagate") {
+    build_scenario(scenario);
+    return;
+  }
+  TubeGame tubes;
+  const PreparedGame prepared = prepare_game(scenario, &config, mode == "wolf" ? &tubes : nullptr);
+  if (mode == "falcon") return;
+  const RecedingHorizonConfig& rh = config.receding_horizon;
+  whole_intervals(rh.replan_interval_s, prepared.game.dt_s, "receding_horizon.replan_interval_s",
+                  config.file);
+  whole_intervals(rh.horizon_s, prepared.game.dt_s, "receding_horizon.horizon_s", config.file);
 }
 
 FalconSettings falcon_settings(const FalconConfig& c) {

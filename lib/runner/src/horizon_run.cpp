@@ -20,13 +20,6 @@
 namespace wolf {
 namespace {
 
-int whole_intervals(double span_s, double dt_s, const std::string& key, const std::string& file) {
-  const double n = span_s / dt_s;
-  if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || n < 0.5)
-    throw InputError({{file, 0, 0, key, "must be a whole number of game.dt_s intervals"}});
-  return static_cast<int>(std::lround(n));
-}
-
 // The warm start of a step: the previous plan's controls shifted by `shift`
 // knots (the last one held beyond its end), rolled out from the measured
 // states through the game's RK4 map, so that it is dynamically feasible.
