@@ -39,6 +39,17 @@ Eigen::MatrixXd joint_controls(const GameTrajectory& z) {
   return U;
 }
 
+// The Nash certificate: no player improves by more than 1e-6 (relative).
+void expect_no_unilateral_improvement(const Game& game, const GameTrajectory& z) {
+  GameEvaluator ev(game);
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, z, cert)) {
+    EXPECT_TRUE(succeeded(g.status)) << g.player << ": " << to_string(g.status);
+    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
+  }
+}
+
 void expect_nash(const std::vector<test::LqPlayer>& players, int K, double dt) {
   const Game game = test::make_lq_game(players, K, dt);
   FalconSolver solver(game, tight_settings());
@@ -49,13 +60,7 @@ void expect_nash(const std::vector<test::LqPlayer>& players, int K, double dt) {
   EXPECT_LT((U - U_ref).norm(), 1e-6 * U_ref.norm()) << "FALCON\n" << U << "\nreference\n" << U_ref;
   EXPECT_LT(r.final_infeasibility, 1e-8);
 
-  GameEvaluator ev(game);
-  IpoptOptions cert;
-  cert.tol = 1e-10;
-  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert)) {
-    EXPECT_TRUE(succeeded(g.status)) << g.player << ": " << to_string(g.status);
-    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
-  }
+  expect_no_unilateral_improvement(game, r.trajectory);
 }
 
 // Player 0 chases player 1 (double integrators in 1-D); player 1 heads to 3.
@@ -203,13 +208,7 @@ TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   ASSERT_EQ(r.inequality_multipliers.size(), 1);
   EXPECT_NEAR(r.inequality_multipliers(0), ref.multiplier, 1e-5 * ref.multiplier);
 
-  GameEvaluator ev(game);
-  IpoptOptions cert;
-  cert.tol = 1e-10;
-  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert)) {
-    EXPECT_TRUE(succeeded(g.status)) << g.player << ": " << to_string(g.status);
-    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
-  }
+  expect_no_unilateral_improvement(game, r.trajectory);
 }
 
 INSTANTIATE_TEST_SUITE_P(PrivateAndShared, FalconLqTerminalConstraint, ::testing::Bool(),
