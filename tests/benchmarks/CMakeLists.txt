@@ -1,4 +1,4 @@
-# Benchmarks are built with the suite but run by hand (see README, "Performance").
+# Benchmarks are built with the suite but run by hand (see docs/results.md, "Performance").
 find_package(benchmark REQUIRED)
 add_executable(bench_truth_propagation bench_truth_propagation.cpp)
 target_link_libraries(bench_truth_propagation PRIVATE wolf_sim wolf_dynamics benchmark::benchmark)

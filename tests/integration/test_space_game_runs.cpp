@@ -1,7 +1,7 @@
 // Both shipped games solve with --mode falcon over a short horizon (a
 // minute): converged, Nash gaps below tolerance, every documented metric
 // written. (Open-loop FALCON does not converge on the sun-blocking game over
-// 90 s and more with its shipped config; see README, "The space games".)
+// 90 s and more with its shipped config; see docs/method.md, "The space games".)
 #include <gtest/gtest.h>
 
 #include <algorithm>

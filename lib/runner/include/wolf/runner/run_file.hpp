@@ -1,6 +1,6 @@
 #pragma once
-// Writes a run's result file (HDF5 schema v1, documented in README.md,
-// "Output format"). The file is written under a temporary name and renamed
+// Writes a run's result file (HDF5 schema v1, documented in
+// docs/output-format.md). The file is written under a temporary name and renamed
 // onto `path` only after every dataset and the `complete` flag are written.
 #include <cstdint>
 #include <functional>
