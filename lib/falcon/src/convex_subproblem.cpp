@@ -114,6 +114,7 @@ ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
   for (const auto& b : evaluator.blocks())
     Jc_.emplace_back(b.dim, layout_.nw() * static_cast<int>(evaluator.block_knots(b).size()));
   cbar_.resize(evaluator.inequality_rows());
+  row_upper_.resize(evaluator.inequality_rows());
 }
 
 bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
@@ -146,18 +147,29 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     }
   }
   const auto& blocks = evaluator_.blocks();
+  Eigen::VectorXd wbar(layout_.nw());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    evaluator_.block_jacobian(blocks[b], reference,
-                              cbar_.segment(blocks[b].first_row, blocks[b].dim), Jc_[b]);
+    const auto c = cbar_.segment(blocks[b].first_row, blocks[b].dim);
+    evaluator_.block_jacobian(blocks[b], reference, c, Jc_[b]);
     // A private row is linearised in its owner's variables only: the other
     // players' columns are dropped (their variables stay at the reference).
-    for (int q = 0; q * layout_.nw() < Jc_[b].cols(); ++q)
+    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
+    for (std::size_t q = 0; q < knots.size(); ++q) {
+      const auto off = static_cast<Eigen::Index>(q) * layout_.nw();
       for (int p = 0; p < layout_.players(); ++p) {
         if (linearised_in(b, p)) continue;
-        Jc_[b].middleCols(q * layout_.nw() + layout_.x_offset(p), layout_.n(p)).setZero();
-        Jc_[b].middleCols(q * layout_.nw() + layout_.w_u_offset(p), layout_.m(p)).setZero();
+        Jc_[b].middleCols(off + layout_.x_offset(p), layout_.n(p)).setZero();
+        Jc_[b].middleCols(off + layout_.w_u_offset(p), layout_.m(p)).setZero();
       }
+    }
     finite = finite && Jc_[b].allFinite();
+    // The linearised rows read J w - zeta <= J wbar - cbar.
+    auto upper = row_upper_.segment(blocks[b].first_row, blocks[b].dim);
+    upper = -c;
+    for (std::size_t q = 0; q < knots.size(); ++q) {
+      reference_.stage_vector(layout_, knots[q], wbar);
+      upper += Jc_[b].middleCols(static_cast<Eigen::Index>(q) * layout_.nw(), layout_.nw()) * wbar;
+    }
   }
   finite = finite && cbar_.allFinite() && std::isfinite(cost_sum_);
   if (finite && row_curvature_ && penalty_) add_row_curvature();
@@ -339,19 +351,9 @@ void ConvexSubproblem::bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const 
       gl.segment(dyn_row_offset_[i] + k * layout_.n(i), layout_.n(i)) = rhs_[i][k];
       gu.segment(dyn_row_offset_[i] + k * layout_.n(i), layout_.n(i)) = rhs_[i][k];
     }
-  const auto& blocks = evaluator_.blocks();
-  Eigen::VectorXd wbar(layout_.nw());
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const int row = ineq_row_offset_ + blocks[b].first_row, d = blocks[b].dim;
-    gl.segment(row, d).setConstant(-kInf);
-    gu.segment(row, d) = -cbar_.segment(blocks[b].first_row, d);
-    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
-    for (std::size_t q = 0; q < knots.size(); ++q) {
-      reference_.stage_vector(layout_, knots[q], wbar);
-      gu.segment(row, d) +=
-          Jc_[b].middleCols(static_cast<int>(q) * layout_.nw(), layout_.nw()) * wbar;
-    }
-  }
+  const int rows = evaluator_.inequality_rows();
+  gl.segment(ineq_row_offset_, rows).setConstant(-kInf);
+  gu.segment(ineq_row_offset_, rows) = row_upper_;
   for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
     gl(convex_row_offset_ + static_cast<int>(r)) = -kInf;
     gu(convex_row_offset_ + static_cast<int>(r)) = convex_rows_[r].max * convex_rows_[r].max;
@@ -384,13 +386,10 @@ double ConvexSubproblem::model_value(const Eigen::VectorXd& z) const {
       // g = x_{k+1} - A x_k - B u_k - xi must equal rhs: xi += g - rhs.
       consistent.segment(xi_var(i, k), n) += g.segment(row, n) - rhs_[i][k];
     }
-  Eigen::VectorXd gl(constraints_), gu(constraints_), xl(variables_), xu(variables_);
-  bounds(xl, xu, gl, gu);
   const int rows = evaluator_.inequality_rows();
-  // g = J w - zeta <= gu: the least slack is max(0, zeta + g - gu).
+  // g = J w - zeta <= row_upper_: the least slack is max(0, zeta + g - row_upper_).
   consistent.tail(rows) =
-      (z.tail(rows) + g.segment(ineq_row_offset_, rows) - gu.segment(ineq_row_offset_, rows))
-          .cwiseMax(0.0);
+      (z.tail(rows) + g.segment(ineq_row_offset_, rows) - row_upper_).cwiseMax(0.0);
   return model_increment(consistent) + cost_sum_;
 }
 

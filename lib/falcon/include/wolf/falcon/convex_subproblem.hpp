@@ -128,6 +128,7 @@ class ConvexSubproblem final : public SparseNlp {
   std::vector<Eigen::MatrixXd> defects_;
   std::vector<Eigen::MatrixXd> Jc_;  // per inequality block: dim x nw
   Eigen::VectorXd cbar_;
+  Eigen::VectorXd row_upper_;  // J wbar - cbar: the linearised rows' upper bounds
   double cost_sum_ = 0.0;
   const PenaltyState* penalty_ = nullptr;
   double radius_ = 0.1;
