@@ -39,6 +39,11 @@ void TubeAudit::add_segment(const std::vector<std::unique_ptr<SlidingModeControl
     const SlidingPairs& pairs = bounds.sliding_pairs();
     const int n = bounds.state_dim(), m = bounds.control_dim(), q = pairs.size();
     Eigen::VectorXd s(q), phi(q), error(n), u_star(m), gamma(n + m), du(m);
+    // Pairs whose position error the attitude bound covers (as a norm)
+    // rather than its own position bound.
+    std::vector<bool> in_attitude_bound(static_cast<std::size_t>(q), false);
+    if (bounds.attitude_bound_index() >= 0)
+      for (int j : bounds.attitude_pairs()) in_attitude_bound[static_cast<std::size_t>(j)] = true;
     const auto& safe = states.safe_mode()->t_s;
     for (Eigen::Index k = 0; k < K; ++k) {
       const double t = segment.t_s(k);
@@ -59,9 +64,7 @@ void TubeAudit::add_segment(const std::vector<std::unique_ptr<SlidingModeControl
       for (int j = 0; j < q; ++j) {
         row(0) = std::max(row(0), ratio(std::abs(s(j)), phi(j)));
         const int p = pairs.position[j], v = pairs.velocity[j];
-        if (bounds.attitude_bound_index() < 0 ||
-            std::find(bounds.attitude_pairs().begin(), bounds.attitude_pairs().end(), j) ==
-                bounds.attitude_pairs().end())
+        if (!in_attitude_bound[static_cast<std::size_t>(j)])
           row(1) = std::max(row(1), ratio(std::abs(error(p)), gamma(p)));
         row(3) = std::max(row(3), ratio(std::abs(error(v)), gamma(v)));
       }
