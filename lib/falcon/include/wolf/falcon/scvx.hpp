@@ -18,7 +18,7 @@ struct ScvxSettings {
   double w_init = 100.0;
   // SCvx*'s cap. Near convergence with w ~ 1e6 the predicted reduction falls
   // to the subproblem's interior-point accuracy (~ rows x barrier parameter,
-  // 1e-7 in the crossing game), so eps_opt must stay above that floor.
+  // about 1e-7 on the shipped scenarios), so eps_opt must stay above that floor.
   double w_max = 1e8;
   double r_init = 0.1;
   double r_min = 1e-8;

@@ -26,9 +26,8 @@ struct PlayerTube {
 // h_j gamma_j by which the gradient can change across the box (kappa = 0:
 // |g|, the paper's theorem). |g| is not differentiable where a component
 // crosses zero (a detection rate at zero thrust, an antenna on boresight),
-// and the SCP stalls on such a kink where the row is active (the jamming
-// game's WOLF steps: 53 of 60 at the iteration limit with kappa = 0, 12 with
-// kappa = 0.1, 36 with kappa = 1, which over-tightens). Since S_rj <= |g_rj|
+// and the SCP stalls on such a kink where the row is active (measured in
+// docs/method.md; kappa = 1 over-tightens). Since S_rj <= |g_rj|
 // + kappa h_j gamma_j, the row is the theorem with at most kappa h_j
 // gamma_j^2 added, and keeps its guarantee.
 // A diagonal h with diag(h) >=
