@@ -174,3 +174,14 @@ wolf:
   # |grad C|): sqrt(g^2 + (kappa h gamma)^2) instead, at most kappa h gamma^2
   # more per component, differentiable where a gradient component vanishes.
   hessian_bounds: {}
+
+limits:
+  # The largest run accepted; a run beyond one is refused at validation (exit
+  # 2, located at duration_s), so that a typo such as output.dt_s: 1e-6 does
+  # not run for hours and fill memory. Raise them for a run that large.
+  # duration_s / min(output.dt_s, output.check_dt_s):
+  max_output_samples: 1000000
+  # duration_s / game.dt_s:
+  max_game_intervals: 100000
+  # duration_s / disturbance.interval_s:
+  max_disturbance_draws: 10000000

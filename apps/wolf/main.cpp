@@ -173,6 +173,7 @@ int main(int argc, char** argv) {
     wolf::check_output_writable(output, force);
     const wolf::RunOptions options{output, seed, /*progress=*/!quiet};
     if (mode.empty()) mode = in.scenario.game ? "wolf" : "propagate";
+    wolf::validate_run(in.scenario, in.config, mode);
     const wolf::RunReport report =
         mode == "falcon"      ? wolf::run_falcon(in.scenario, in.config, options)
         : mode == "falcon-rh" ? wolf::run_receding_horizon(in.scenario, in.config, options)

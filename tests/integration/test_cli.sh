@@ -7,6 +7,7 @@ wolf=$1
 project=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+mkdir "$work/limited"
 failures=0
 
 expect_status() {  # expected-status description command...
@@ -126,7 +127,7 @@ expect_status 2 "tubes too fast for the knots" "$wolf" run "$project/scenarios/j
   --set wolf.lambda_rotation_1_s=0.5 -o "$work/fast.h5"
 expect_in "$work/stderr" "wolf.alpha_max_1_s: alpha_max_1_s * game.dt_s must not exceed 1" "tube error located"
 expect_status 2 "falcon mode without a game" "$wolf" run "$demo" --mode falcon -o "$work/nogame.h5"
-expect_in "$work/stderr" "--mode falcon needs a 'game' section" "mode error"
+expect_in "$work/stderr" "formation_demo.yaml:15:1: game: --mode falcon, falcon-rh and wolf need a 'game' section" "mode error"
 expect_status 2 "unknown mode" "$wolf" run "$demo" --mode wolfpack -o "$work/x.h5"
 
 # Inputs: regular files of an input's size, one YAML document; --seed an
@@ -149,13 +150,62 @@ expect_status 2 "a negative seed" "$wolf" run "$demo" --seed -1 -o "$work/s.h5"
 # (a missing Hessian bound, replan intervals off the knots) are found there.
 expect_status 2 "validate: WOLF without the detection budget's Hessian bound" "$wolf" validate \
   "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml"
-expect_in "$work/stderr" "wolf.hessian_bounds.detection_budget" "hessian bound error"
+expect_in "$work/stderr" "default.yaml:176:19: wolf.hessian_bounds.detection_budget: constraint" \
+  "hessian bound error located"
+expect_status 2 "validate: WOLF on the built-in config" "$wolf" validate \
+  "$project/scenarios/jamming.yaml"
+expect_in "$work/stderr" "built-in config (no --config): wolf.hessian_bounds.detection_budget" \
+  "built-in config named"
 expect_status 0 "validate: the same for falcon" "$wolf" validate \
   "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml" --mode falcon
 expect_status 2 "validate: replan off the knots" "$wolf" validate \
   "$project/scenarios/jamming.yaml" --config "$project/configs/space_games.yaml" \
   --set receding_horizon.replan_interval_s=0.3
-expect_in "$work/stderr" "receding_horizon.replan_interval_s: must be a whole number" "interval error"
+expect_in "$work/stderr" "--set[1]:1:36: receding_horizon.replan_interval_s: must be a whole number" \
+  "interval error located"
+# The checks made when the game is built are located like the reader's.
+expect_status 2 "validate: WOLF on linear agents" "$wolf" validate "$project/scenarios/lq_game.yaml" \
+  --mode wolf
+expect_in "$work/stderr" "lq_game.yaml:24:12: agents[0].model: --mode wolf tracks" "model located"
+expect_status 2 "validate: WOLF on a double integrator without a bound" "$wolf" validate \
+  "$project/scenarios/crossing_game.yaml" --mode wolf --set agents[0].accel_max_m_s2=0
+expect_in "$work/stderr" "--set[1]:1:26: agents[0].accel_max_m_s2: --mode wolf needs a control bound" \
+  "control bound located"
+expect_status 2 "validate: a Hessian bound on a block no player has" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --config "$project/configs/space_games.yaml" \
+  --set 'wolf.hessian_bounds.detection_budget={other: 1, nobody.sigma_BN: 1}'
+expect_in "$work/stderr" "--set[1]:1:66: wolf.hessian_bounds.detection_budget.nobody.sigma_BN: no player" \
+  "hessian block located"
+expect_status 2 "run: a disturbance as large as the control in WOLF" "$wolf" run \
+  "$project/scenarios/crossing_game.yaml" --mode wolf \
+  --set 'disturbance={fraction_of_control: 1, interval_s: 1}' -o "$work/d.h5"
+expect_in "$work/stderr" "--set[1]:1:35: disturbance.fraction_of_control: the control uncertainty" \
+  "disturbance fraction located"
+
+# Resource bounds: a run beyond the config's limits is refused at validation.
+expect_status 2 "validate: a duration of 1e308 s" "$wolf" validate "$demo" --set duration_s=1e308
+expect_in "$work/stderr" "--set[1]:1:12: duration_s: 1e+308 s at output.dt_s" "duration limit"
+expect_status 2 "run: output samples every microsecond" "$wolf" run "$demo" --set output.dt_s=1e-6 \
+  -o "$work/us.h5"
+expect_in "$work/stderr" "600000000 truth samples, more than limits.max_output_samples" \
+  "sample limit"
+[[ ! -e "$work/us.h5" ]] || { echo "FAIL: a refused run wrote a file"; failures=$((failures + 1)); }
+expect_status 2 "validate: disturbance draws every microsecond" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --config "$project/configs/space_games.yaml" \
+  --set disturbance.interval_s=1e-6
+expect_in "$work/stderr" "600000000 disturbance draws" "draw limit"
+expect_status 0 "a config raises a limit" "$wolf" validate "$demo" --set output.dt_s=1e-4 \
+  --set limits.max_output_samples=10000000
+
+# A write that fails (file size limit: EFBIG, as a full disk gives ENOSPC) is
+# a run failure with the reason, and leaves no file behind; HDF5 crashed at
+# exit on a full disk when it wrote to the file itself.
+expect_status 1 "a file size limit of 16 KiB" bash -c \
+  "trap '' XFSZ; ulimit -f 16; exec \"\$0\" run \"\$1\" -o \"\$2\" --quiet" \
+  "$wolf" "$demo" "$work/limited/x.h5"
+expect_in "$work/stderr" "File too large" "write failure named"
+[[ -z $(ls -A "$work/limited") ]] ||
+  { echo "FAIL: a failed write left $(ls "$work/limited")"; failures=$((failures + 1)); }
 
 # An empty mapping is an error, not a mapping of unread required keys (the
 # battery's NaN state of charge; a zeroed initial state).

@@ -109,6 +109,58 @@ TEST(ScenarioLoading, NonPhysicalValues) {
                           "scenario duration (100.000000 s)"));
 }
 
+// Values a spacecraft or a game cannot have, which the solvers would take.
+TEST(ScenarioLoading, NonPhysicalBodiesAndWeights) {
+  // A deputy 7000 km below the chief (6878 km up) is inside the Earth.
+  EXPECT_THAT(errors_of(replace(kValid, "r_DC_H_m: [1.0, 2.0, 3.0]", "r_DC_H_m: [-7000000, 0, 0]")),
+              ElementsAre("s.yaml:13:17: agents[0].initial_state.r_DC_H_m: puts the agent 121863 m "
+                          "from the Earth's centre, inside the Earth (6378137 m)"));
+  const std::string inertia = "[[10, 0, 0], [0, 12, 0], [0, 0, 8]]";
+  // Antisymmetric entries of 1e308 passed a norm-based symmetry test by overflow.
+  EXPECT_THAT(
+      errors_of(replace(kValid, inertia, "[[1e308, 1e308, 0], [-1e308, 1e308, 0], [0, 0, 1]]")),
+      ElementsAre("s.yaml:9:20: agents[0].inertia_kg_m2: inertia tensor must be symmetric"));
+  // A near-zero indefinite tensor passed as "zero" (isZero's relative test).
+  EXPECT_THAT(
+      errors_of(replace(kValid, inertia, "[[1e-13, 0, 0], [0, -1e-13, 0], [0, 0, 1e-13]]")),
+      ElementsAre("s.yaml:9:20: agents[0].inertia_kg_m2: principal moments must lie in [1e-09, "
+                  "1e+12] kg m^2 (positive definite), got -1e-13, 1e-13, 1e-13"));
+  EXPECT_THAT(errors_of(replace(kValid, inertia, "[[0, 0, 0], [0, 0, 0], [0, 0, 0]]")),
+              ElementsAre("s.yaml:9:20: agents[0].inertia_kg_m2: principal moments must lie in "
+                          "[1e-09, 1e+12] kg m^2 (positive definite), got 0, 0, 0"));
+  EXPECT_THAT(
+      errors_of(
+          replace(kValid, "omega_BN_B_rad_s: [0.0, 0.0, 0.0]", "omega_BN_B_rad_s: [1e6, 0, 0]")),
+      ElementsAre("s.yaml:13:7: agents[0].initial_state: |omega_BN_B| must be at most 10 rad/s, "
+                  "got 1000000"));
+}
+
+TEST(ScenarioLoading, CostWeightsMakeEachPlayersProblemConvex) {
+  const char* kLinear = R"(name: t
+duration_s: 5.0
+agents:
+  - name: a
+    model: linear
+    A: [[0, 1], [0, 0]]
+    B: [[0], [1]]
+    x0: [1, 0]
+    cost:
+      - {type: quadratic, Q: [[1, 0], [0, 1]], R: [[1]], Qf: [[1, 0], [0, 1]]}
+)";
+  EXPECT_TRUE(errors_of(kLinear).empty());
+  EXPECT_THAT(errors_of(replace(kLinear, "R: [[1]]", "R: [[-0.5]]")),
+              ElementsAre("s.yaml:10:51: agents[0].cost[0].R: must be positive definite "
+                          "(smallest eigenvalue -0.5)"));
+  EXPECT_THAT(errors_of(replace(kLinear, "Q: [[1, 0], [0, 1]]", "Q: [[1, 2], [2, 1]]")),
+              ElementsAre("s.yaml:10:30: agents[0].cost[0].Q: must be positive semidefinite "
+                          "(smallest eigenvalue -1)"));
+  EXPECT_THAT(errors_of(replace(kLinear, "Qf: [[1, 0], [0, 1]]", "Qf: [[1, 1], [0, 1]]")),
+              ElementsAre("s.yaml:10:62: agents[0].cost[0].Qf: must be symmetric"));
+  EXPECT_THAT(
+      errors_of(replace(replace(kLinear, "B: [[0], [1]]", "B: [[], []]"), "R: [[1]]", "R: [[]]")),
+      ::testing::Contains("s.yaml:7:8: agents[0].B: a player needs at least one control"));
+}
+
 TEST(ScenarioLoading, UnknownModelReportsOnlyTheModel) {
   std::string text = replace(kValid, "duration_s: 100.0\n", "");
   text = replace(text, "model: spacecraft", "model: rocket");
@@ -168,6 +220,46 @@ TEST(ScenarioLoading, OverridesApplyBeforeValidationAndAreLocated) {
     EXPECT_STREQ(e.what(), "--set[1]:1:1: agents[3].mass_kg: no element '[3]' in 'agents'");
   }
   EXPECT_THROW(parse_override("no_equals_sign", 1), InputError);
+}
+
+// Key paths of --set are parsed strictly and located at the faulty character.
+TEST(ScenarioLoading, MalformedOverridePathsAreRefusedNotNormalised) {
+  const auto error = [](const std::string& argument) {
+    const auto errors = errors_of(kValid, {parse_override(argument, 1)});
+    return errors.size() == 1 ? errors[0] : "(" + std::to_string(errors.size()) + " errors)";
+  };
+  EXPECT_EQ(error("duration_s..=700"),
+            "--set[1]:1:12: duration_s..: malformed key path: empty key");
+  EXPECT_EQ(error(".duration_s=700"), "--set[1]:1:1: .duration_s: malformed key path: empty key");
+  EXPECT_EQ(error("agents[99999999999999999999].mass_kg=1"),
+            "--set[1]:1:8: agents[99999999999999999999].mass_kg: malformed key path: index "
+            "99999999999999999999 is out of range");
+  EXPECT_EQ(error("agents[-1].mass_kg=1"),
+            "--set[1]:1:8: agents[-1].mass_kg: malformed key path: an index is a non-negative "
+            "whole number, got '-1'");
+  EXPECT_EQ(error("agents[0.mass_kg=1"),
+            "--set[1]:1:7: agents[0.mass_kg: malformed key path: '[' without ']'");
+  EXPECT_EQ(error("agents[0]mass_kg=1"),
+            "--set[1]:1:10: agents[0]mass_kg: malformed key path: expected '.' or '[' after ']'");
+  EXPECT_EQ(error("agents[0].mass kg=1"),
+            "--set[1]:1:15: agents[0].mass kg: malformed key path: unexpected ' ' in a key");
+}
+
+// Explicit tags and non-scalar keys mean nothing to WOLF and are refused
+// wherever they appear; scalars are quoted on one line.
+TEST(ScenarioLoading, TagsAndComplexKeysAreRefused) {
+  EXPECT_THAT(errors_of(replace(kValid, "name: t", "name: !evil t")),
+              ElementsAre("s.yaml:1:7: name: YAML tag '!evil' is not allowed here"));
+  EXPECT_THAT(errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: !!float 100.0")),
+              ElementsAre("s.yaml:8:14: agents[0].mass_kg: YAML tag 'tag:yaml.org,2002:float' is "
+                          "not allowed here"));
+  EXPECT_THAT(errors_of(kValid, {parse_override("duration_s=!evil 700", 1)}),
+              ElementsAre("--set[1]:1:12: duration_s: YAML tag '!evil' is not allowed here"));
+  EXPECT_THAT(errors_of(kValid + std::string("? [a, b]\n: 1\n")),
+              ElementsAre("s.yaml:19:3: a key must be a name, got a sequence"));
+  EXPECT_THAT(errors_of(kValid, {parse_override("name=\"a\\nb\"", 1)}),
+              ElementsAre("--set[1]:1:6: name: must use only letters, digits, '_' and '-', got "
+                          "'a\\nb'"));
 }
 
 TEST(ConfigLoading, DefaultsAndErrors) {

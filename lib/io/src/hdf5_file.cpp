@@ -1,13 +1,16 @@
 #include "wolf/io/hdf5_file.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
+#include <vector>
 
 #include "wolf/core/error.hpp"
 
@@ -89,7 +92,14 @@ void write_attribute(hid_t file, const std::string& object, const std::string& n
 
 Hdf5Writer::Hdf5Writer(const std::string& path) : path_(path) {
   silence_hdf5_errors();
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // The file is built in memory (core driver, no backing store) and written
+  // out by close(): HDF5 1.10 never touches the disk, so a full disk is one
+  // failed write() here, not a half-flushed file that HDF5's exit handler
+  // then dereferences (H5F__close_cb crashed with ENOSPC).
+  constexpr std::size_t kGrowth_bytes = std::size_t{1} << 20;
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  check(H5Pset_fapl_core(fapl.get(), kGrowth_bytes, /*backing_store=*/0), "core driver");
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get());
   if (file_ < 0) throw RunError("HDF5: cannot create file " + path);
 }
 
@@ -97,12 +107,48 @@ Hdf5Writer::~Hdf5Writer() {
   if (file_ >= 0) H5Fclose(file_);
 }
 
-void Hdf5Writer::close() {
-  if (file_ >= 0) {
-    const herr_t status = H5Fclose(file_);
-    file_ = -1;
-    check(status, "cannot close file " + path_);
+namespace {
+
+// Writes `bytes` to `path` (created or truncated) and syncs it, so that a
+// full disk or an I/O error is reported here rather than lost at close.
+void write_file(const std::string& path, const std::vector<char>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw RunError("cannot create " + path + ": " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int error = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw RunError("cannot write " + path + ": " + std::strerror(error));
+    }
+    written += static_cast<std::size_t>(n);
   }
+  if (::fsync(fd) != 0) {
+    const int error = errno;
+    ::close(fd);
+    throw RunError("cannot write " + path + ": " + std::strerror(error));
+  }
+  if (::close(fd) != 0) throw RunError("cannot write " + path + ": " + std::strerror(errno));
+}
+
+}  // namespace
+
+void Hdf5Writer::close() {
+  if (file_ < 0) return;
+  const hid_t file = file_;
+  file_ = -1;
+  std::vector<char> image;
+  const herr_t flushed = H5Fflush(file, H5F_SCOPE_GLOBAL);
+  const ssize_t size = flushed < 0 ? -1 : H5Fget_file_image(file, nullptr, 0);
+  if (size > 0) {
+    image.resize(static_cast<std::size_t>(size));
+    if (H5Fget_file_image(file, image.data(), image.size()) != size) image.clear();
+  }
+  const herr_t closed = H5Fclose(file);
+  if (closed < 0 || image.empty()) throw RunError("HDF5: cannot finish file " + path_);
+  write_file(path_, image);
 }
 
 void Hdf5Writer::write_matrix(const std::string& path, const Eigen::MatrixXd& m) {

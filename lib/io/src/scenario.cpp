@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include "wolf/dynamics/linear_model.hpp"
 
@@ -13,6 +14,9 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kEarthEquatorialRadius_m = 6378137.0;
+// The fastest initial body rate read (rad/s, about 95 rpm): beyond it the
+// attitude is not a spacecraft's and the integrator's steps shrink without end.
+constexpr double kMaxBodyRate_rad_s = 10.0;
 
 // Overrides addressed to the scenario (first key not a config section) or to the config.
 std::vector<Override> select_overrides(const std::vector<Override>& all, bool for_config) {
@@ -45,21 +49,59 @@ KeplerElements read_chief(MapReader r) {
   return el;
 }
 
+// Principal moments a rigid body of WOLF's scenarios may have (kg m^2): from a
+// gram-sized bead to far beyond a space station (~1e8); outside them the
+// attitude dynamics are an input error, not a stiff problem to integrate.
+constexpr double kMinPrincipalMoment_kg_m2 = 1e-9;
+constexpr double kMaxPrincipalMoment_kg_m2 = 1e12;
+
+// Whether M is symmetric to rounding, measured entrywise so that huge entries
+// cannot pass by overflow (M - M' of +-1e308 is inf).
+bool is_symmetric(const Eigen::MatrixXd& M) {
+  if (M.rows() != M.cols()) return false;
+  const double scale = M.cwiseAbs().maxCoeff();
+  return (M - M.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * scale;
+}
+
 // Reads a symmetric positive-definite inertia tensor that a rigid body can have.
 Eigen::Matrix3d read_inertia(MapReader& r) {
+  const std::size_t reported = r.diagnostics().list().size();
   const Eigen::MatrixXd J = r.matrix("inertia_kg_m2", 3, 3);
-  if (J.isZero()) return J;  // already reported (or all zeros, caught below)
-  if (!J.isApprox(J.transpose(), 1e-12)) {
+  if (r.diagnostics().list().size() != reported) return J;  // malformed, already reported
+  if (!is_symmetric(J)) {
     r.error("inertia_kg_m2", "inertia tensor must be symmetric");
     return J;
   }
   const Eigen::Vector3d p = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J).eigenvalues();
-  if (!(p.minCoeff() > 0.0)) {
-    r.error("inertia_kg_m2", "inertia tensor must be positive definite");
+  if (!(p.minCoeff() >= kMinPrincipalMoment_kg_m2) ||
+      !(p.maxCoeff() <= kMaxPrincipalMoment_kg_m2)) {
+    std::ostringstream text;
+    text << "principal moments must lie in [" << kMinPrincipalMoment_kg_m2 << ", "
+         << kMaxPrincipalMoment_kg_m2 << "] kg m^2 (positive definite), got " << p(0) << ", "
+         << p(1) << ", " << p(2);
+    r.error("inertia_kg_m2", text.str());
   } else if (p(0) + p(1) < p(2) * (1.0 - 1e-12)) {
     r.error("inertia_kg_m2", "principal moments violate the triangle inequality J1 + J2 >= J3");
   }
   return J;
+}
+
+// A cost weight: symmetric, and positive definite (a control weight R: each
+// player's own block must be strictly convex) or semidefinite (Q, Qf).
+void check_weight(MapReader& r, const std::string& key, const Eigen::MatrixXd& M, bool definite) {
+  if (M.size() == 0) return;  // malformed, already reported
+  if (!is_symmetric(M)) {
+    r.error(key, "must be symmetric");
+    return;
+  }
+  const Eigen::VectorXd eig = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(M).eigenvalues();
+  const double scale = eig.cwiseAbs().maxCoeff();
+  if (definite && !(eig.minCoeff() > 1e-12 * scale))
+    r.error(key, "must be positive definite (smallest eigenvalue " + format_number(eig.minCoeff()) +
+                     ")");
+  if (!definite && eig.minCoeff() < -1e-12 * scale)
+    r.error(key, "must be positive semidefinite (smallest eigenvalue " +
+                     format_number(eig.minCoeff()) + ")");
 }
 
 // Reads a state from named blocks ({r_DC_H_m: [...], ...}).
@@ -125,7 +167,7 @@ AgentSpec read_agent(MapReader r, double duration_s) {
   AgentSpec a;
   a.name = r.string("name");
   if (!a.name.empty() && !valid_name(a.name))
-    r.error("name", "must use only letters, digits, '_' and '-', got '" + a.name + "'");
+    r.error("name", "must use only letters, digits, '_' and '-', got " + quote(a.name));
   const std::string model =
       r.choice("model", {"spacecraft", "double_integrator", "linear"}, /*default=*/"");
   VectorLayout controls;
@@ -138,6 +180,9 @@ AgentSpec read_agent(MapReader r, double duration_s) {
     a.x0 = read_blocks(r.map("initial_state"), spacecraft_state_layout());
     if (a.x0.segment<3>(6).norm() > 1.0)
       r.error("initial_state", "|sigma_BN| must be <= 1 (use the shadow set -sigma/|sigma|^2)");
+    if (a.x0.segment<3>(9).norm() > kMaxBodyRate_rad_s)
+      r.error("initial_state", "|omega_BN_B| must be at most " + format_number(kMaxBodyRate_rad_s) +
+                                   " rad/s, got " + format_number(a.x0.segment<3>(9).norm()));
     controls = spacecraft_control_layout();
   } else if (model == "double_integrator") {
     a.model = ModelKind::kDoubleIntegrator;
@@ -151,6 +196,7 @@ AgentSpec read_agent(MapReader r, double duration_s) {
     const int n = static_cast<int>(a.A.rows());
     if (a.A.rows() != a.A.cols()) r.error("A", "must be square");
     a.B = r.matrix("B", n, -1);
+    if (a.B.rows() > 0 && a.B.cols() == 0) r.error("B", "a player needs at least one control");
     a.x0 = r.vector("x0", n);
     controls = VectorLayout({{"u", static_cast<int>(a.B.cols()), "1"}});
   } else {
@@ -196,7 +242,7 @@ void read_costs(MapReader agent, AgentSpec& a, int joint_nx) {
     QuadraticCostSpec q;
     if (type == "control_effort") {  // 0.5 u' diag(weights) u
       q.Q = q.Qf = Eigen::MatrixXd::Zero(joint_nx, joint_nx);
-      q.R = c.vector("weights", control_dim(a), non_negative()).asDiagonal();
+      q.R = c.vector("weights", control_dim(a), positive()).asDiagonal();
       q.x_ref = Eigen::VectorXd::Zero(joint_nx);
       c.finish();
       a.costs.push_back(std::move(q));
@@ -206,8 +252,9 @@ void read_costs(MapReader agent, AgentSpec& a, int joint_nx) {
     q.R = c.matrix("R", -1, -1);
     q.Qf = c.matrix("Qf", joint_nx, joint_nx);
     q.x_ref = c.optional_vector("x_ref", joint_nx).value_or(Eigen::VectorXd::Zero(joint_nx));
-    if (!q.Q.isApprox(q.Q.transpose(), 1e-12)) c.error("Q", "must be symmetric");
-    if (!q.Qf.isApprox(q.Qf.transpose(), 1e-12)) c.error("Qf", "must be symmetric");
+    check_weight(c, "Q", q.Q, /*definite=*/false);
+    check_weight(c, "R", q.R, /*definite=*/true);
+    check_weight(c, "Qf", q.Qf, /*definite=*/false);
     c.finish();
     a.costs.push_back(std::move(q));
   }
@@ -286,7 +333,7 @@ SunBlockingSpec read_sun_blocking(MapReader r, const std::vector<AgentSpec>& age
     MapReader s = r.map("sun");
     p.sun_N = unit_from_ra_dec(s.number("right_ascension_deg", in_range(-360.0, 360.0)) * deg,
                                s.number("declination_deg", in_range(-90.0, 90.0)) * deg);
-    p.sun_angular_radius_rad = s.number("angular_radius_deg", 0.2666, positive()) * deg;
+    p.sun_angular_radius_rad = s.number("angular_radius_deg", 0.2666, in_open(0.0, 90.0)) * deg;
     p.irradiance_W_m2 = s.number("irradiance_W_m2", 1361.0, positive());
     p.sun_rings = static_cast<int>(s.integer("quadrature_rings", 2, 0, 10));
     s.finish();
@@ -379,7 +426,7 @@ ScenarioSpec read_scenario(YamlDocument doc) {
   spec.file = doc.file();
   spec.name = root.string("name");
   if (!spec.name.empty() && !valid_name(spec.name))
-    root.error("name", "must use only letters, digits, '_' and '-', got '" + spec.name + "'");
+    root.error("name", "must use only letters, digits, '_' and '-', got " + quote(spec.name));
   if (root.has("description")) spec.description = root.string("description");
   spec.duration_s = root.number("duration_s", positive());
   if (root.has("chief")) spec.chief = read_chief(root.map("chief"));
@@ -392,6 +439,20 @@ ScenarioSpec read_scenario(YamlDocument doc) {
       diag.add(node["name"], path + ".name", "duplicate agent name '" + a.name + "'");
     if (a.model == ModelKind::kSpacecraft && !spec.chief)
       diag.add(node, path, "spacecraft agents need a 'chief' orbit");
+    const bool chief_clear_of_the_earth =
+        spec.chief &&
+        spec.chief->semi_major_axis_m * (1.0 - spec.chief->eccentricity) > kEarthEquatorialRadius_m;
+    if (a.model == ModelKind::kSpacecraft && a.x0.size() == 12 && chief_clear_of_the_earth) {
+      // Hill frame: x along the chief's position, at r_C = p / (1 + e cos nu).
+      const KeplerElements& c = *spec.chief;
+      const double r_C = c.semi_major_axis_m * (1.0 - c.eccentricity * c.eccentricity) /
+                         (1.0 + c.eccentricity * std::cos(c.true_anomaly_rad));
+      const Eigen::Vector3d r_DN_H = Eigen::Vector3d(r_C, 0.0, 0.0) + a.x0.head<3>();
+      if (r_DN_H.norm() <= kEarthEquatorialRadius_m)
+        diag.add(node["initial_state"]["r_DC_H_m"], path + ".initial_state.r_DC_H_m",
+                 "puts the agent " + format_number(r_DN_H.norm()) +
+                     " m from the Earth's centre, inside the Earth (6378137 m)");
+    }
     spec.agents.push_back(std::move(a));
   }
   int joint_nx = 0;
@@ -434,14 +495,15 @@ ScenarioSpec read_scenario(YamlDocument doc) {
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();
+  spec.sources = diag.sources();
   return spec;
 }
 
 }  // namespace
 
 const std::vector<std::string>& config_sections() {
-  static const std::vector<std::string> sections = {"integrator", "output", "falcon",
-                                                    "receding_horizon", "wolf"};
+  static const std::vector<std::string> sections = {"integrator",       "output", "falcon",
+                                                    "receding_horizon", "wolf",   "limits"};
   return sections;
 }
 
@@ -458,7 +520,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
                        const std::vector<Override>& overrides) {
   const auto selected = select_overrides(overrides, true);
   YamlDocument doc = path ? YamlDocument::load_file(*path, selected)
-                          : YamlDocument::load_string("", "<defaults>", selected);
+                          : YamlDocument::defaults("built-in config (no --config)", selected);
   // Absent sections are created so that their defaults appear in the effective file.
   if (doc.root().IsMap()) {
     for (const auto& section : config_sections())
@@ -484,6 +546,15 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     MapReader r = root.map("output", /*optional=*/true);
     spec.output_dt_s = r.number("dt_s", 1.0, positive());
     spec.output_check_dt_s = r.number("check_dt_s", 0.1, positive());
+    r.finish();
+  }
+  {
+    MapReader r = root.map("limits", /*optional=*/true);
+    constexpr long kMax = 1000000000000L;
+    ResourceLimits& l = spec.limits;
+    l.max_output_samples = r.integer("max_output_samples", l.max_output_samples, 1, kMax);
+    l.max_game_intervals = r.integer("max_game_intervals", l.max_game_intervals, 1, kMax);
+    l.max_disturbance_draws = r.integer("max_disturbance_draws", l.max_disturbance_draws, 1, kMax);
     r.finish();
   }
   {
@@ -609,6 +680,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();
+  spec.sources = diag.sources();
   return spec;
 }
 

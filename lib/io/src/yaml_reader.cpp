@@ -1,6 +1,7 @@
 #include "wolf/io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,13 +13,6 @@ namespace {
 // The largest scenario or config file read (bytes).
 constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{16} << 20;
 
-std::string format_number(double v) {
-  std::ostringstream s;
-  s.precision(12);
-  s << v;
-  return s.str();
-}
-
 std::string describe(const YAML::Node& n) {
   switch (n.Type()) {
     case YAML::NodeType::Sequence:
@@ -28,42 +22,67 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Null:
       return "nothing";
     case YAML::NodeType::Scalar:
-      return "'" + n.Scalar() + "'";
+      return quote(n.Scalar());
     default:
       return "an undefined value";
   }
 }
 
-// Splits "agents[0].initial_state.r_DC_H_m" into {"agents", "[0]", "initial_state", ...}.
-std::vector<std::string> split_path(const std::string& path) {
+// Tags other than the implicit ones ("?" plain, "!" quoted). WOLF gives no
+// tag a meaning, so one written is a mistake (or a probe) and refused.
+bool has_explicit_tag(const YAML::Node& n) {
+  const std::string& tag = n.Tag();
+  return !tag.empty() && tag != "?" && tag != "!";
+}
+
+// The largest sequence index a key path may name.
+constexpr std::size_t kMaxIndexDigits = 9;
+
+// Splits "agents[0].initial_state.r_DC_H_m" into {"agents", "[0]",
+// "initial_state", ...}. Strict: keys are non-empty and free of blanks,
+// indices are decimal; `fail(column, message)` (column 1-based) reports the
+// first fault and does not return.
+template <typename Fail>
+std::vector<std::string> split_path(const std::string& path, const Fail& fail) {
   std::vector<std::string> tokens;
-  std::string current;
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const char c = path[i];
-    if (c == '.') {
-      if (!current.empty()) tokens.push_back(current);
-      current.clear();
-    } else if (c == '[') {
-      if (!current.empty()) tokens.push_back(current);
-      const auto close = path.find(']', i);
-      if (close == std::string::npos) return {};
-      tokens.push_back(path.substr(i, close - i + 1));
-      current.clear();
-      i = close;
-    } else {
-      current += c;
+  std::size_t i = 0;
+  auto key = [&] {
+    const std::size_t start = i;
+    while (i < path.size() && path[i] != '.' && path[i] != '[') {
+      if (path[i] == ']' || std::isspace(static_cast<unsigned char>(path[i])))
+        fail(i + 1, std::string("unexpected '") + path[i] + "' in a key");
+      ++i;
     }
+    if (i == start) fail(start + 1, "empty key");
+    tokens.push_back(path.substr(start, i - start));
+  };
+  if (path.empty()) fail(1, "empty key path");
+  if (path[0] != '[') key();
+  while (i < path.size()) {
+    if (path[i] == '.') {
+      ++i;
+      key();
+      continue;
+    }
+    const std::size_t open = i++;  // path[open] == '['
+    const std::size_t close = path.find(']', open);
+    if (close == std::string::npos) fail(open + 1, "'[' without ']'");
+    const std::string digits = path.substr(open + 1, close - open - 1);
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit))
+      fail(open + 2, "an index is a non-negative whole number, got '" + digits + "'");
+    if (digits.size() > kMaxIndexDigits) fail(open + 2, "index " + digits + " is out of range");
+    tokens.push_back(path.substr(open, close - open + 1));
+    i = close + 1;
+    if (i < path.size() && path[i] != '.' && path[i] != '[')
+      fail(i + 1, "expected '.' or '[' after ']'");
   }
-  if (!current.empty()) tokens.push_back(current);
   return tokens;
 }
 
+// The index of a "[N]" token (split_path bounds N), or none for a key.
 std::optional<long> parse_index(const std::string& token) {
-  std::string digits = token;
-  if (digits.size() >= 2 && digits.front() == '[' && digits.back() == ']')
-    digits = digits.substr(1, digits.size() - 2);
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) return std::nullopt;
-  return std::stol(digits);
+  if (token.size() < 3 || token.front() != '[' || token.back() != ']') return std::nullopt;
+  return std::stol(token.substr(1, token.size() - 2));
 }
 
 bool path_within(const std::string& path, const std::string& prefix) {
@@ -119,6 +138,45 @@ YamlDocument YamlDocument::load_string(const std::string& text, const std::strin
   }
   if (doc.root_.IsNull()) doc.root_ = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) doc.apply(o);
+  doc.check_structure();
+  return doc;
+}
+
+void YamlDocument::check_structure() const {
+  std::vector<Diagnostic> errors;
+  // Depth-first over the tree; `path` is the key path of `n`.
+  std::function<void(const YAML::Node&, const std::string&)> visit = [&](const YAML::Node& n,
+                                                                         const std::string& path) {
+    if (has_explicit_tag(n))
+      errors.push_back(locate(n, path, "YAML tag '" + n.Tag() + "' is not allowed here"));
+    if (n.IsSequence()) {
+      for (std::size_t i = 0; i < n.size(); ++i) visit(n[i], path + "[" + std::to_string(i) + "]");
+    } else if (n.IsMap()) {
+      for (const auto& kv : n) {
+        if (!kv.first.IsScalar()) {
+          errors.push_back(
+              locate(kv.first, path, "a key must be a name, got " + describe(kv.first)));
+          continue;
+        }
+        if (has_explicit_tag(kv.first))
+          errors.push_back(
+              locate(kv.first, path, "YAML tag '" + kv.first.Tag() + "' is not allowed on a key"));
+        visit(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar());
+      }
+    }
+  };
+  visit(root_, "");
+  if (!errors.empty()) throw InputError(std::move(errors));
+}
+
+YamlDocument YamlDocument::defaults(const std::string& name,
+                                    const std::vector<Override>& overrides) {
+  YamlDocument doc;
+  doc.file_ = name;
+  doc.built_in_ = true;
+  doc.root_ = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) doc.apply(o);
+  doc.check_structure();
   return doc;
 }
 
@@ -126,8 +184,11 @@ void YamlDocument::apply(const Override& o) {
   auto fail = [&](const std::string& message) {
     throw InputError({{o.origin, 1, 1, o.path, message}});
   };
-  const std::vector<std::string> tokens = split_path(o.path);
-  if (tokens.empty()) fail("malformed key path");
+  const std::vector<std::string> tokens =
+      split_path(o.path, [&](std::size_t column, const std::string& message) {
+        throw InputError(
+            {{o.origin, 1, static_cast<int>(column), o.path, "malformed key path: " + message}});
+      });
   YAML::Node value;
   try {
     value = YAML::Load(o.value);
@@ -185,6 +246,7 @@ Diagnostic YamlDocument::locate(const YAML::Node& node, const std::string& key_p
     const int column = it->spec.value_column + (mark.is_null() ? 0 : mark.column);
     return {it->spec.origin, 1, column, key_path, message};
   }
+  if (mark.is_null() && built_in_) return {file_, 0, 0, key_path, message};
   // Nodes without a mark (an empty file's root) point at the start of the file.
   if (mark.is_null()) return {file_, 1, 1, key_path, message};
   return {file_, mark.line + 1, mark.column + 1, key_path, message};
@@ -199,6 +261,10 @@ std::string YamlDocument::emit() const {
 void Diagnostics::add(const YAML::Node& node, const std::string& key_path,
                       const std::string& message) {
   list_.push_back(doc_.locate(node, key_path, message));
+}
+
+void Diagnostics::record(const YAML::Node& node, const std::string& key_path) {
+  sources_.record(key_path, doc_.locate(node, key_path, ""));
 }
 
 void Diagnostics::throw_if_any() const {
@@ -236,6 +302,14 @@ NumberCheck in_half_open(double lo, double hi) {
   };
 }
 
+NumberCheck in_open(double lo, double hi) {
+  return [lo, hi](double v) {
+    return (v > lo && v < hi) ? std::string()
+                              : "must be in (" + format_number(lo) + ", " + format_number(hi) +
+                                    "), got " + format_number(v);
+  };
+}
+
 std::optional<double> read_number(const YAML::Node& value, const std::string& path,
                                   Diagnostics& diag) {
   if (!value.IsScalar()) {
@@ -265,6 +339,7 @@ MapReader::MapReader(YAML::Node node, std::string path, Diagnostics& diag, bool 
     diag_.add(node_, path_, "expected a mapping, got " + describe(node_));
     valid_ = false;
   }
+  if (path_.empty()) diag_.record(node_, path_);
 }
 
 std::string MapReader::child_path(const std::string& key) const {
@@ -281,7 +356,10 @@ YAML::Node MapReader::get(const std::string& key) {
   known_.insert(key);
   if (!valid_) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& n = node_;
-  return n[key];
+  YAML::Node value = n[key];
+  // A default written into the tree has no mark: it is located at its mapping.
+  diag_.record(value && !value.Mark().is_null() ? value : node_, child_path(key));
+  return value;
 }
 
 void MapReader::error(const std::string& key, const std::string& message) {
@@ -500,8 +578,10 @@ std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::s
     diag_.add(value, child_path(key), "expected a sequence, got " + describe(value));
     return elements;
   }
-  for (std::size_t i = 0; i < value.size(); ++i)
+  for (std::size_t i = 0; i < value.size(); ++i) {
     elements.emplace_back(value[i], child_path(key) + "[" + std::to_string(i) + "]");
+    diag_.record(value[i], elements.back().second);
+  }
   return elements;
 }
 

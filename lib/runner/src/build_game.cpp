@@ -64,10 +64,10 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
                 const PlayerAugmentation& augment) {
   std::vector<Diagnostic> errors;
   auto error = [&](const std::string& path, const std::string& message) {
-    errors.push_back({spec.file, 0, 0, path, message});
+    errors.push_back(spec.sources.at(path, message));
   };
   if (!spec.game) {
-    error("game", "--mode falcon needs a 'game' section");
+    error("game", "--mode falcon, falcon-rh and wolf need a 'game' section");
     throw InputError(errors);
   }
   Game game;

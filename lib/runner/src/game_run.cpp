@@ -24,14 +24,46 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
   return p;
 }
 
-int whole_intervals(double span_s, double dt_s, const std::string& key, const std::string& file) {
+int whole_intervals(double span_s, double dt_s, const std::string& key, const SourceMap& sources) {
   const double n = span_s / dt_s;
   if (std::abs(n - std::round(n)) > 1e-9 * std::max(1.0, n) || n < 0.5)
-    throw InputError({{file, 0, 0, key, "must be a whole number of game.dt_s intervals"}});
+    throw InputError({sources.at(key, "must be a whole number of game.dt_s intervals")});
   return static_cast<int>(std::lround(n));
 }
 
+namespace {
+
+// The run's sizes against the config's `limits` (ResourceLimits).
+void check_resource_limits(const ScenarioSpec& scenario, const ConfigSpec& config) {
+  std::vector<Diagnostic> errors;
+  // `count` samples of `what` (spaced by `spacing`) against the limit `key`.
+  const auto check = [&](double count, long limit, const std::string& what,
+                         const std::string& spacing, const std::string& key) {
+    if (count <= static_cast<double>(limit)) return;
+    errors.push_back(scenario.sources.at(
+        "duration_s", format_number(scenario.duration_s) + " s at " + spacing + " is " +
+                          format_number(std::ceil(count)) + " " + what + ", more than limits." +
+                          key + " = " + std::to_string(limit) + " (a config raises it)"));
+  };
+  const double sample_dt_s = std::min(config.output_dt_s, config.output_check_dt_s);
+  check(scenario.duration_s / sample_dt_s, config.limits.max_output_samples, "truth samples",
+        "output.dt_s / check_dt_s = " + format_number(sample_dt_s) + " s", "max_output_samples");
+  if (scenario.game)
+    check(scenario.duration_s / scenario.game->dt_s, config.limits.max_game_intervals,
+          "game intervals", "game.dt_s = " + format_number(scenario.game->dt_s) + " s",
+          "max_game_intervals");
+  if (scenario.disturbance)
+    check(scenario.duration_s / scenario.disturbance->interval_s,
+          config.limits.max_disturbance_draws, "disturbance draws",
+          "disturbance.interval_s = " + format_number(scenario.disturbance->interval_s) + " s",
+          "max_disturbance_draws");
+  if (!errors.empty()) throw InputError(errors);
+}
+
+}  // namespace
+
 void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const std::string& mode) {
+  check_resource_limits(scenario, config);
   if (mode == "propagate") {
     build_scenario(scenario);
     return;
@@ -41,8 +73,8 @@ void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const 
   if (mode == "falcon") return;
   const RecedingHorizonConfig& rh = config.receding_horizon;
   whole_intervals(rh.replan_interval_s, prepared.game.dt_s, "receding_horizon.replan_interval_s",
-                  config.file);
-  whole_intervals(rh.horizon_s, prepared.game.dt_s, "receding_horizon.horizon_s", config.file);
+                  config.sources);
+  whole_intervals(rh.horizon_s, prepared.game.dt_s, "receding_horizon.horizon_s", config.sources);
 }
 
 FalconSettings falcon_settings(const FalconConfig& c) {

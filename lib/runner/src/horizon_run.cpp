@@ -168,9 +168,9 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const Game& base = planner.game;
   const RecedingHorizonConfig& rh = config.receding_horizon;
   const int replan = whole_intervals(rh.replan_interval_s, base.dt_s,
-                                     "receding_horizon.replan_interval_s", config.file);
+                                     "receding_horizon.replan_interval_s", config.sources);
   const int horizon =
-      whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.file);
+      whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.sources);
   const GameTruthStates truth_states(scenario, nominal.models, nominal.game.layout);
   FalconSettings settings = falcon_settings(config.falcon);
   if (rh.w_init) settings.scvx.w_init = *rh.w_init;

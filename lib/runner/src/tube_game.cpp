@@ -54,7 +54,7 @@ void append(Eigen::VectorXd& v, int core_size, double fill, const Eigen::VectorX
 
 // The diagonal Hessian bound over the joint stage vector from its spec.
 Eigen::VectorXd hessian_diagonal(const Game& game, const HessianBoundSpec& spec,
-                                 const std::string& file, std::vector<Diagnostic>& errors) {
+                                 const SourceMap& sources, std::vector<Diagnostic>& errors) {
   const JointLayout& L = game.layout;
   Eigen::VectorXd h = Eigen::VectorXd::Constant(L.nw(), spec.other);
   for (const auto& [key, value] : spec.blocks) {
@@ -74,8 +74,8 @@ Eigen::VectorXd hessian_diagonal(const Game& game, const HessianBoundSpec& spec,
     }
     if (!found)
       errors.push_back(
-          {file, 0, 0, spec.path + "." + key,
-           "no player '" + player + "' with a state or control block '" + block + "'"});
+          sources.at(spec.path + "." + key,
+                     "no player '" + player + "' with a state or control block '" + block + "'"));
   }
   return h;
 }
@@ -98,21 +98,20 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
     const AgentSpec& a = scenario.agents[i];
     const std::string path = "agents[" + std::to_string(i) + "]";
     if (a.model == ModelKind::kLinear)
-      errors.push_back({scenario.file, 0, 0, path + ".model",
-                        "--mode wolf tracks spacecraft and double_integrator agents only"});
+      errors.push_back(scenario.sources.at(
+          path + ".model", "--mode wolf tracks spacecraft and double_integrator agents only"));
     if (a.model == ModelKind::kDoubleIntegrator && !(a.accel_max_m_s2 > 0.0))
-      errors.push_back({scenario.file, 0, 0, path + ".accel_max_m_s2",
-                        "--mode wolf needs a control bound (the tubes tighten it)"});
+      errors.push_back(scenario.sources.at(
+          path + ".accel_max_m_s2", "--mode wolf needs a control bound (the tubes tighten it)"));
   }
   // Phi' = -alpha Phi + ... is integrated by the game's RK4 step: alpha dt
   // beyond 1 loses accuracy (and beyond 2.78 stability).
   if (scenario.game && config.wolf.alpha_max_1_s * scenario.game->dt_s > 1.0)
-    errors.push_back({config.file, 0, 0, "wolf.alpha_max_1_s",
-                      "alpha_max_1_s * game.dt_s must not exceed 1 (the tube's RK4 step); "
-                      "lower alpha_max_1_s to at most " +
-                          std::to_string(1.0 / scenario.game->dt_s) + " or game.dt_s"});
-  if (!errors.empty()) throw InputError(errors);
-  const WolfConfig& w = config.wolf;
+    errors.push_back(
+        config.sources.at("wolf.alpha_max_1_s",
+                          "alpha_max_1_s * game.dt_s must not exceed 1 (the tube's RK4 step); "
+                          "lower alpha_max_1_s to at most " +
+                              std::to_string(1.0 / scenario.game->dt_s) + " or game.dt_s"));
   // The applied control is off by the disturbance's fraction and, with model
   // error, by the truth's control effectiveness s (model_error.hpp):
   // s (u + d) - u = (s - 1) (u + d) + d, at most (f_e (1 + f_d) + f_d) |u|.
@@ -123,6 +122,17 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
                          : (scenario.disturbance ? scenario.disturbance->fraction : 0.0);
   const double f_e = scenario.model_error ? effectiveness_error_bound(*scenario.model_error) : 0.0;
   const double fraction = f_d + f_e * (1.0 + f_d);
+  if (!(fraction < 1.0)) {
+    const bool planned = config.wolf.planned_disturbance_fraction.has_value();
+    const SourceMap& sources = planned ? config.sources : scenario.sources;
+    errors.push_back(sources.at(
+        planned ? "wolf.planned_disturbance_fraction" : "disturbance.fraction_of_control",
+        "the control uncertainty the tubes plan for, f_d + f_e (1 + f_d) = " +
+            std::to_string(fraction) +
+            " with model error f_e, must be below 1 (it would cancel the whole control)"));
+  }
+  if (!errors.empty()) throw InputError(errors);
+  const WolfConfig& w = config.wolf;
   tubes.disturbance_fraction = f_d;
   return [&scenario, &built, &tubes, w, fraction](std::vector<Player>& players) {
     constexpr double inf = std::numeric_limits<double>::infinity();
@@ -201,15 +211,15 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
     const auto* keep_out = dynamic_cast<const KeepOutConstraint*>(c.function.get());
     const auto configured = config.wolf.hessian_bounds.find(c.name);
     if (configured != config.wolf.hessian_bounds.end()) {
-      h = hessian_diagonal(game, configured->second, config.file, errors);
+      h = hessian_diagonal(game, configured->second, config.sources, errors);
       smoothing = configured->second.gradient_smoothing;
     } else if (keep_out) {
       h = Eigen::VectorXd::Constant(L.nw(), keep_out_hessian_bound(0.5 * keep_out->radius_m()));
     } else {
-      errors.push_back({config.file, 0, 0, "wolf.hessian_bounds." + c.name,
-                        "constraint '" + c.name +
-                            "' needs a bound on its Hessian for the tightening (no computed "
-                            "bound for it)"});
+      errors.push_back(config.sources.at("wolf.hessian_bounds." + c.name,
+                                         "constraint '" + c.name +
+                                             "' needs a bound on its Hessian for the tightening "
+                                             "(no computed bound for it)"));
       continue;
     }
     if (keep_out) {

@@ -94,6 +94,7 @@ struct GameSpec {
 
 struct ScenarioSpec {
   std::string file;
+  SourceMap sources;  // where each key was read, to locate later checks
   std::string name;
   std::string description;
   double duration_s = 0.0;
@@ -155,14 +156,25 @@ struct WolfConfig {
   std::map<std::string, HessianBoundSpec> hessian_bounds;  // per constraint name
 };
 
+// The largest run accepted (config section `limits`): a run beyond one is an
+// input error at validation, so a typo (output.dt_s: 1e-6) does not run for
+// hours and fill memory. A config raises them for a run that is that large.
+struct ResourceLimits {
+  long max_output_samples = 1000000;      // duration_s / min(output.dt_s, output.check_dt_s)
+  long max_game_intervals = 100000;       // duration_s / game.dt_s
+  long max_disturbance_draws = 10000000;  // duration_s / disturbance.interval_s
+};
+
 struct ConfigSpec {
-  std::string file;  // empty when the built-in defaults are used
+  std::string file;   // empty when the built-in defaults are used
+  SourceMap sources;  // where each key was read, to locate later checks
   IntegratorSettings integrator;
   double output_dt_s = 1.0;
   double output_check_dt_s = 0.1;  // the constraint accounting's sample spacing (at most)
   FalconConfig falcon;
   RecedingHorizonConfig receding_horizon;
   WolfConfig wolf;
+  ResourceLimits limits;
   std::string effective_yaml;
 };
 

@@ -38,6 +38,9 @@ class YamlDocument {
   static YamlDocument load_file(const std::string& path, const std::vector<Override>& overrides);
   static YamlDocument load_string(const std::string& text, const std::string& name,
                                   const std::vector<Override>& overrides);
+  // An empty document standing for built-in defaults: its locations name
+  // `name` alone (there is no line to point at).
+  static YamlDocument defaults(const std::string& name, const std::vector<Override>& overrides);
 
   YAML::Node& root() { return root_; }
   const std::string& file() const { return file_; }
@@ -52,22 +55,29 @@ class YamlDocument {
     Override spec;
   };
   void apply(const Override& o);
+  // Refuses explicit tags and keys that are not scalars, wherever they are.
+  void check_structure() const;
 
   YAML::Node root_;
   std::string file_;
+  bool built_in_ = false;
   std::vector<AppliedOverride> overrides_;
 };
 
 class Diagnostics {
  public:
-  explicit Diagnostics(const YamlDocument& doc) : doc_(doc) {}
+  explicit Diagnostics(const YamlDocument& doc) : doc_(doc), sources_(doc.file()) {}
   void add(const YAML::Node& node, const std::string& key_path, const std::string& message);
+  // Notes where `key_path` was read (for checks made after reading).
+  void record(const YAML::Node& node, const std::string& key_path);
   bool empty() const { return list_.empty(); }
   const std::vector<Diagnostic>& list() const { return list_; }
+  const SourceMap& sources() const { return sources_; }
   void throw_if_any() const;
 
  private:
   const YamlDocument& doc_;
+  SourceMap sources_;
   std::vector<Diagnostic> list_;
 };
 
@@ -77,6 +87,7 @@ NumberCheck positive();
 NumberCheck non_negative();
 NumberCheck in_range(double lo, double hi);      // lo <= v <= hi
 NumberCheck in_half_open(double lo, double hi);  // lo <= v < hi
+NumberCheck in_open(double lo, double hi);       // lo < v < hi
 
 class MapReader {
  public:

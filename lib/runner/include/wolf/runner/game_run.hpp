@@ -29,12 +29,13 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
                           TubeGame* tubes = nullptr);
 
 // span_s in whole knots of dt_s; else an InputError at `key` of `file`.
-int whole_intervals(double span_s, double dt_s, const std::string& key, const std::string& file);
+int whole_intervals(double span_s, double dt_s, const std::string& key, const SourceMap& sources);
 
 // Everything a run in `mode` (propagate, falcon, falcon-rh, wolf) builds
 // before it solves, so that `wolf validate` finds every input error `wolf
-// run` would: the game, WOLF's tube game and its tightening, the
-// receding-horizon intervals. Throws InputError.
+// run` would (`wolf run` calls it first): the run's size against the config's
+// limits, the game, WOLF's tube game and its tightening, the receding-horizon
+// intervals. Throws InputError.
 void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const std::string& mode);
 
 FalconSettings falcon_settings(const FalconConfig& config);
