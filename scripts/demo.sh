@@ -3,6 +3,10 @@
 # sun-blocking game over its full 2850 s, writing out/sun_blocking.h5 and
 # printing its summary. Extra arguments go to `wolf run`.
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 scripts/setup.sh > /dev/null
 mkdir -p out

@@ -18,6 +18,10 @@
 # merged from them at the end. Resumable: a rerun skips runs whose result file
 # and "ok" status exist and reruns failed or missing ones.
 set -uo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 scenario="" runs=0 out="" modes="falcon" master=0 jobs=2 config="" wolf=build/apps/wolf/wolf
 backend=local
@@ -32,7 +36,7 @@ while getopts "s:n:o:m:S:j:c:w:b:" opt; do
     c) config=$OPTARG ;;
     w) wolf=$OPTARG ;;
     b) backend=$OPTARG ;;
-    *) echo "usage: see the header of $0" >&2; exit 2 ;;
+    *) echo "usage: $0 --help" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))

@@ -7,6 +7,10 @@
 #   scripts/montecarlo_run.sh --task RUNLIST    (line SLURM_ARRAY_TASK_ID + 1 of RUNLIST)
 # Environment: WOLF_BIN, SCENARIO, CONFIG (may be empty), OUT, EXTRA_ARGS.
 set -uo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 if [[ ${1:-} == --task ]]; then
   line=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$2")
   read -r mode index seed <<<"$line"

@@ -10,6 +10,10 @@
 # local backend, master seed 1. About 50 x (1.1 + 0.5 + 4.4) min of CPU for the
 # full 600 s pass (falcon, falcon-rh, wolf).
 set -euo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 runs=50 out=out/paper_table jobs=2 backend=local
 while getopts "n:o:j:b:" opt; do
@@ -18,7 +22,7 @@ while getopts "n:o:j:b:" opt; do
     o) out=$OPTARG ;;
     j) jobs=$OPTARG ;;
     b) backend=$OPTARG ;;
-    *) echo "usage: see the header of $0" >&2; exit 2 ;;
+    *) echo "usage: $0 --help" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))

@@ -7,6 +7,10 @@
 #   scripts/regression.sh [WOLF_BINARY]            compare (exit 1 on a difference)
 #   scripts/regression.sh --update [WOLF_BINARY]   regenerate the golden files
 set -uo pipefail
+if [[ ${1:-} == -h || ${1:-} == --help ]]; then
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+  exit 0
+fi
 cd "$(dirname "$0")/.."
 update=0
 if [[ ${1:-} == --update ]]; then

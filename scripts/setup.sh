@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages WOLF needs (only when one is missing), then
 # configures and builds the project (Release, 2 parallel jobs) into build/.
-# Usage: scripts/setup.sh            (idempotent; rebuilds incrementally)
+# Usage: scripts/setup.sh [--test-tools]   (idempotent; rebuilds incrementally)
+#   --test-tools  also installs clang and its sanitizer/libFuzzer runtime
+#                 (for scripts/fuzz.sh; scripts/test.sh passes it)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+case ${1:-} in
+  -h | --help)
+    awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+    exit 0
+    ;;
+esac
 
 packages=(
   g++ cmake pkg-config clang-format
@@ -12,6 +20,7 @@ packages=(
   python3-numpy python3-h5py python3-matplotlib python3-yaml
   slurm-wlm munge
 )
+if [[ ${1:-} == --test-tools ]]; then packages+=(clang libclang-rt-14-dev); fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -244,6 +244,13 @@ expect_in "$work/stderr" "read-only" "read-only refused"
 expect_status 0 "--force replaces a read-only file" "$wolf" run "$demo" -o "$work/readonly.h5" \
   --force --quiet
 
+# Every script answers --help with its usage (its header) and exits 0,
+# without running anything.
+for script in "$project"/scripts/*.sh; do
+  expect_status 0 "$(basename "$script") --help" bash "$script" --help
+  expect_in "$work/stdout" "$(sed -n 2p "$script" | sed 's/^# //')" "$(basename "$script") usage"
+done
+
 if [[ $failures -ne 0 ]]; then
   echo "$failures CLI check(s) failed"
   exit 1

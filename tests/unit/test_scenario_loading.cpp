@@ -161,6 +161,22 @@ agents:
       ::testing::Contains("s.yaml:7:8: agents[0].B: a player needs at least one control"));
 }
 
+// A missing mapping is one located error beside the file's others (yaml-cpp's
+// "invalid node" exception hid them all).
+TEST(ScenarioLoading, MissingRequiredMappingIsLocatedBesideOtherErrors) {
+  std::string text = replace(kValid,
+                             "    initial_state:\n"
+                             "      r_DC_H_m: [1.0, 2.0, 3.0]\n"
+                             "      v_DC_H_m_s: [0.0, 0.0, 0.0]\n"
+                             "      sigma_BN: [0.0, 0.0, 0.0]\n"
+                             "      omega_BN_B_rad_s: [0.0, 0.0, 0.0]\n",
+                             "");
+  text = replace(text, "mass_kg: 100.0", "mass_kg: -5");
+  EXPECT_THAT(errors_of(text),
+              ElementsAre("s.yaml:6:5: agents[0].initial_state: missing required key",
+                          "s.yaml:8:14: agents[0].mass_kg: must be positive, got -5"));
+}
+
 TEST(ScenarioLoading, UnknownModelReportsOnlyTheModel) {
   std::string text = replace(kValid, "duration_s: 100.0\n", "");
   text = replace(text, "model: spacecraft", "model: rocket");
@@ -186,6 +202,16 @@ TEST(ScenarioLoading, SyntaxErrorIsLocated) {
   const auto errors = errors_of("name: t\nagents: [\n  {a: 1\n");
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_EQ(errors[0].rfind("s.yaml:4:1: YAML syntax error: ", 0), 0u) << errors[0];
+}
+
+// YAML::LoadAll never returned on "," (yaml-cpp 0.7 repeats an empty
+// document without consuming input; found by tests/fuzz/fuzz_input).
+TEST(ScenarioLoading, InputThatStallsTheYamlParserIsASyntaxError) {
+  EXPECT_THAT(errors_of(","),
+              ElementsAre("s.yaml:1:1: YAML syntax error: no document can start here"));
+  EXPECT_THAT(errors_of("name: t\n---\nname: u\n"),
+              ElementsAre("s.yaml:2:1: a second YAML document: a file holds one scenario or "
+                          "config"));
 }
 
 TEST(ScenarioLoading, DuplicateKeysAndAgentNames) {

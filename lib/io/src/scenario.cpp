@@ -436,7 +436,7 @@ ScenarioSpec read_scenario(YamlDocument doc) {
   for (const auto& [node, path] : agents) {
     AgentSpec a = read_agent(MapReader(node, path, diag), spec.duration_s);
     if (!a.name.empty() && !names.insert(a.name).second)
-      diag.add(node["name"], path + ".name", "duplicate agent name '" + a.name + "'");
+      diag.add_at(path + ".name", "duplicate agent name " + quote(a.name));
     if (a.model == ModelKind::kSpacecraft && !spec.chief)
       diag.add(node, path, "spacecraft agents need a 'chief' orbit");
     const bool chief_clear_of_the_earth =
@@ -449,9 +449,9 @@ ScenarioSpec read_scenario(YamlDocument doc) {
                          (1.0 + c.eccentricity * std::cos(c.true_anomaly_rad));
       const Eigen::Vector3d r_DN_H = Eigen::Vector3d(r_C, 0.0, 0.0) + a.x0.head<3>();
       if (r_DN_H.norm() <= kEarthEquatorialRadius_m)
-        diag.add(node["initial_state"]["r_DC_H_m"], path + ".initial_state.r_DC_H_m",
-                 "puts the agent " + format_number(r_DN_H.norm()) +
-                     " m from the Earth's centre, inside the Earth (6378137 m)");
+        diag.add_at(path + ".initial_state.r_DC_H_m",
+                    "puts the agent " + format_number(r_DN_H.norm()) +
+                        " m from the Earth's centre, inside the Earth (6378137 m)");
     }
     spec.agents.push_back(std::move(a));
   }
@@ -463,10 +463,9 @@ ScenarioSpec read_scenario(YamlDocument doc) {
     for (std::size_t c = 0; c < a.costs.size(); ++c) {
       const int m = control_dim(a);
       if (a.costs[c].R.rows() != m || a.costs[c].R.cols() != m)
-        diag.add(agents[i].first["cost"][c]["R"],
-                 agents[i].second + ".cost[" + std::to_string(c) + "].R",
-                 "expected a " + std::to_string(m) + " x " + std::to_string(m) +
-                     " matrix (the agent's own control)");
+        diag.add_at(agents[i].second + ".cost[" + std::to_string(c) + "].R",
+                    "expected a " + std::to_string(m) + " x " + std::to_string(m) +
+                        " matrix (the agent's own control)");
     }
   }
   if (root.has("game")) spec.game = read_game(root.map("game"), spec.agents, spec.duration_s);

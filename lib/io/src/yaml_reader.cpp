@@ -1,5 +1,7 @@
 #include "wolf/io/yaml_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -90,6 +92,35 @@ bool path_within(const std::string& path, const std::string& prefix) {
   return path.size() == prefix.size() || path[prefix.size()] == '.' || path[prefix.size()] == '[';
 }
 
+// Where a second document of `text` starts, if there is one. Parses at most
+// two documents: YAML::LoadAll loops without end (and without bound on
+// memory) on some malformed input (a file holding ","), where yaml-cpp 0.7
+// keeps reporting empty documents at position 0 without consuming the stream.
+std::optional<YAML::Mark> second_document_start(const std::string& text) {
+  class DocumentStarts : public YAML::EventHandler {
+   public:
+    std::vector<YAML::Mark> starts;
+    void OnDocumentStart(const YAML::Mark& mark) override { starts.push_back(mark); }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+    void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  const std::string&) override {}
+    void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {}
+    void OnSequenceEnd() override {}
+    void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {}
+    void OnMapEnd() override {}
+  } handler;
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  for (int k = 0; k < 2 && parser.HandleNextDocument(handler); ++k) {
+  }
+  if (handler.starts.size() < 2) return std::nullopt;
+  return handler.starts[1];
+}
+
 }  // namespace
 
 Override parse_override(const std::string& argument, int index) {
@@ -125,13 +156,14 @@ YamlDocument YamlDocument::load_string(const std::string& text, const std::strin
   YamlDocument doc;
   doc.file_ = name;
   try {
-    // Every document is parsed (a syntax error after a '---' is an error
-    // too); a file holds one.
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw InputError({{name, documents[1].Mark().line + 1, documents[1].Mark().column + 1, "",
-                         "a second YAML document: a file holds one scenario or config"}});
-    if (!documents.empty()) doc.root_ = documents[0];
+    // A file holds one document; a second one (and a syntax error after a
+    // '---') is an error.
+    if (const auto second = second_document_start(text))
+      throw InputError(
+          {{name, second->line + 1, second->column + 1, "",
+            second->pos == 0 ? "YAML syntax error: no document can start here"
+                             : "a second YAML document: a file holds one scenario or config"}});
+    doc.root_ = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(
         {{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
@@ -261,6 +293,10 @@ std::string YamlDocument::emit() const {
 void Diagnostics::add(const YAML::Node& node, const std::string& key_path,
                       const std::string& message) {
   list_.push_back(doc_.locate(node, key_path, message));
+}
+
+void Diagnostics::add_at(const std::string& key_path, const std::string& message) {
+  list_.push_back(sources_.at(key_path, message));
 }
 
 void Diagnostics::record(const YAML::Node& node, const std::string& key_path) {
@@ -562,7 +598,10 @@ MapReader MapReader::map(const std::string& key, bool optional) {
   // a mapping of defaults ({} says that): its required keys would go unread.
   if (valid_ && value && value.IsNull())
     diag_.add(value, child_path(key), "is empty (write {} for a mapping of defaults)");
-  return MapReader(value, child_path(key), diag_, /*optional=*/true);
+  // A missing key's node is a "zombie" that yaml-cpp refuses to copy from
+  // (InvalidNode): an undefined node stands for it.
+  return MapReader(value ? value : YAML::Node(YAML::NodeType::Undefined), child_path(key), diag_,
+                   /*optional=*/true);
 }
 
 std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::string& key,

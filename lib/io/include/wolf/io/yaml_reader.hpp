@@ -68,6 +68,9 @@ class Diagnostics {
  public:
   explicit Diagnostics(const YamlDocument& doc) : doc_(doc), sources_(doc.file()) {}
   void add(const YAML::Node& node, const std::string& key_path, const std::string& message);
+  // At where `key_path` (or its nearest ancestor) was read; for checks that
+  // combine values already read (no node subscripting, which may throw).
+  void add_at(const std::string& key_path, const std::string& message);
   // Notes where `key_path` was read (for checks made after reading).
   void record(const YAML::Node& node, const std::string& key_path);
   bool empty() const { return list_.empty(); }
