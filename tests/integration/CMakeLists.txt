@@ -13,6 +13,8 @@ wolf_integration_test(test_falcon_run)
 wolf_integration_test(test_space_game_runs SLOW
                       JammingGame.DetectionBoundIsActiveInTheFalconSolution)
 wolf_integration_test(test_receding_horizon)
+wolf_integration_test(test_hostile_inputs SLOW
+                      ShippedInputs/HostileInputs.AreAcceptedOrRefusedWithLocatedErrors/*)
 wolf_integration_test(test_wolf_run SLOW
                       WolfRun.CrossingGameKeepsTheKeepOutAndTheErrorInsideTheTube
                       WolfRun.TheTubesCoverAModelErrorInMass

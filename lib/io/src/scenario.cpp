@@ -14,6 +14,10 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kEarthEquatorialRadius_m = 6378137.0;
+// Masses a spacecraft of WOLF's scenarios may have (kg): beyond them the
+// control effectiveness 1/m under- or overflows the planner's numerics.
+constexpr double kMinSpacecraftMass_kg = 1e-3;
+constexpr double kMaxSpacecraftMass_kg = 1e9;
 // The fastest initial body rate read (rad/s, about 95 rpm): beyond it the
 // attitude is not a spacecraft's and the integrator's steps shrink without end.
 constexpr double kMaxBodyRate_rad_s = 10.0;
@@ -173,7 +177,8 @@ AgentSpec read_agent(MapReader r, double duration_s) {
   VectorLayout controls;
   if (model == "spacecraft") {
     a.model = ModelKind::kSpacecraft;
-    a.spacecraft.mass_kg = r.number("mass_kg", positive());
+    a.spacecraft.mass_kg =
+        r.number("mass_kg", in_range(kMinSpacecraftMass_kg, kMaxSpacecraftMass_kg));
     a.spacecraft.inertia_kg_m2 = read_inertia(r);
     a.thrust_max_N = r.number("thrust_max_N", positive());
     a.torque_max_N_m = r.number("torque_max_N_m", positive());
@@ -297,10 +302,12 @@ JammingSpec read_jamming(MapReader r, const std::vector<AgentSpec>& agents) {
     j.station.gmst_at_epoch_rad = g.number("gmst_at_epoch_deg", 0.0) * deg;
     g.finish();
   }
+  const std::size_t reported = r.diagnostics().list().size();
   p.g_min = r.number("g_min", 0.01, in_half_open(0.0, 0.5));
   const double target_bw = r.number("target_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
   const double jammer_bw = r.number("jammer_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
-  if (p.g_min >= 0.0 && p.g_min < 0.5 && target_bw > 0.0 && jammer_bw > 0.0) {
+  // All three valid (an invalid mapping reads as zeros without a new error).
+  if (r.diagnostics().list().size() == reported && target_bw > 0.0 && jammer_bw > 0.0) {
     p.target_beta = gain_beta(target_bw, p.g_min);
     p.jammer_beta = gain_beta(jammer_bw, p.g_min);
   }
