@@ -90,8 +90,9 @@ TEST(ScenarioLoading, WrongSize) {
 }
 
 TEST(ScenarioLoading, NonPhysicalValues) {
-  EXPECT_THAT(errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: -5")),
-              ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be positive, got -5"));
+  EXPECT_THAT(
+      errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: -5")),
+      ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be in [0.001, 1000000000], got -5"));
   EXPECT_THAT(errors_of(replace(kValid, "[[10, 0, 0], [0, 12, 0], [0, 0, 8]]",
                                 "[[1, 0, 0], [0, 1, 0], [0, 0, 3]]")),
               ElementsAre("s.yaml:9:20: agents[0].inertia_kg_m2: principal moments violate the "
@@ -172,9 +173,10 @@ TEST(ScenarioLoading, MissingRequiredMappingIsLocatedBesideOtherErrors) {
                              "      omega_BN_B_rad_s: [0.0, 0.0, 0.0]\n",
                              "");
   text = replace(text, "mass_kg: 100.0", "mass_kg: -5");
-  EXPECT_THAT(errors_of(text),
-              ElementsAre("s.yaml:6:5: agents[0].initial_state: missing required key",
-                          "s.yaml:8:14: agents[0].mass_kg: must be positive, got -5"));
+  EXPECT_THAT(
+      errors_of(text),
+      ElementsAre("s.yaml:6:5: agents[0].initial_state: missing required key",
+                  "s.yaml:8:14: agents[0].mass_kg: must be in [0.001, 1000000000], got -5"));
 }
 
 TEST(ScenarioLoading, UnknownModelReportsOnlyTheModel) {
@@ -191,7 +193,7 @@ TEST(ScenarioLoading, SeveralIndependentErrors) {
   text = replace(text, "sigma_BN: [0.0, 0.0, 0.0]", "sigma_BN: [0.0, x, 0.0]");
   text = replace(text, "torque_max_N_m: 0.1", "torque_max_N_m: [0.1]");
   EXPECT_THAT(errors_of(text),
-              ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be positive, got 0",
+              ElementsAre("s.yaml:8:14: agents[0].mass_kg: must be in [0.001, 1000000000], got 0",
                           "s.yaml:11:21: agents[0].torque_max_N_m: expected a number, got a "
                           "sequence",
                           "s.yaml:15:23: agents[0].initial_state.sigma_BN[1]: expected a number, "
@@ -230,8 +232,9 @@ TEST(ScenarioLoading, OverridesApplyBeforeValidationAndAreLocated) {
   EXPECT_EQ(s.agents[0].x0(1), 8.0);
   EXPECT_NE(s.effective_yaml.find("42"), std::string::npos);
 
-  EXPECT_THAT(errors_of(kValid, {parse_override("agents[0].mass_kg=-5", 1)}),
-              ElementsAre("--set[1]:1:19: agents[0].mass_kg: must be positive, got -5"));
+  EXPECT_THAT(
+      errors_of(kValid, {parse_override("agents[0].mass_kg=-5", 1)}),
+      ElementsAre("--set[1]:1:19: agents[0].mass_kg: must be in [0.001, 1000000000], got -5"));
   EXPECT_THAT(errors_of(kValid, {parse_override("agents.a.r_DC_H_m=[1, 2, 3]", 1)}),
               ElementsAre("--set[1]:1:19: agents[0].r_DC_H_m: unknown key (allowed: "
                           "cost, inertia_kg_m2, initial_state, mass_kg, model, name, schedule, "
