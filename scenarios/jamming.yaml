@@ -14,6 +14,7 @@
 name: jamming
 description: Jammer versus target during a ground-station pass, under a detection bound.
 duration_s: 600.0
+config: ../configs/space_games.yaml  # what this game is tuned with (--config overrides it)
 
 chief:
   semi_major_axis_m: 6878137.0    # 500 km altitude

@@ -19,6 +19,7 @@
 name: sun_blocking
 description: Blocker shading a target's solar wings to force it into safe mode.
 duration_s: 2850.0
+config: ../configs/space_games.yaml  # what this game is tuned with (--config overrides it)
 
 chief:
   semi_major_axis_m: 6878137.0    # 500 km altitude

@@ -31,12 +31,14 @@ struct InputOptions {
 void add_input_options(CLI::App& cmd, InputOptions& in) {
   cmd.add_option("SCENARIO", in.scenario, "Scenario YAML file (what is simulated)")->required();
   cmd.add_option("--config", in.config,
-                 "Config YAML file (how it is computed); defaults are those of "
-                 "configs/default.yaml");
+                 "Config YAML file (how it is computed); default: the config the scenario "
+                 "names (key `config`), else the built-in defaults (those of "
+                 "configs/default.yaml)");
   cmd.add_option(
       "--set", in.sets,
       "Override a value before validation: key.path=value (YAML value). Paths whose "
-      "first key is a config section (integrator, output, falcon, receding_horizon) go to "
+      "first key is a config section (integrator, output, falcon, receding_horizon, wolf, "
+      "limits) go to "
       "the config, others to "
       "the scenario; list elements by index (agents[0]) or name (agents.inspector)");
 }
@@ -58,9 +60,11 @@ LoadedInput load(const InputOptions& in) {
   } catch (const wolf::InputError& e) {
     errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
   }
+  // --config, else the config the scenario names, else the built-in defaults.
+  const std::string config = in.config.empty() ? loaded.scenario.config_file : in.config;
   try {
     loaded.config = wolf::load_config(
-        in.config.empty() ? std::nullopt : std::optional<std::string>(in.config), overrides);
+        config.empty() ? std::nullopt : std::optional<std::string>(config), overrides);
   } catch (const wolf::InputError& e) {
     errors.insert(errors.end(), e.diagnostics().begin(), e.diagnostics().end());
   }

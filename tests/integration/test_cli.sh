@@ -152,8 +152,8 @@ expect_status 2 "validate: WOLF without the detection budget's Hessian bound" "$
   "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml"
 expect_in "$work/stderr" "default.yaml:176:19: wolf.hessian_bounds.detection_budget: constraint" \
   "hessian bound error located"
-expect_status 2 "validate: WOLF on the built-in config" "$wolf" validate \
-  "$project/scenarios/jamming.yaml"
+grep -v '^config:' "$project/scenarios/jamming.yaml" >"$work/jamming_untuned.yaml"
+expect_status 2 "validate: WOLF on the built-in config" "$wolf" validate "$work/jamming_untuned.yaml"
 expect_in "$work/stderr" "built-in config (no --config): wolf.hessian_bounds.detection_budget" \
   "built-in config named"
 expect_status 0 "validate: the same for falcon" "$wolf" validate \
@@ -163,6 +163,13 @@ expect_status 2 "validate: replan off the knots" "$wolf" validate \
   --set receding_horizon.replan_interval_s=0.3
 expect_in "$work/stderr" "--set[1]:1:36: receding_horizon.replan_interval_s: must be a whole number" \
   "interval error located"
+# A scenario runs with the config it names (jamming.yaml: space_games.yaml,
+# which has the detection budget's Hessian bound) unless --config says otherwise.
+expect_status 0 "validate: the scenario's own config" "$wolf" validate \
+  "$project/scenarios/jamming.yaml"
+expect_status 2 "validate: a scenario naming a missing config" "$wolf" validate \
+  "$project/scenarios/jamming.yaml" --set config=no_such.yaml
+expect_in "$work/stderr" "--set[1]:1:8: config: no config file" "missing config located"
 # The checks made when the game is built are located like the reader's.
 expect_status 2 "validate: WOLF on linear agents" "$wolf" validate "$project/scenarios/lq_game.yaml" \
   --mode wolf

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "../support/lq_games.hpp"
+#include "../support/scratch_directory.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
@@ -21,8 +22,7 @@ TEST(FalconRun, ShippedLqGameReproducesTheStackedKktEquilibrium) {
   const std::string source = WOLF_SOURCE_DIR;
   const ScenarioSpec scenario = load_scenario(source + "/scenarios/lq_game.yaml", {});
   const ConfigSpec config = load_config(source + "/configs/ground_truth.yaml", {});
-  const auto dir = std::filesystem::temp_directory_path() / "wolf_falcon_run_test";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory();
   const std::string path = (dir / "lq.h5").string();
   run_falcon(scenario, config, {path, 0});
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
@@ -16,12 +17,7 @@ namespace {
 
 class RecedingHorizon : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        std::filesystem::temp_directory_path() /
-        ("wolf_rh_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::scratch_directory(); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::filesystem::path dir_;
@@ -92,8 +88,7 @@ namespace {
 // check grid (output.check_dt_s) finds what a 0.01 s output finds.
 TEST(ConstraintAccounting, SeesTheDipBetweenRecordedSamplesWithinTheStatedDepth) {
   const std::string source = WOLF_SOURCE_DIR;
-  const auto dir = std::filesystem::temp_directory_path() / "wolf_dip_accounting";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory();
   auto run = [&](const std::vector<std::string>& sets, const std::string& name) {
     std::vector<Override> o;
     for (std::size_t j = 0; j < sets.size(); ++j)
@@ -126,8 +121,7 @@ TEST(ConstraintAccounting, KeepOutMarginOnTheTruthSamples) {
   const std::string source = WOLF_SOURCE_DIR;
   const ScenarioSpec scenario = load_scenario(source + "/scenarios/crossing_game.yaml", {});
   const ConfigSpec config = load_config(std::nullopt, {parse_override("output.dt_s=0.01", 1)});
-  const auto dir = std::filesystem::temp_directory_path() / "wolf_constraint_accounting";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory();
   const std::string path = (dir / "run.h5").string();
   run_falcon(scenario, config, {path, 0});
   const Hdf5Reader h5(path);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
@@ -46,12 +47,7 @@ agents:
 
 class RunFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wolf_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::scratch_directory(); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::filesystem::path dir_;
 };

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../support/scratch_directory.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
@@ -31,8 +32,7 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
   const ScenarioSpec scenario =
       load_scenario(source + "/scenarios/" + run.scenario + ".yaml", overrides);
   const ConfigSpec config = load_config(source + "/configs/" + run.config, overrides);
-  const auto dir = std::filesystem::temp_directory_path() / ("wolf_game_" + run.scenario);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory();
   const std::string path = (dir / "run.h5").string();
   run_falcon(scenario, config, {path, 0});
 
@@ -84,8 +84,7 @@ TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
                                            parse_override("falcon.nash_certificate=off", 2)};
   const ScenarioSpec scenario = load_scenario(source + "/scenarios/jamming.yaml", overrides);
   const ConfigSpec config = load_config(source + "/configs/space_games.yaml", overrides);
-  const auto dir = std::filesystem::temp_directory_path() / "wolf_jamming_bound";
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory();
   const std::string path = (dir / "run.h5").string();
   const RunReport report = run_falcon(scenario, config, {path, 0});
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/io/scenario.hpp"
@@ -19,12 +20,7 @@ namespace {
 
 class WolfRun : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wolf_mode_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::create_directories(dir_);
-  }
+  void SetUp() override { dir_ = test::scratch_directory(); }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   std::string path(const std::string& name) const { return (dir_ / name).string(); }
   std::filesystem::path dir_;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <functional>
 
+#include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/runner/summarize.hpp"
@@ -17,11 +18,7 @@ class Summarize : public ::testing::Test {
  protected:
   void SetUp() override {
     // One folder per test: ctest runs the tests of this file in parallel.
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wolf_summarize_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
+    dir_ = test::scratch_directory();
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <set>
 #include <sstream>
@@ -435,6 +436,20 @@ ScenarioSpec read_scenario(YamlDocument doc) {
   if (!spec.name.empty() && !valid_name(spec.name))
     root.error("name", "must use only letters, digits, '_' and '-', got " + quote(spec.name));
   if (root.has("description")) spec.description = root.string("description");
+  if (root.has("config")) {
+    const std::string named = root.string("config");
+    if (!named.empty()) {
+      namespace fs = std::filesystem;
+      const fs::path folder = fs::path(doc.file()).parent_path();
+      spec.config_file = fs::path(named).is_absolute() ? named : (folder / named).string();
+      std::error_code ec;
+      if (!fs::is_regular_file(spec.config_file, ec))
+        root.error("config", "no config file " + quote(spec.config_file) +
+                                 " (a path relative to the scenario's folder)");
+    }
+  } else {
+    root.allow("config");
+  }
   spec.duration_s = root.number("duration_s", positive());
   if (root.has("chief")) spec.chief = read_chief(root.map("chief"));
   const auto agents = root.sequence("agents");

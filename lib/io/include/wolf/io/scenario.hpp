@@ -97,6 +97,10 @@ struct ScenarioSpec {
   SourceMap sources;  // where each key was read, to locate later checks
   std::string name;
   std::string description;
+  // The config the scenario was tuned with (key `config`, a path relative to
+  // the scenario's folder, resolved here); `wolf run` uses it unless
+  // --config names another. Empty: the built-in defaults.
+  std::string config_file;
   double duration_s = 0.0;
   std::optional<KeplerElements> chief;
   std::vector<AgentSpec> agents;
