@@ -85,6 +85,12 @@ falcon:
   # binding over 120 s: infeasibility 1.3e-4 after 300 iterations without it,
   # 2.7e-7 with it). Vanishes at a fixed point; false is FALCON as published.
   row_curvature: true
+  # Start each convex subproblem after an accepted SCP step from the previous
+  # subproblem's primal-dual solution (Ipopt's warm start, barrier parameter
+  # 1e-4, bound pushes 1e-6); cold after a rejected step or a failed
+  # subproblem. Same equilibria to the subproblem tolerance, fewer Ipopt
+  # iterations (docs/results.md, "Performance").
+  warm_start: false
   # Ipopt on each convex subproblem.
   ipopt_tol: 1.0e-8
   ipopt_max_iter: 500

@@ -18,6 +18,9 @@ falcon:
   # game.jamming.detection.p_bar=0.02: 52 SCP iterations at 0.75, 96 at 0.5,
   # 178 at 0.
   feasibility_progress: 0.75
+  # Each subproblem after an accepted step starts from the previous one's
+  # primal-dual solution (falcon.warm_start in configs/default.yaml).
+  warm_start: true
 
 receding_horizon:
   # A step starts from the previous plan, shifted and rolled out from the

@@ -150,7 +150,9 @@ expect_status 2 "a negative seed" "$wolf" run "$demo" --seed -1 -o "$work/s.h5"
 # (a missing Hessian bound, replan intervals off the knots) are found there.
 expect_status 2 "validate: WOLF without the detection budget's Hessian bound" "$wolf" validate \
   "$project/scenarios/jamming.yaml" --config "$project/configs/default.yaml"
-expect_in "$work/stderr" "default.yaml:176:19: wolf.hessian_bounds.detection_budget: constraint" \
+hessian_line=$(grep -n '^  hessian_bounds:' "$project/configs/default.yaml" | cut -d: -f1)
+expect_in "$work/stderr" \
+  "default.yaml:$hessian_line:19: wolf.hessian_bounds.detection_budget: constraint" \
   "hessian bound error located"
 grep -v '^config:' "$project/scenarios/jamming.yaml" >"$work/jamming_untuned.yaml"
 expect_status 2 "validate: WOLF on the built-in config" "$wolf" validate "$work/jamming_untuned.yaml"

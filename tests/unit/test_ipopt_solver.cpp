@@ -1,6 +1,6 @@
 // Ipopt adapter on problems with known answers: an equality- and
-// inequality-constrained QP (KKT point and multiplier signs), an infeasible
-// QP, an unknown option, and an exception inside a callback.
+// inequality-constrained QP (KKT point and multiplier signs), a warm start,
+// an infeasible QP, an unknown option, and an exception inside a callback.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -66,6 +66,48 @@ TEST(IpoptSolver, QpWithKnownKktPoint) {
   EXPECT_NEAR(r.lambda(1), 0.75, 1e-7);
   EXPECT_NEAR(r.objective, 0.5 * (1.25 * 1.25 + 0.25 * 0.25), 1e-8);
   EXPECT_GT(r.iterations, 0);
+}
+
+// A QP with bounds, solved cold, then warm from the solution of a nearby QP
+// (c moved by 1e-3): the same KKT point to the tolerance, in fewer
+// iterations; a point of another size is ignored (cold start).
+class BoundedQp final : public SmallQp {
+ public:
+  using SmallQp::SmallQp;
+  void bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const override {
+    SmallQp::bounds(xl, xu, gl, gu);
+    xl.setConstant(0.1);
+    xu.setConstant(0.7);
+  }
+};
+
+TEST(IpoptSolver, WarmStartFromANearbySolutionReachesTheSamePointFaster) {
+  IpoptSolver solver({});
+  BoundedQp nearby(Eigen::Vector2d(2.001, 0.0), 0.5);
+  const NlpResult previous = solver.solve(nearby);
+  ASSERT_EQ(previous.status, NlpStatus::kSolved);
+  ASSERT_EQ(previous.z_lower.size(), 2);
+  ASSERT_EQ(previous.z_upper.size(), 2);
+  // The KKT point is (0.7, 0.3): x0 at its upper bound, the inequality
+  // x0 - x1 <= 0.5 inactive.
+  EXPECT_NEAR(previous.x(0), 0.7, 1e-7);
+  EXPECT_GT(previous.z_upper(0), 0.1);
+
+  BoundedQp qp(Eigen::Vector2d(2.0, 0.0), 0.5);
+  const NlpResult cold = solver.solve(qp);
+  const NlpResult warm = solver.solve(qp, &previous);
+  ASSERT_EQ(cold.status, NlpStatus::kSolved);
+  ASSERT_EQ(warm.status, NlpStatus::kSolved);
+  EXPECT_LT((warm.x - cold.x).norm(), 1e-7);
+  EXPECT_LT((warm.lambda - cold.lambda).norm(), 1e-6);
+  EXPECT_LT((warm.z_upper - cold.z_upper).norm(), 1e-6);
+  EXPECT_LT(warm.iterations, cold.iterations);
+
+  NlpResult other = previous;
+  other.x = Eigen::VectorXd::Zero(3);
+  const NlpResult ignored = solver.solve(qp, &other);
+  EXPECT_EQ(ignored.iterations, cold.iterations);  // a cold start, the same iterates
+  EXPECT_EQ(ignored.x, cold.x);
 }
 
 // Adds 0 <= x <= 0.2, which contradicts x0 + x1 = 1.

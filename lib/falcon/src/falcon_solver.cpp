@@ -111,6 +111,8 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   int stalls_at_w_max = 0;  // stationary, infeasible iterations at w_max without progress
   int accepted_since_update = 0;
   result.status = FalconStatus::kMaxIterations;
+  NlpResult warm_point;  // the last accepted subproblem solution, when it may seed the next
+  bool warm = false;
 
   for (int it = 1; it <= s.max_iterations; ++it) {
     const auto iteration_start = Clock::now();
@@ -126,7 +128,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     rec.trust_radius = radius;
     rec.penalty_weight = penalty.weight;
     subproblem_.set_trust_radius(radius);
-    const NlpResult sol = ipopt_.solve(subproblem_);
+    const NlpResult sol = ipopt_.solve(subproblem_, warm ? &warm_point : nullptr);
     rec.ipopt_iterations = sol.iterations;
     rec.ipopt_status = sol.status;
     result.ipopt_iterations += sol.iterations;
@@ -221,6 +223,12 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
       // A rejected step (by the ratio or by a failure) shrinks the trust region.
       radius = std::max(radius / s.alpha1, s.r_min);
     }
+    // After an accepted step the next subproblem is the same program
+    // relinearised at that point (with the multipliers perhaps moved): its
+    // solution seeds it. A rejected step shrank the trust region around the
+    // old reference, which that solution may lie outside of: cold.
+    warm = settings_.warm_start && accept;
+    if (warm) warm_point = sol;
     log_iteration(accept);
     if (stalls_at_w_max >= kStallsToInfeasible) {
       result.status = FalconStatus::kInfeasible;

@@ -87,7 +87,8 @@ void tune_allocator_once() {
 // Copies numbers between Ipopt and a SparseNlp; catches everything.
 class Adapter final : public Ipopt::TNLP {
  public:
-  Adapter(SparseNlp& nlp, NlpResult& result) : nlp_(nlp), result_(result) {}
+  Adapter(SparseNlp& nlp, NlpResult& result, const NlpResult* warm)
+      : nlp_(nlp), result_(result), warm_(warm) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -116,9 +117,18 @@ class Adapter final : public Ipopt::TNLP {
     });
   }
 
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;  // primal start only
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    if (warm_ != nullptr) {
+      if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = warm_->x;
+      if (init_z) {
+        Eigen::Map<Eigen::VectorXd>(z_L, n) = warm_->z_lower;
+        Eigen::Map<Eigen::VectorXd>(z_U, n) = warm_->z_upper;
+      }
+      if (init_lambda) Eigen::Map<Eigen::VectorXd>(lambda, m) = warm_->lambda;
+      return true;
+    }
+    if (init_z || init_lambda) return false;  // a cold start is primal only
     if (!init_x) return true;
     return guarded([&] { nlp_.initial_point(Eigen::Map<Eigen::VectorXd>(x, n)); });
   }
@@ -173,12 +183,14 @@ class Adapter final : public Ipopt::TNLP {
     });
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number*, const Number* lambda,
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda,
                          Number obj_value, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
     result_.status = map_status(status);
     result_.x = map(x, n);
+    result_.z_lower = map(z_L, n);
+    result_.z_upper = map(z_U, n);
     result_.lambda = map(lambda, m);
     result_.objective = obj_value;
   }
@@ -205,6 +217,7 @@ class Adapter final : public Ipopt::TNLP {
 
   SparseNlp& nlp_;
   NlpResult& result_;
+  const NlpResult* warm_;  // null: cold start from nlp_.initial_point()
   std::string error_;
 };
 
@@ -213,6 +226,7 @@ class Adapter final : public Ipopt::TNLP {
 struct IpoptSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   IpoptOptions options;
+  double cold_mu_init = 0.1;  // Ipopt's default, or the options' mu_init
 };
 
 IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -232,8 +246,10 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
     require(opts.SetStringValue("mehrotra_algorithm", "yes"), "mehrotra_algorithm");
   for (const auto& [name, value] : options.string_options)
     require(opts.SetStringValue(name, value), name);
-  for (const auto& [name, value] : options.numeric_options)
+  for (const auto& [name, value] : options.numeric_options) {
     require(opts.SetNumericValue(name, value), name);
+    if (name == "mu_init") impl_->cold_mu_init = value;
+  }
   for (const auto& [name, value] : options.integer_options)
     require(opts.SetIntegerValue(name, value), name);
   // Initialize("") does not read ./ipopt.opt (Initialize() would).
@@ -243,14 +259,29 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
 
 IpoptSolver::~IpoptSolver() = default;
 
-NlpResult IpoptSolver::solve(SparseNlp& nlp) {
+NlpResult IpoptSolver::solve(SparseNlp& nlp, const NlpResult* warm) {
   NlpResult result;
   auto& opts = *impl_->app->Options();
+  const int n = nlp.variable_count(), m = nlp.constraint_count();
+  if (warm != nullptr && (warm->x.size() != n || warm->z_lower.size() != n ||
+                          warm->z_upper.size() != n || warm->lambda.size() != m))
+    warm = nullptr;  // another problem's point: start cold
+  // Ipopt reads its options at every OptimizeTNLP: a warm start begins on the
+  // previous point with small bound pushes and barrier parameter, a cold one
+  // with Ipopt's defaults.
+  opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+  opts.SetNumericValue("mu_init", warm ? impl_->options.warm_start_mu_init : impl_->cold_mu_init);
+  if (warm) {
+    for (const char* push :
+         {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",
+          "warm_start_slack_bound_frac", "warm_start_mult_bound_push"})
+      opts.SetNumericValue(push, 1e-6);
+  }
   opts.SetStringValue("hessian_approximation", nlp.has_hessian() ? "exact" : "limited-memory");
   const bool constant = impl_->options.linear_constraints_constant && nlp.constraints_linear();
   opts.SetStringValue("jac_c_constant", constant ? "yes" : "no");
   opts.SetStringValue("jac_d_constant", constant ? "yes" : "no");
-  Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, result);
+  Ipopt::SmartPtr<Adapter> adapter = new Adapter(nlp, result, warm);
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   try {
     status = impl_->app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(adapter)));

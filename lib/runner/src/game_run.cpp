@@ -85,6 +85,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.mehrotra = c.ipopt_mehrotra;
   s.proximal_weight = c.proximal_weight;
   s.row_curvature = c.row_curvature;
+  s.warm_start = c.warm_start;
   return s;
 }
 

@@ -116,6 +116,7 @@ struct FalconConfig {
   int ipopt_max_iter = 500;
   bool ipopt_mehrotra = false;
   bool row_curvature = true;
+  bool warm_start = false;  // FalconSettings::warm_start
   double proximal_weight = 0.0;
   bool nash_certificate = true;
   double certificate_tol = 1e-8;

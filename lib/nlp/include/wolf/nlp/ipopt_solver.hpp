@@ -41,7 +41,8 @@ struct NlpResult {
   NlpStatus status = NlpStatus::kInternalError;
   std::string message;  // details of a failure (e.g. an exception's text)
   Eigen::VectorXd x;
-  Eigen::VectorXd lambda;  // constraint multipliers (convention above)
+  Eigen::VectorXd lambda;            // constraint multipliers (convention above)
+  Eigen::VectorXd z_lower, z_upper;  // bound multipliers (>= 0)
   double objective = 0.0;
   int iterations = 0;
 };
@@ -53,6 +54,10 @@ struct IpoptOptions {
   bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
   bool linear_constraints_constant = false;
   int print_level = 0;
+  // Barrier parameter a warm-started solve begins with (a cold one uses
+  // Ipopt's mu_init, 0.1): the previous solution is already near the central
+  // path of a nearby problem.
+  double warm_start_mu_init = 1e-4;
   // Further options as (name, value) pairs, given in Ipopt's own syntax.
   std::vector<std::pair<std::string, std::string>> string_options;
   std::vector<std::pair<std::string, double>> numeric_options;
@@ -67,8 +72,10 @@ class IpoptSolver {
   IpoptSolver(const IpoptSolver&) = delete;
   IpoptSolver& operator=(const IpoptSolver&) = delete;
 
-  // Solves from nlp.initial_point(). Never throws for numerical failures.
-  NlpResult solve(SparseNlp& nlp);
+  // Solves from nlp.initial_point(), or, given `warm` (a solution of a
+  // problem of the same dimensions), from its primal-dual point with Ipopt's
+  // warm-start options. Never throws for numerical failures.
+  NlpResult solve(SparseNlp& nlp, const NlpResult* warm = nullptr);
 
  private:
   struct Impl;
