@@ -46,7 +46,7 @@ game:
       declination_deg: 0.0
       angular_radius_deg: 0.2666  # the solar disk at 1 au
       irradiance_W_m2: 1361.0     # solar constant
-      quadrature_rings: 1         # 7 rays: centre + 6 at half radius (weights sum to 1)
+      quadrature_rings: 1         # 7 rays: centre + 6 at 0.75 of the radius (the outer annulus' middle; weights sum to 1)
     disk_radius_m: 3.0            # deployable shade
     disk_normal_B: [1.0, 0.0, 0.0]
     eps_ray: 1.0e-3               # regularises rays parallel to the disk

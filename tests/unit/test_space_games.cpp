@@ -425,5 +425,54 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
   EXPECT_LT(e.coupled(e.coupled.rows() - 1, 0), 1e-3);
 }
 
+// A full battery in the Sun stays full: the charge never passes the capacity
+// (the clamp was a sigmoid centred at the capacity: 100.5 % after 60 s from
+// 99.9 %).
+TEST_F(SunBlockingFixture, AFullBatteryInTheSunNeverChargesBeyondItsCapacity) {
+  params_.sun_N = Eigen::Vector3d::UnitZ();
+  auto model = std::make_shared<SunBlockingModel>(layout_, chief_, params_);
+  const Eigen::VectorXd w0 = stage(0.0, -30.0 * sun_H(0.0));   // blocker behind the target
+  ASSERT_GT(model->evaluate<double>(0.0, w0).p_net_W, 100.0);  // charging
+  BatterySpec battery;
+  battery.capacity_J = 1e5;
+  battery.initial_soc = 0.999;
+  battery.safe_mode_soc = 0.3;
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const LinearModel frozen(Eigen::MatrixXd::Zero(12, 12), Eigen::MatrixXd::Zero(12, 6));
+  const PiecewiseConstantControl none(6, {});
+  IntegratorSettings settings;
+  settings.rtol = settings.atol = 1e-10;
+  const TruthResult r = simulate_truth(
+      {{&frozen, &none, nullptr, w0.head(12)}, {&frozen, &none, nullptr, w0.segment(12, 12)}},
+      {&energy}, 0.0, 60.0, 1.0, settings);
+  ASSERT_EQ(r.status, SimStatus::kSuccess);
+  // Beyond the capacity only by the integrator's error (rtol 1e-10 of 1e5 J).
+  EXPECT_LE(r.coupled.col(0).maxCoeff() - battery.capacity_J, 1e-4);
+  EXPECT_GT(r.coupled(r.coupled.rows() - 1, 0), 0.9999 * battery.capacity_J);  // and it charged
+}
+
+// The truth's thrust power is P_max |F| / F_max with |F| itself; the
+// planner's smoothed norm (eps 1e-3 N) charged 0.1 W with the thruster off.
+TEST_F(SunBlockingFixture, TheTruthBatteryPaysThrustPowerOnTheExactThrustNorm) {
+  auto model = std::make_shared<SunBlockingModel>(layout_, chief_, params_);
+  BatterySpec battery;
+  battery.capacity_J = 1e5;
+  battery.initial_soc = 0.5;
+  battery.safe_mode_soc = 0.0;
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const Eigen::VectorXd w0 = stage(0.0, -30.0 * sun_H(0.0));
+  const auto q = model->evaluate<double>(0.0, w0);
+  for (const double thrust_N : {0.0, 0.5}) {
+    std::vector<Eigen::VectorXd> x = {w0.head(12), w0.segment(12, 12)};
+    std::vector<Eigen::VectorXd> u = {Eigen::VectorXd::Zero(6), Eigen::VectorXd::Zero(6)};
+    u[1](0) = thrust_N;  // the target's thrust (agent 1 in the fixture's layout)
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(1, 5e4), ydot(1);
+    energy.rate(0.0, x, u, y, ydot);
+    const double expected = q.p_gen_W - params_.bus_power_W -
+                            params_.thrust_power_max_W * thrust_N / params_.target_thrust_max_N;
+    EXPECT_NEAR(ydot(0), expected, 1e-6) << "|F| = " << thrust_N;
+  }
+}
+
 }  // namespace
 }  // namespace wolf

@@ -66,12 +66,17 @@ void BatteryEnergy::rate(double t, const std::vector<Eigen::VectorXd>& x,
                          const std::vector<Eigen::VectorXd>& u, const VecRef& y,
                          VecOut ydot) const {
   joint_stage_vector(layout_, x, u, w_);
-  const double p = model_->evaluate<double>(t, w_).p_net_W;
+  const double p = model_->evaluate<double>(t, w_, SunBlockingModel::ThrustNorm::kExact).p_net_W;
   constexpr double kSmooth_W = 1e-3;
-  const double full = sigmoid((y(0) - battery_.capacity_J) / battery_.clamp_width_J);
-  const double available = y(0) > 0.0 ? 1.0 - std::exp(-y(0) / battery_.clamp_width_J) : 0.0;
-  ydot(0) =
-      smooth_positive(p, kSmooth_W) * (1.0 - full) - smooth_positive(-p, kSmooth_W) * available;
+  // Charging fades as the energy nears the capacity, discharging as it nears
+  // zero, each over clamp_width_J: 0 <= E <= capacity always (a sigmoid
+  // centred at the capacity let a full battery in the Sun charge on, to
+  // 100.5 % within a minute).
+  const double width = battery_.clamp_width_J;
+  const double room =
+      y(0) < battery_.capacity_J ? 1.0 - std::exp(-(battery_.capacity_J - y(0)) / width) : 0.0;
+  const double available = y(0) > 0.0 ? 1.0 - std::exp(-y(0) / width) : 0.0;
+  ydot(0) = smooth_positive(p, kSmooth_W) * room - smooth_positive(-p, kSmooth_W) * available;
 }
 
 void BatteryEnergy::event_functions(const VecRef& y, VecOut g) const {
@@ -207,8 +212,8 @@ std::string write_game_metrics(Hdf5Writer& h5, const ScenarioSpec& spec,
     const BatterySpec& b = spec.game->sun_blocking->battery;
     Eigen::VectorXd kp(K), km(K), gain(K), p_gen(K), p_net(K), soc(K);
     for (Eigen::Index k = 0; k < K; ++k) {
-      const auto q =
-          models.sun_blocking->evaluate<double>(truth.t_s(k), truth_stage(layout, truth, k));
+      const auto q = models.sun_blocking->evaluate<double>(
+          truth.t_s(k), truth_stage(layout, truth, k), SunBlockingModel::ThrustNorm::kExact);
       kp(k) = q.kappa_plus;
       km(k) = q.kappa_minus;
       gain(k) = q.panel_gain;

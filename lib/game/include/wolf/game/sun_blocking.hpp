@@ -85,8 +85,13 @@ class SunBlockingModel {
   // Solar rays s_m in H at time t.
   std::vector<Eigen::Vector3d> rays_H(double t) const;
 
+  // The planner's thrust power uses a smoothed |F| (differentiable at zero
+  // thrust); the truth's battery and metrics use |F| itself.
+  enum class ThrustNorm { kSmoothed, kExact };
+
   template <class T>
-  Quantities<T> evaluate(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w) const {
+  Quantities<T> evaluate(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
+                         ThrustNorm thrust_norm = ThrustNorm::kSmoothed) const {
     const ChiefState c = chief_.at(t);
     const std::vector<Eigen::Vector3d> rays = rays_H(t);
     const Eigen::Vector3d s_H = c.dcm_HN * p_.sun_N;
@@ -111,8 +116,9 @@ class SunBlockingModel {
     q.p_gen_W = p_.efficiency * p_.irradiance_W_m2 * q.panel_gain * wing_area() *
                 (2.0 - q.kappa_plus - q.kappa_minus);
     const Vec3<T> thrust = w.template segment<3>(uo_T_);
-    const T p_thr =
-        p_.thrust_power_max_W * smooth_norm(thrust, p_.eps_thrust_N) / p_.target_thrust_max_N;
+    const T thrust_N =
+        thrust_norm == ThrustNorm::kExact ? thrust.norm() : smooth_norm(thrust, p_.eps_thrust_N);
+    const T p_thr = p_.thrust_power_max_W * thrust_N / p_.target_thrust_max_N;
     q.p_net_W = q.p_gen_W - p_.bus_power_W - p_thr;
     return q;
   }
