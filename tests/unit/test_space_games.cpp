@@ -184,6 +184,19 @@ TEST_F(JammingFixture, SinrLimits) {
   EXPECT_NEAR(q.detection_rate_per_s, 0.01 * 1e4 / d2, 1e-12);
 }
 
+// The pointing cosines use the unit line of sight whatever d_eps smooths in
+// the range laws: a jammer 20 m out on the target's boresight, pointing at
+// it, has c_JT = c_TJ = 1 (they were 1 - eps^2 / (2 d^2) = 1 - 1.25e-3).
+TEST_F(JammingFixture, PointingCosinesUseTheUnitLineOfSight) {
+  ASSERT_EQ(params_.d_eps_m, 1.0);
+  const JammingModel model(layout_, chief_, station_, params_);
+  const double t = 100.0;
+  const auto q = model.evaluate<double>(t, stage(t, 20.0 * station_direction(t)));
+  EXPECT_NEAR(q.c_JT, 1.0, 1e-12);
+  EXPECT_NEAR(q.c_TJ, 1.0, 1e-12);
+  EXPECT_NEAR(q.range_m, 20.0, 1e-9);
+}
+
 TEST_F(JammingFixture, DerivativesMatchFiniteDifferences) {
   auto model = std::make_shared<JammingModel>(layout_, chief_, station_, params_);
   const AutoDiffStageCost<SinrStage> sinr(SinrStage{model}, 1.0);

@@ -63,7 +63,12 @@ class JammingModel {
     const Vec3<T> d_TJ = r_J - r_T;
     const T d2 = d_TJ.squaredNorm();
     const T d_eps2 = d2 + p_.d_eps_m * p_.d_eps_m;
-    const Vec3<T> l_TJ = d_TJ / sqrt(d_eps2);  // smoothed unit vector
+    // The unit line of sight (the paper's): only a guard far below any range
+    // keeps it finite at d = 0, where the keep-out never lets the players be.
+    // (Dividing by d_eps instead tilted every cosine by eps^2 / (2 d^2):
+    // 1.25e-3 at the 20 m keep-out.)
+    constexpr double kLineOfSightGuard_m = 1e-6;
+    const Vec3<T> l_TJ = d_TJ / sqrt(d2 + kLineOfSightGuard_m * kLineOfSightGuard_m);
     const Vec3<T> b_T = body_axis_H<T>(c.dcm_HN, sigma_T, p_.target_boresight_B);
     const Vec3<T> b_J = body_axis_H<T>(c.dcm_HN, sigma_J, p_.jammer_boresight_B);
     Quantities<T> q;
