@@ -291,6 +291,18 @@ class SunBlockingFixture : public ::testing::Test {
     w.segment<3>(18) = pointing_mrp(chief_, t, sun_H(t));
     return w;
   }
+  // The battery's energy over [0, t_end_s] (samples every dt_s) with both
+  // spacecraft frozen at the stage w (zero-rate models), CVODE at 1e-10.
+  static TruthResult frozen_battery(const BatteryEnergy& energy, const Eigen::VectorXd& w,
+                                    double t_end_s, double dt_s) {
+    const LinearModel frozen(Eigen::MatrixXd::Zero(12, 12), Eigen::MatrixXd::Zero(12, 6));
+    const PiecewiseConstantControl none(6, {});
+    IntegratorSettings settings;
+    settings.rtol = settings.atol = 1e-10;
+    return simulate_truth(
+        {{&frozen, &none, nullptr, w.head(12)}, {&frozen, &none, nullptr, w.segment(12, 12)}},
+        {&energy}, 0.0, t_end_s, dt_s, settings);
+  }
   ChiefOrbit chief_;
   std::vector<Player> players_;
   JointLayout layout_;
@@ -407,15 +419,7 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
   battery.safe_mode_soc = 0.3;
   auto safe = std::make_shared<SafeMode>();
   const BatteryEnergy energy(model, layout_, battery, safe);
-  // Freeze the geometry: zero-rate models so the states stay at w0.
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12), B = Eigen::MatrixXd::Zero(12, 6);
-  const LinearModel frozen(A, B);
-  const PiecewiseConstantControl none(6, {});
-  IntegratorSettings settings;
-  settings.rtol = settings.atol = 1e-10;
-  const TruthResult r = simulate_truth(
-      {{&frozen, &none, nullptr, w0.head(12)}, {&frozen, &none, nullptr, w0.segment(12, 12)}},
-      {&energy}, 0.0, 200.0, 10.0, settings);
+  const TruthResult r = frozen_battery(energy, w0, 200.0, 10.0);
   ASSERT_EQ(r.status, SimStatus::kSuccess);
   const double p = r.coupled(1, 0) - r.coupled(0, 0);  // energy per 10 s
   for (Eigen::Index k = 0; k < r.t_s.size(); ++k)
@@ -430,9 +434,7 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
   // stays empty (at most 1 mJ) and never turns negative.
   battery.initial_soc = 0.005;
   const BatteryEnergy low(model, layout_, battery, std::make_shared<SafeMode>());
-  const TruthResult e = simulate_truth(
-      {{&frozen, &none, nullptr, w0.head(12)}, {&frozen, &none, nullptr, w0.segment(12, 12)}},
-      {&low}, 0.0, 200.0, 10.0, settings);
+  const TruthResult e = frozen_battery(low, w0, 200.0, 10.0);
   ASSERT_EQ(e.status, SimStatus::kSuccess);
   EXPECT_GE(e.coupled.col(0).minCoeff(), 0.0);
   EXPECT_LT(e.coupled(e.coupled.rows() - 1, 0), 1e-3);
@@ -451,13 +453,7 @@ TEST_F(SunBlockingFixture, AFullBatteryInTheSunNeverChargesBeyondItsCapacity) {
   battery.initial_soc = 0.999;
   battery.safe_mode_soc = 0.3;
   const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
-  const LinearModel frozen(Eigen::MatrixXd::Zero(12, 12), Eigen::MatrixXd::Zero(12, 6));
-  const PiecewiseConstantControl none(6, {});
-  IntegratorSettings settings;
-  settings.rtol = settings.atol = 1e-10;
-  const TruthResult r = simulate_truth(
-      {{&frozen, &none, nullptr, w0.head(12)}, {&frozen, &none, nullptr, w0.segment(12, 12)}},
-      {&energy}, 0.0, 60.0, 1.0, settings);
+  const TruthResult r = frozen_battery(energy, w0, 60.0, 1.0);
   ASSERT_EQ(r.status, SimStatus::kSuccess);
   // Beyond the capacity only by the integrator's error (rtol 1e-10 of 1e5 J).
   EXPECT_LE(r.coupled.col(0).maxCoeff() - battery.capacity_J, 1e-4);
