@@ -3,7 +3,9 @@
 # UndefinedBehaviorSanitizer into build-fuzz/, then runs each for a bounded
 # time on a copy of its committed seed corpus (tests/fuzz/corpus/<target>).
 # Prints each target's executions, corpus size and crashes; exits 1 if any
-# target crashed (the reproducer is kept in build-fuzz/findings/).
+# target crashed (the reproducer is kept in build-fuzz/findings/). The
+# mutation sequence is seeded (-seed=1): a run is repeatable up to how many
+# inputs the time allows.
 # Usage: scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 60)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,7 +30,7 @@ for target in input summarize; do
   log=build-fuzz/fuzz_$target.log
   status=0
   ASAN_OPTIONS=detect_leaks=0 build-fuzz/tests/fuzz/fuzz_$target "$corpus" \
-    -max_total_time="$seconds" -max_len=16384 -timeout=30 -rss_limit_mb=4096 \
+    -seed=1 -max_total_time="$seconds" -max_len=16384 -timeout=30 -rss_limit_mb=4096 \
     -artifact_prefix=build-fuzz/findings/$target- -print_final_stats=1 >"$log" 2>&1 || status=$?
   runs=$(grep -oE '^Done [0-9]+ runs' "$log" | grep -oE '[0-9]+' || echo 0)
   size=$(find "$corpus" -type f | wc -l)
