@@ -27,9 +27,9 @@ struct FalconSettings {
   IpoptOptions ipopt;
   double proximal_weight = 0.0;  // see ConvexSubproblem::set_proximal_weight
   bool row_curvature = true;     // see ConvexSubproblem::set_row_curvature
-  // Start each convex subproblem from the previous one's primal-dual
-  // solution after an accepted step with the penalty unchanged (cold after a
-  // rejected step, a penalty update or a failed subproblem).
+  // Start each convex subproblem after an accepted step from the previous
+  // one's primal-dual solution (cold after a rejected step or a failed
+  // subproblem).
   bool warm_start = false;
 };
 
