@@ -1,5 +1,6 @@
 #include "wolf/core/error.hpp"
 
+#include <cctype>
 #include <sstream>
 
 namespace wolf {
