@@ -2,9 +2,10 @@
 // 6 controls each) x 31 knots (30 intervals of 1 s), coupled quadratic costs
 // and a shared continuous-time keep-out constraint.
 //   build/tests/benchmarks/bench_falcon --benchmark_repetitions=5
-// Reports: one convex subproblem solved by Ipopt (with its iteration count),
-// one sparse LDL' factorisation of the same subproblem's KKT matrix (the
-// linear algebra alone), the linearisation, and one full FALCON solve.
+// Reports: one convex subproblem solved by Ipopt (with its iteration count;
+// MUMPS or WOLF's sparse LDL' as the linear solver), one factorisation of
+// the same subproblem's KKT matrix by Eigen's simplicial LDL' and by WOLF's
+// (the linear algebra alone), the linearisation, and one full FALCON solve.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
@@ -14,6 +15,7 @@
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
+#include "wolf/nlp/sparse_ldl.hpp"
 
 namespace wolf {
 namespace {
@@ -87,7 +89,12 @@ void BM_Linearize(benchmark::State& state) {
 }
 BENCHMARK(BM_Linearize)->Unit(benchmark::kMillisecond);
 
-// state.range(0) = 1: Ipopt with the Mehrotra predictor-corrector.
+// state.range(0) = 1: Ipopt with the Mehrotra predictor-corrector;
+// state.range(1): 0 the sparse LDL' (ipopt_solver.hpp LinearSolver), 1 MUMPS.
+LinearSolver linear_solver(const benchmark::State& state) {
+  return state.range(1) == 1 ? LinearSolver::kMumps : LinearSolver::kLdl;
+}
+
 void BM_Subproblem(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
@@ -98,6 +105,7 @@ void BM_Subproblem(benchmark::State& state) {
   sub.linearize(zero_control_rollout(game));
   IpoptOptions options;
   options.mehrotra = state.range(0) == 1;
+  options.linear_solver = linear_solver(state);
   IpoptSolver ipopt(options);
   int iterations = 0;
   for (auto _ : state) {
@@ -108,9 +116,19 @@ void BM_Subproblem(benchmark::State& state) {
   state.counters["variables"] = sub.variable_count();
   state.counters["ipopt_iterations"] = iterations;
 }
-BENCHMARK(BM_Subproblem)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Subproblem)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
-void BM_KktFactorisation(benchmark::State& state) {
+// The subproblem's KKT matrix at a barrier-like point, as triplets of its
+// lower triangle in Ipopt's layout (x, slacks s of the inequality rows, then
+// the rows): [H + I, 0, J_e', J_i'; 0, I, 0, -I; J_e, 0, -delta_c I, 0;
+// J_i, -I, 0, -delta_c I].
+struct Kkt {
+  int n = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+};
+
+Kkt subproblem_kkt(double delta_c) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
   ConvexSubproblem sub(ev);
@@ -121,18 +139,42 @@ void BM_KktFactorisation(benchmark::State& state) {
   Eigen::VectorXd z(n);
   sub.initial_point(z);
   const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(m, 0.1);
-  std::vector<Eigen::Triplet<double>> t;
   std::vector<double> hv(sub.hessian_pattern().size()), jv(sub.jacobian_pattern().size());
   sub.hessian_values(z, 1.0, lambda, hv.data());
   sub.jacobian_values(z, jv.data());
+  Eigen::VectorXd xl(n), xu(n), gl(m), gu(m);
+  sub.bounds(xl, xu, gl, gu);
+  std::vector<int> slack(m, -1);  // slack index of each inequality row
+  int slacks = 0;
+  for (int r = 0; r < m; ++r)
+    if (gl[r] != gu[r]) slack[r] = n + slacks++;
+  const int rows0 = n + slacks;  // first row index
+  Kkt k;
+  k.n = rows0 + m;
+  auto add = [&k](int r, int c, double v) {
+    k.rows.push_back(r), k.cols.push_back(c), k.values.push_back(v);
+  };
   for (int e = 0; e < sub.hessian_pattern().size(); ++e) {
     const int r = sub.hessian_pattern().rows[e], c = sub.hessian_pattern().cols[e];
-    t.emplace_back(r, c, hv[e] + (r == c ? 1.0 : 0.0));  // + barrier-like diagonal
+    add(r, c, hv[e] + (r == c ? 1.0 : 0.0));  // + barrier-like diagonal
   }
+  for (int i = 0; i < n; ++i) add(i, i, 0.0);  // Ipopt's structural diagonal
+  for (int i = n; i < rows0; ++i) add(i, i, 1.0);
   for (int e = 0; e < sub.jacobian_pattern().size(); ++e)
-    t.emplace_back(n + sub.jacobian_pattern().rows[e], sub.jacobian_pattern().cols[e], jv[e]);
-  for (int r = 0; r < m; ++r) t.emplace_back(n + r, n + r, -1e-8);
-  Eigen::SparseMatrix<double> K(n + m, n + m);
+    add(rows0 + sub.jacobian_pattern().rows[e], sub.jacobian_pattern().cols[e], jv[e]);
+  for (int r = 0; r < m; ++r) {
+    if (slack[r] >= 0) add(rows0 + r, slack[r], -1.0);
+    add(rows0 + r, rows0 + r, -delta_c);
+  }
+  return k;
+}
+
+// Eigen's simplicial LDL' (AMD order, no pivoting; needs delta_c > 0).
+void BM_KktFactorisation(benchmark::State& state) {
+  const Kkt k = subproblem_kkt(1e-8);
+  std::vector<Eigen::Triplet<double>> t;
+  for (std::size_t e = 0; e < k.rows.size(); ++e) t.emplace_back(k.rows[e], k.cols[e], k.values[e]);
+  Eigen::SparseMatrix<double> K(k.n, k.n);
   K.setFromTriplets(t.begin(), t.end());
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> ldlt;
   ldlt.analyzePattern(K);
@@ -140,13 +182,31 @@ void BM_KktFactorisation(benchmark::State& state) {
     ldlt.factorize(K);
     benchmark::DoNotOptimize(ldlt.info());
   }
-  state.counters["kkt_dim"] = n + m;
+  state.counters["kkt_dim"] = k.n;
+  state.counters["factor_nonzeros"] =
+      static_cast<double>(ldlt.matrixL().nestedExpression().nonZeros());
 }
 BENCHMARK(BM_KktFactorisation)->Unit(benchmark::kMillisecond);
 
+// WOLF's KKT order (sparse_ldl.hpp) on the unregularised matrix.
+void BM_KktFactorisationLdl(benchmark::State& state) {
+  const Kkt k = subproblem_kkt(0.0);
+  ldl::SparseLdl ldl(k.n, k.rows, k.cols);
+  for (auto _ : state) {
+    const ldl::FactorInfo info = ldl.factorize(k.values);
+    if (info.status != ldl::FactorStatus::kOk) state.SkipWithError("singular factorisation");
+  }
+  state.counters["kkt_dim"] = k.n;
+  state.counters["factor_nonzeros"] = static_cast<double>(ldl.factor_nonzeros());
+}
+BENCHMARK(BM_KktFactorisationLdl)->Unit(benchmark::kMillisecond);
+
+// state.range(0): 0 the sparse LDL', 1 MUMPS.
 void BM_FullSolve(benchmark::State& state) {
   const Game game = spacecraft_game();
-  FalconSolver solver(game, FalconSettings{});
+  FalconSettings settings;
+  settings.ipopt.linear_solver = state.range(0) == 1 ? LinearSolver::kMumps : LinearSolver::kLdl;
+  FalconSolver solver(game, settings);
   int iterations = 0, ipopt_iterations = 0;
   for (auto _ : state) {
     const FalconResult r = solver.solve(zero_control_rollout(game));
@@ -157,7 +217,7 @@ void BM_FullSolve(benchmark::State& state) {
   state.counters["scp_iterations"] = iterations;
   state.counters["ipopt_iterations"] = ipopt_iterations;
 }
-BENCHMARK(BM_FullSolve)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace wolf

@@ -1,7 +1,8 @@
 // WOLF on the sun-blocking game (the performance target): wall time
 // per receding-horizon step (median and 90th percentile over the steps of
 // the first `duration_s` of the game) and the median SCP iterations per step,
-// reported as counters. Run by hand:
+// reported as counters, with each linear solver (second argument: 0 the
+// sparse LDL', 1 MUMPS). Run by hand:
 //   build/tests/benchmarks/bench_wolf --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
@@ -17,7 +18,9 @@ namespace {
 void BM_WolfSunBlockingSteps(benchmark::State& state) {
   const std::string source = WOLF_SOURCE_DIR;
   const std::vector<wolf::Override> o = {
-      wolf::parse_override("duration_s=" + std::to_string(state.range(0)), 1)};
+      wolf::parse_override("duration_s=" + std::to_string(state.range(0)), 1),
+      wolf::parse_override(
+          std::string("falcon.ipopt_linear_solver=") + (state.range(1) == 1 ? "mumps" : "ldl"), 2)};
   const wolf::ScenarioSpec scenario =
       wolf::load_scenario(source + "/scenarios/sun_blocking.yaml", o);
   const wolf::ConfigSpec config = wolf::load_config(source + "/configs/space_games.yaml", o);
@@ -39,7 +42,11 @@ void BM_WolfSunBlockingSteps(benchmark::State& state) {
   state.counters["steps"] = static_cast<double>(times.size());
   std::filesystem::remove(out);
 }
-BENCHMARK(BM_WolfSunBlockingSteps)->Arg(600)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_WolfSunBlockingSteps)
+    ->Args({600, 0})
+    ->Args({600, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 }  // namespace
 

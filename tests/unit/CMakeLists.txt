@@ -14,6 +14,7 @@ wolf_unit_test(test_truth_simulator wolf_sim wolf_dynamics)
 wolf_unit_test(test_scenario_loading wolf_io GTest::gmock)
 wolf_unit_test(test_falcon_lq wolf_falcon)
 wolf_unit_test(test_ipopt_solver wolf_nlp)
+wolf_unit_test(test_sparse_ldl wolf_nlp)
 wolf_unit_test(test_falcon_nonlinear wolf_falcon wolf_sim SLOW
                FalconNonlinear.RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls
                FalconNonlinear.AnImpossibleBudgetIsReportedInfeasible)

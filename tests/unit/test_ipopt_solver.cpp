@@ -1,8 +1,11 @@
 // Ipopt adapter on problems with known answers: an equality- and
 // inequality-constrained QP (KKT point and multiplier signs), a warm start,
-// an infeasible QP, an unknown option, and an exception inside a callback.
+// an infeasible QP, a rank-deficient one, each with both linear solvers
+// (MUMPS and the sparse LDL'), a larger QP on which the two take the same
+// iterates, an unknown option, and an exception inside a callback.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -53,11 +56,26 @@ class SmallQp : public SparseNlp {
   SparsityPattern jac_, hess_;
 };
 
-TEST(IpoptSolver, QpWithKnownKktPoint) {
+class IpoptSolverWith : public ::testing::TestWithParam<LinearSolver> {
+ protected:
+  static IpoptOptions options() {
+    IpoptOptions o;
+    o.linear_solver = GetParam();
+    return o;
+  }
+};
+
+INSTANTIATE_TEST_SUITE_P(LinearSolvers, IpoptSolverWith,
+                         ::testing::Values(LinearSolver::kMumps, LinearSolver::kLdl),
+                         [](const auto& info) {
+                           return info.param == LinearSolver::kMumps ? "mumps" : "ldl";
+                         });
+
+TEST_P(IpoptSolverWith, QpWithKnownKktPoint) {
   // Unconstrained optimum (2, 0) violates x0 - x1 <= 0.5; the KKT point is
   // x = (0.75, 0.25) with multipliers lambda_eq = 0.5, lambda_ineq = 0.75 (>= 0).
   SmallQp qp(Eigen::Vector2d(2.0, 0.0), 0.5);
-  IpoptSolver solver({});
+  IpoptSolver solver(options());
   const NlpResult r = solver.solve(qp);
   ASSERT_EQ(r.status, NlpStatus::kSolved);
   EXPECT_NEAR(r.x(0), 0.75, 1e-8);
@@ -81,8 +99,8 @@ class BoundedQp final : public SmallQp {
   }
 };
 
-TEST(IpoptSolver, WarmStartFromANearbySolutionReachesTheSamePointFaster) {
-  IpoptSolver solver({});
+TEST_P(IpoptSolverWith, WarmStartFromANearbySolutionReachesTheSamePointFaster) {
+  IpoptSolver solver(options());
   BoundedQp nearby(Eigen::Vector2d(2.001, 0.0), 0.5);
   const NlpResult previous = solver.solve(nearby);
   ASSERT_EQ(previous.status, NlpStatus::kSolved);
@@ -121,12 +139,133 @@ class InfeasibleQp final : public SmallQp {
   }
 };
 
-TEST(IpoptSolver, InfeasibleQpIsReportedNotThrown) {
+TEST_P(IpoptSolverWith, InfeasibleQpIsReportedNotThrown) {
   InfeasibleQp qp;
-  IpoptSolver solver({});
+  IpoptSolver solver(options());
   const NlpResult r = solver.solve(qp);
   EXPECT_FALSE(succeeded(r.status));
   EXPECT_EQ(r.status, NlpStatus::kInfeasible) << to_string(r.status);
+}
+
+// min 0.5 |x - c|^2 over R^3 s.t. x0 + x1 + x2 = 1, stated twice: a
+// rank-deficient Jacobian, whose KKT matrix is singular until Ipopt
+// regularises the rows (the LDL' reports the singular pivot, as MA27 does).
+// Solution x = c - t (1, 1, 1), t = (sum c - 1) / 3; only the multipliers'
+// sum, t, is determined.
+class RepeatedRowQp final : public SparseNlp {
+ public:
+  RepeatedRowQp() {
+    for (int r = 0; r < 2; ++r)
+      for (int c = 0; c < 3; ++c) jac_.add(r, c);
+    for (int i = 0; i < 3; ++i) hess_.add(i, i);
+  }
+  static Eigen::Vector3d c() { return {2.0, 0.0, 1.0}; }
+  int variable_count() const override { return 3; }
+  int constraint_count() const override { return 2; }
+  void bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const override {
+    xl.setConstant(-kInf);
+    xu.setConstant(kInf);
+    gl.setOnes();
+    gu.setOnes();
+  }
+  void initial_point(VecOut x) const override { x.setZero(); }
+  double objective(const Vec& x) override { return 0.5 * (x - c()).squaredNorm(); }
+  void gradient(const Vec& x, VecOut g) override { g = x - c(); }
+  void constraints(const Vec& x, VecOut g) override { g.setConstant(x.sum()); }
+  const SparsityPattern& jacobian_pattern() const override { return jac_; }
+  void jacobian_values(const Vec&, double* v) override { std::fill(v, v + 6, 1.0); }
+  const SparsityPattern& hessian_pattern() const override { return hess_; }
+  void hessian_values(const Vec&, double f, const Vec&, double* v) override {
+    v[0] = v[1] = v[2] = f;
+  }
+  bool constraints_linear() const override { return true; }
+
+ private:
+  SparsityPattern jac_, hess_;
+};
+
+TEST_P(IpoptSolverWith, ARankDeficientJacobianIsRegularised) {
+  RepeatedRowQp qp;
+  IpoptSolver solver(options());
+  const NlpResult r = solver.solve(qp);
+  ASSERT_TRUE(succeeded(r.status)) << to_string(r.status);
+  const double t = (RepeatedRowQp::c().sum() - 1.0) / 3.0;
+  EXPECT_LT((r.x - (RepeatedRowQp::c().array() - t).matrix()).norm(), 1e-7);
+  EXPECT_NEAR(r.lambda.sum(), t, 1e-6);
+}
+
+// A discretised control problem: states x_i and inputs u_i (200 each),
+// x_{i+1} = x_i + u_i, |u_i| <= 0.05, tracking cos(0.05 i) with a coupled
+// quadratic cost.
+class ChainQp final : public SparseNlp {
+ public:
+  static constexpr int kN = 200;
+  ChainQp() {
+    for (int i = 0; i + 1 < kN; ++i) jac_.add(i, i), jac_.add(i, i + 1), jac_.add(i, kN + i);
+    for (int i = 0; i < 2 * kN; ++i) {
+      hess_.add(i, i);
+      if (i > 0 && i < kN) hess_.add(i, i - 1);
+    }
+  }
+  int variable_count() const override { return 2 * kN; }
+  int constraint_count() const override { return kN - 1; }
+  void bounds(VecOut xl, VecOut xu, VecOut gl, VecOut gu) const override {
+    xl.head(kN).setConstant(-kInf);
+    xu.head(kN).setConstant(kInf);
+    xl.tail(kN).setConstant(-0.05);
+    xu.tail(kN).setConstant(0.05);
+    gl.setZero();
+    gu.setZero();
+  }
+  void initial_point(VecOut x) const override { x.setZero(); }
+  double objective(const Vec& z) override {
+    double f = 0.0;
+    for (int i = 0; i < kN; ++i) {
+      f += std::pow(z(i) - std::cos(0.05 * i), 2) + 0.1 * z(kN + i) * z(kN + i);
+      if (i > 0) f -= 0.5 * z(i) * z(i - 1);
+    }
+    return f;
+  }
+  void gradient(const Vec& z, VecOut g) override {
+    for (int i = 0; i < kN; ++i) {
+      g(i) = 2.0 * (z(i) - std::cos(0.05 * i));
+      if (i > 0) g(i) -= 0.5 * z(i - 1);
+      if (i + 1 < kN) g(i) -= 0.5 * z(i + 1);
+      g(kN + i) = 0.2 * z(kN + i);
+    }
+  }
+  void constraints(const Vec& z, VecOut g) override {
+    for (int i = 0; i + 1 < kN; ++i) g(i) = z(i + 1) - z(i) - z(kN + i);
+  }
+  const SparsityPattern& jacobian_pattern() const override { return jac_; }
+  void jacobian_values(const Vec&, double* v) override {
+    for (int i = 0; i + 1 < kN; ++i) v[3 * i] = -1.0, v[3 * i + 1] = 1.0, v[3 * i + 2] = -1.0;
+  }
+  const SparsityPattern& hessian_pattern() const override { return hess_; }
+  void hessian_values(const Vec&, double f, const Vec&, double* v) override {
+    for (int e = 0; e < hess_.size(); ++e) {
+      const int r = hess_.rows[e];
+      v[e] = f * (r != hess_.cols[e] ? -0.5 : r < kN ? 2.0 : 0.2);
+    }
+  }
+  bool constraints_linear() const override { return true; }
+
+ private:
+  SparsityPattern jac_, hess_;
+};
+
+TEST(IpoptSolver, BothLinearSolversTakeTheSameIterates) {
+  ChainQp qp;
+  IpoptOptions mumps, ldl;
+  ldl.linear_solver = LinearSolver::kLdl;
+  const NlpResult a = IpoptSolver(mumps).solve(qp);
+  const NlpResult b = IpoptSolver(ldl).solve(qp);
+  ASSERT_EQ(a.status, NlpStatus::kSolved);
+  ASSERT_EQ(b.status, NlpStatus::kSolved);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_LT((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT((a.lambda - b.lambda).lpNorm<Eigen::Infinity>(), 1e-8);
+  EXPECT_GT((b.x.tail(ChainQp::kN).array().abs() >= 0.05 - 1e-6).count(), 10);  // active bounds
 }
 
 TEST(IpoptSolver, UnknownOptionIsAClearError) {

@@ -606,6 +606,9 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     spec.falcon.ipopt_max_iter =
         static_cast<int>(r.integer("ipopt_max_iter", spec.falcon.ipopt_max_iter, 1, 1000000));
     spec.falcon.ipopt_mehrotra = r.boolean("ipopt_mehrotra", spec.falcon.ipopt_mehrotra);
+    spec.falcon.ipopt_linear_solver =
+        r.choice("ipopt_linear_solver", {"ldl", "mumps"}, "ldl") == "ldl" ? LinearSolver::kLdl
+                                                                          : LinearSolver::kMumps;
     spec.falcon.row_curvature = r.boolean("row_curvature", spec.falcon.row_curvature);
     spec.falcon.warm_start = r.boolean("warm_start", spec.falcon.warm_start);
     spec.falcon.nash_certificate =

@@ -10,6 +10,8 @@
 #include <mutex>
 #include <stdexcept>
 
+#include "ma27_ldl.hpp"
+
 namespace wolf {
 
 const char* to_string(NlpStatus status) {
@@ -244,6 +246,14 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
   require(opts.SetNumericValue("max_cpu_time", options.max_cpu_time_s), "max_cpu_time");
   if (options.mehrotra)
     require(opts.SetStringValue("mehrotra_algorithm", "yes"), "mehrotra_algorithm");
+  if (options.linear_solver == LinearSolver::kLdl) {
+    detail::register_ldl_as_ma27();
+    require(opts.SetStringValue("linear_solver", "ma27"), "linear_solver");
+    require(opts.SetStringValue("linear_system_scaling", "none"), "linear_system_scaling");
+    // The workspaces MA27AD asks for are exact: no over-allocation.
+    require(opts.SetNumericValue("ma27_liw_init_factor", 1.0), "ma27_liw_init_factor");
+    require(opts.SetNumericValue("ma27_la_init_factor", 1.0), "ma27_la_init_factor");
+  }
   for (const auto& [name, value] : options.string_options)
     require(opts.SetStringValue(name, value), name);
   for (const auto& [name, value] : options.numeric_options) {

@@ -83,6 +83,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.tol = c.ipopt_tol;
   s.ipopt.max_iter = c.ipopt_max_iter;
   s.ipopt.mehrotra = c.ipopt_mehrotra;
+  s.ipopt.linear_solver = c.ipopt_linear_solver;
   s.proximal_weight = c.proximal_weight;
   s.row_curvature = c.row_curvature;
   s.warm_start = c.warm_start;
@@ -92,6 +93,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
 IpoptOptions certificate_options(const FalconConfig& c) {
   IpoptOptions o;
   o.tol = c.certificate_tol;
+  o.linear_solver = c.ipopt_linear_solver;
   o.max_iter = c.ipopt_max_iter;
   return o;
 }

@@ -15,6 +15,7 @@
 #include "wolf/falcon/scvx.hpp"
 #include "wolf/game/jamming.hpp"
 #include "wolf/game/sun_blocking.hpp"
+#include "wolf/nlp/ipopt_solver.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/sim/model_error.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
@@ -115,6 +116,7 @@ struct FalconConfig {
   double ipopt_tol = 1e-8;
   int ipopt_max_iter = 500;
   bool ipopt_mehrotra = false;
+  LinearSolver ipopt_linear_solver = LinearSolver::kLdl;
   bool row_curvature = true;
   bool warm_start = false;  // FalconSettings::warm_start
   double proximal_weight = 0.0;

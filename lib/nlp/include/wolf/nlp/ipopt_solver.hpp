@@ -47,8 +47,14 @@ struct NlpResult {
   int iterations = 0;
 };
 
+// Factorisation of Ipopt's KKT systems: the fixed-pattern sparse LDL' of
+// sparse_ldl.hpp, which Ipopt calls through its MA27 interface, or MUMPS
+// (Ipopt's own default in Debian's build).
+enum class LinearSolver { kMumps, kLdl };
+
 struct IpoptOptions {
   double tol = 1e-8;
+  LinearSolver linear_solver = LinearSolver::kLdl;
   int max_iter = 500;
   double max_cpu_time_s = 1e6;
   bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
