@@ -85,6 +85,14 @@ falcon:
   # binding over 120 s: infeasibility 1.3e-4 after 300 iterations without it,
   # 2.7e-7 with it). Vanishes at a fixed point; false is FALCON as published.
   row_curvature: true
+  # The same for the dynamics: the penalty's second-order change through the
+  # defects, -(1/2) d' Hess(nu' F) d with nu = lambda + w xi, by its PSD part
+  # in each player's own block (forward differences of the RK4 step's exact
+  # Jacobians: one per state and control per knot and SCP iteration). The
+  # tube layer's Phi' = -alpha Phi + D(|u|) is bilinear and holds a smoothed
+  # norm; without this term the receding-horizon steps of the jamming game
+  # stall on it. Vanishes at a fixed point; false is FALCON as published.
+  dynamics_curvature: false
   # Start each convex subproblem after an accepted SCP step from the previous
   # subproblem's primal-dual solution (Ipopt's warm start, barrier parameter
   # 1e-4, bound pushes 1e-6); cold after a rejected step or a failed

@@ -17,7 +17,8 @@ wolf_unit_test(test_ipopt_solver wolf_nlp)
 wolf_unit_test(test_sparse_ldl wolf_nlp)
 wolf_unit_test(test_falcon_nonlinear wolf_falcon wolf_sim SLOW
                FalconNonlinear.RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls
-               FalconNonlinear.AnImpossibleBudgetIsReportedInfeasible)
+               FalconNonlinear.AnImpossibleBudgetIsReportedInfeasible
+               FalconNonlinear.DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDynamicsStall)
 wolf_unit_test(test_space_games wolf_runner)
 wolf_unit_test(test_disturbance wolf_sim wolf_dynamics)
 wolf_unit_test(test_model_error wolf_sim wolf_dynamics)

@@ -3,9 +3,11 @@
 // against Ipopt on the same optimal control problem, and the SCvx* logic.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "../support/finite_difference.hpp"
+#include "wolf/dynamics/augmented_model.hpp"
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/relative_orbit_model.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
@@ -21,6 +23,7 @@ namespace wolf {
 namespace {
 
 constexpr double kRadius = 1.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Two planar double integrators swap sides; the straight lines would collide.
 Game crossing_game(int K = 20, double dt = 0.5) {
@@ -359,6 +362,94 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
   cert.tol = 1e-9;
   for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
     EXPECT_LT(g.relative_gap, 1e-2) << g.player;
+  EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
+}
+
+// Delivered delta-v of a planar double integrator as a state,
+// e' = sqrt(|u|^2 + eps^2) - eps (eps 1e-3 m/s^2): the smoothed norm's sharp
+// curvature at zero thrust now sits in the dynamics, as the tube layer's
+// D(|u|) sits in Phi' = -alpha Phi + D(|u|) + eta.
+class DeltaVState final : public AugmentedState {
+ public:
+  const VectorLayout& layout() const override { return layout_; }
+  void rate(double, const VecRef&, const VecRef& u, VecOut rate) const override {
+    rate(0) = std::sqrt(u.head<2>().squaredNorm() + kEps * kEps) - kEps;
+  }
+  void rate_jacobians(double, const VecRef&, const VecRef& u, MatOut dx,
+                      MatOut du) const override {
+    dx.setZero();
+    du.setZero();
+    du.leftCols<2>() = u.head<2>().transpose() / std::sqrt(u.head<2>().squaredNorm() + kEps * kEps);
+  }
+
+ private:
+  static constexpr double kEps = 1e-3;
+  VectorLayout layout_{{{"delta_v_m_s", 1, "m/s"}}};
+};
+
+// The crossing game with player a's delta-v as its fifth state, capped by a
+// box (a hard bound of the subproblems) at `delta_v_m_s`: the budget binds
+// through the dynamics, whose defect's multiplier carries it.
+Game crossing_game_with_delta_v_state(double delta_v_m_s) {
+  const Game base = crossing_game();
+  Game game;
+  game.intervals = base.intervals;
+  game.dt_s = base.dt_s;
+  std::vector<std::unique_ptr<AugmentedState>> augmented;
+  augmented.push_back(std::make_unique<DeltaVState>());
+  Player a = base.players[0], b = base.players[1];
+  a.state_scale.resize(0);  // finalize() sizes it for five states
+  a.model = std::make_shared<AugmentedModel>(
+      std::make_unique<LinearModel>(make_double_integrator(2)), std::move(augmented));
+  a.x0 = Eigen::Vector<double, 5>(-3.0, 0.05, 0.0, 0.0, 0.0);
+  a.x_lower = Eigen::VectorXd::Constant(5, -kInf);
+  a.x_upper = Eigen::VectorXd::Constant(5, kInf);
+  a.x_upper(4) = delta_v_m_s;
+  a.costs.clear();
+  b.costs.clear();
+  game.players = {a, b};
+  const JointLayout layout(game.players);
+  for (int i = 0; i < 2; ++i) {
+    const int off = layout.x_offset(i);
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(9, 9), Qf = Eigen::MatrixXd::Zero(9, 9);
+    Q.block(off, off, 2, 2) = 0.1 * Eigen::Matrix2d::Identity();
+    Qf.block(off, off, 4, 4) = 20.0 * Eigen::Matrix4d::Identity();
+    Eigen::VectorXd ref = Eigen::VectorXd::Zero(9);
+    ref.segment<2>(off) = Eigen::Vector2d(i == 0 ? 3.0 : -3.0, 0.0);
+    game.players[i].costs.push_back(
+        std::make_shared<QuadraticCost>(layout, i, Q, Eigen::Matrix2d::Identity(), Qf, ref));
+  }
+  Constraint keep_out = base.constraints[0];
+  keep_out.function = std::make_shared<KeepOutConstraint>(layout, 0, 0, 1, 0, 2, kRadius);
+  game.constraints.push_back(keep_out);
+  game.finalize();
+  return game;
+}
+
+// Without the dynamics' curvature the model over-predicts every step's
+// reduction near zero thrust (as the linearised budget row did) and the
+// players' costs stay ~20 times too high after 300 iterations; with it
+// FALCON converges to a certified equilibrium with the budget active.
+TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDynamicsStall) {
+  const Game game = crossing_game_with_delta_v_state(2.5);
+  GameEvaluator ev(game);
+  auto solve = [&](bool curvature) {
+    FalconSettings settings;
+    settings.dynamics_curvature = curvature;
+    settings.scvx.max_iterations = 300;
+    return FalconSolver(game, settings).solve(zero_control_rollout(game));
+  };
+  const FalconResult with = solve(true), without = solve(false);
+  const auto cost_sum = [&](const GameTrajectory& z) {
+    return ev.player_cost(0, z) + ev.player_cost(1, z);
+  };
+  ASSERT_EQ(with.status, FalconStatus::kConverged) << with.message;
+  EXPECT_NEAR(with.trajectory.X[0](4, game.intervals), 2.5, 1e-5);  // the budget binds
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
+    EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
+  EXPECT_NE(without.status, FalconStatus::kConverged);
   EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
 }
 

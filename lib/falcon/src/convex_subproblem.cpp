@@ -137,6 +137,7 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
       finite = finite && grad_[i][k].allFinite() && H_[i][k].allFinite();
       if (!finite) continue;
       make_psd(H_[i][k]);
+      if (k < K_ && dynamics_curvature_ && penalty_) add_dynamics_curvature(i, k);
       // Proximal term (rho_p / 2) |dz|^2 in trust-region-scaled states and
       // raw controls: damps the best-response iteration of strongly coupled
       // games and leaves the fixed point (the equilibrium) unchanged.
@@ -218,6 +219,21 @@ void ConvexSubproblem::add_row_curvature() {
       }
     }
   }
+}
+
+// The same for the dynamics: the penalty lambda' xi + (w/2) |xi|^2 of the
+// defect xi = x_{k+1} - F(x_k, u_k) changes to second order by
+// -(1/2) d' Hess(nu' F) d with nu = lambda + w xi at the reference, which
+// the linearised defect does not see (the tube layer's Phi' = -alpha Phi +
+// D(|u|) is bilinear and holds a smoothed norm). Its PSD part enters the
+// player's own block at knot k.
+void ConvexSubproblem::add_dynamics_curvature(int i, int k) {
+  const Eigen::VectorXd nu =
+      penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
+  if (!(nu.array() != 0.0).any()) return;
+  const Eigen::MatrixXd H =
+      -evaluator_.weighted_dynamics_hessian(i, reference_, k, nu, A_[i][k], B_[i][k]);
+  H_[i][k] += psd_part(H);
 }
 
 template <class Emit>

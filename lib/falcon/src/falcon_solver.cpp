@@ -62,6 +62,7 @@ FalconSolver::FalconSolver(const Game& game, const FalconSettings& settings)
       ipopt_(settings.ipopt) {
   subproblem_.set_proximal_weight(settings.proximal_weight);
   subproblem_.set_row_curvature(settings.row_curvature);
+  subproblem_.set_dynamics_curvature(settings.dynamics_curvature);
 }
 
 FalconSolver::Merit FalconSolver::merit(const GameTrajectory& candidate,

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/scvx.hpp"
 
 namespace wolf {
@@ -122,6 +123,28 @@ void GameEvaluator::defect_with_jacobians(int i, const GameTrajectory& z, int k,
                                           MatOut B) {
   rk4_[i].step_with_jacobians(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), g, A, B);
   g = z.X[i].col(k + 1) - g;
+}
+
+Eigen::MatrixXd GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
+                                                         const Eigen::VectorXd& nu,
+                                                         const Eigen::MatrixXd& A,
+                                                         const Eigen::MatrixXd& B) {
+  const int n = game_.layout.n(i), m = game_.layout.m(i);
+  Eigen::VectorXd w(n + m), F(n), gradient(n + m);
+  w << z.X[i].col(k), z.U[i].col(k);
+  gradient << A.transpose() * nu, B.transpose() * nu;
+  Eigen::MatrixXd Ah(n, n), Bh(n, m);
+  std::vector<int> all(static_cast<std::size_t>(n + m));
+  for (int j = 0; j < n + m; ++j) all[static_cast<std::size_t>(j)] = j;
+  const Eigen::MatrixXd H = forward_difference_columns(
+      [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
+        rk4_[i].step_with_jacobians(game_.time(k), game_.dt_s, v.head(n), v.tail(m), F, Ah, Bh);
+        Eigen::VectorXd g(n + m);
+        g << Ah.transpose() * nu, Bh.transpose() * nu;
+        return g;
+      },
+      w, gradient, all);
+  return 0.5 * (H + H.transpose());
 }
 
 std::vector<int> GameEvaluator::block_knots(const InequalityBlock& b) const {

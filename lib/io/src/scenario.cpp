@@ -610,6 +610,8 @@ ConfigSpec load_config(const std::optional<std::string>& path,
         r.choice("ipopt_linear_solver", {"ldl", "mumps"}, "ldl") == "ldl" ? LinearSolver::kLdl
                                                                           : LinearSolver::kMumps;
     spec.falcon.row_curvature = r.boolean("row_curvature", spec.falcon.row_curvature);
+    spec.falcon.dynamics_curvature =
+        r.boolean("dynamics_curvature", spec.falcon.dynamics_curvature);
     spec.falcon.warm_start = r.boolean("warm_start", spec.falcon.warm_start);
     spec.falcon.nash_certificate =
         r.choice("nash_certificate", {"final", "off"}, "final") == "final";

@@ -86,6 +86,7 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.linear_solver = c.ipopt_linear_solver;
   s.proximal_weight = c.proximal_weight;
   s.row_curvature = c.row_curvature;
+  s.dynamics_curvature = c.dynamics_curvature;
   s.warm_start = c.warm_start;
   return s;
 }

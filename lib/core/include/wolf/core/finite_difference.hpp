@@ -1,6 +1,6 @@
 #pragma once
-// Central differences of a vector function, for Hessians taken from exact
-// gradients or Jacobians.
+// Central and forward differences of a vector function, for Hessians taken
+// from exact gradients or Jacobians.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -25,6 +25,24 @@ Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
     x(j) = w(j);
     if (D.size() == 0) D.resize(plus.size(), static_cast<Eigen::Index>(columns.size()));
     D.col(static_cast<Eigen::Index>(c)) = (plus - minus) / (2.0 * h);
+  }
+  return D;
+}
+
+// The same by forward differences from g_w = g(w) (one evaluation per column
+// instead of two), for model Hessians where g(w) is known already.
+template <class G>
+Eigen::MatrixXd forward_difference_columns(const G& g, const Eigen::VectorXd& w,
+                                           const Eigen::VectorXd& g_w,
+                                           const std::vector<int>& columns) {
+  Eigen::MatrixXd D(g_w.size(), static_cast<Eigen::Index>(columns.size()));
+  Eigen::VectorXd x = w;
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const int j = columns[c];
+    const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
+    x(j) = w(j) + h;
+    D.col(static_cast<Eigen::Index>(c)) = (g(x) - g_w) / h;
+    x(j) = w(j);
   }
   return D;
 }

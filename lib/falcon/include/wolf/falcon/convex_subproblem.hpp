@@ -52,6 +52,9 @@ class ConvexSubproblem final : public SparseNlp {
   // Whether linearize adds the penalised rows' convex curvature to the
   // own-block Hessians (add_row_curvature).
   void set_row_curvature(bool on) { row_curvature_ = on; }
+  // The multiplier-weighted curvature of the dynamics in the same blocks
+  // (add_dynamics_curvature).
+  void set_dynamics_curvature(bool on) { dynamics_curvature_ = on; }
 
   // Pieces of the SCvx* merit at the reference (available after linearize).
   double reference_cost_sum() const { return cost_sum_; }
@@ -103,6 +106,7 @@ class ConvexSubproblem final : public SparseNlp {
   // player for a shared constraint, the owner only for a private one).
   bool linearised_in(std::size_t b, int p) const { return block_players_[b][p]; }
   void add_row_curvature();
+  void add_dynamics_curvature(int player, int knot);
   // Emits every Jacobian entry (row, col, value) in the pattern's order.
   template <class Emit>
   void walk_jacobian(const Vec* x, Emit&& emit) const;
@@ -134,6 +138,7 @@ class ConvexSubproblem final : public SparseNlp {
   double radius_ = 0.1;
   double proximal_weight_ = 0.0;
   bool row_curvature_ = true;
+  bool dynamics_curvature_ = false;
 };
 
 }  // namespace wolf

@@ -47,6 +47,13 @@ class GameEvaluator {
   // Dynamics defect x_{k+1} - F(x_k, u_k) of player i; with Jacobians A, B of F.
   void defect(int i, const GameTrajectory& z, int k, VecOut g);
   void defect_with_jacobians(int i, const GameTrajectory& z, int k, VecOut g, MatOut A, MatOut B);
+  // Hessian of nu' F(x_k, u_k) in (x_k, u_k): the curvature of player i's
+  // dynamics weighted by the multipliers nu of its defects, by forward
+  // differences of the exact Jacobians from their values A, B at the knot
+  // (symmetrised).
+  Eigen::MatrixXd weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
+                                            const Eigen::VectorXd& nu, const Eigen::MatrixXd& A,
+                                            const Eigen::MatrixXd& B);
 
   // Knots whose stage vectors block b reads; its Jacobian has nw columns per
   // knot, in this order.

@@ -118,6 +118,7 @@ struct FalconConfig {
   bool ipopt_mehrotra = false;
   LinearSolver ipopt_linear_solver = LinearSolver::kLdl;
   bool row_curvature = true;
+  bool dynamics_curvature = false;
   bool warm_start = false;  // FalconSettings::warm_start
   double proximal_weight = 0.0;
   bool nash_certificate = true;
