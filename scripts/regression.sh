@@ -29,7 +29,7 @@ cases=(
   "crossing_game|scenarios/crossing_game.yaml|--mode falcon"
   "crossing_game_rh|scenarios/crossing_game.yaml|--mode falcon-rh --set receding_horizon.horizon_s=3 --set receding_horizon.replan_interval_s=1"
   "jamming|scenarios/jamming.yaml|--mode falcon --config configs/default.yaml --set duration_s=60 --seed 3"
-  "sun_blocking|scenarios/sun_blocking.yaml|--mode falcon --config configs/default.yaml --set duration_s=60 --set falcon.max_iterations=20 --set falcon.nash_certificate=off --seed 4"
+  "sun_blocking|scenarios/sun_blocking.yaml|--mode falcon --set duration_s=60 --seed 4"
   "crossing_game_wolf|scenarios/crossing_game.yaml|--mode wolf --set receding_horizon.horizon_s=3 --set receding_horizon.replan_interval_s=1 --set disturbance.fraction_of_control=0.03 --set disturbance.interval_s=0.5 --set wolf.lambda_translation_1_s=1 --set wolf.lambda_rotation_1_s=1 --set wolf.alpha_min_1_s=0.1 --set wolf.alpha_max_1_s=1 --set wolf.alpha_initial_1_s=1 --set wolf.v_max_1_s2=0.1 --seed 2"
   "jamming_wolf|scenarios/jamming.yaml|--mode wolf --config configs/space_games.yaml --set duration_s=60 --seed 3"
 )
