@@ -336,6 +336,11 @@ Game crossing_game_with_budget(double delta_v_m_s) {
   return game;
 }
 
+// Both players' costs of a two-player plan.
+double cost_sum(GameEvaluator& ev, const GameTrajectory& z) {
+  return ev.player_cost(0, z) + ev.player_cost(1, z);
+}
+
 TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls) {
   const Game game = crossing_game_with_budget(2.5);
   GameEvaluator ev(game);
@@ -344,9 +349,6 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
     settings.row_curvature = curvature;
     settings.scvx.max_iterations = 150;
     return FalconSolver(game, settings).solve(zero_control_rollout(game));
-  };
-  auto cost_sum = [&](const GameTrajectory& z) {
-    return ev.player_cost(0, z) + ev.player_cost(1, z);
   };
   const FalconResult with = solve(true), without = solve(false);
   EXPECT_LT(with.final_infeasibility, 1e-6);
@@ -362,7 +364,7 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
   cert.tol = 1e-9;
   for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
     EXPECT_LT(g.relative_gap, 1e-2) << g.player;
-  EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
+  EXPECT_GT(cost_sum(ev, without.trajectory), 10.0 * cost_sum(ev, with.trajectory));
 }
 
 // Delivered delta-v of a planar double integrator as a state,
@@ -375,8 +377,7 @@ class DeltaVState final : public AugmentedState {
   void rate(double, const VecRef&, const VecRef& u, VecOut rate) const override {
     rate(0) = std::sqrt(u.head<2>().squaredNorm() + kEps * kEps) - kEps;
   }
-  void rate_jacobians(double, const VecRef&, const VecRef& u, MatOut dx,
-                      MatOut du) const override {
+  void rate_jacobians(double, const VecRef&, const VecRef& u, MatOut dx, MatOut du) const override {
     dx.setZero();
     du.setZero();
     du.leftCols<2>() = u.head<2>().transpose() / std::sqrt(u.head<2>().squaredNorm() + kEps * kEps);
@@ -440,9 +441,6 @@ TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDy
     return FalconSolver(game, settings).solve(zero_control_rollout(game));
   };
   const FalconResult with = solve(true), without = solve(false);
-  const auto cost_sum = [&](const GameTrajectory& z) {
-    return ev.player_cost(0, z) + ev.player_cost(1, z);
-  };
   ASSERT_EQ(with.status, FalconStatus::kConverged) << with.message;
   EXPECT_NEAR(with.trajectory.X[0](4, game.intervals), 2.5, 1e-5);  // the budget binds
   IpoptOptions cert;
@@ -450,7 +448,7 @@ TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDy
   for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
     EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
   EXPECT_NE(without.status, FalconStatus::kConverged);
-  EXPECT_GT(cost_sum(without.trajectory), 10.0 * cost_sum(with.trajectory));
+  EXPECT_GT(cost_sum(ev, without.trajectory), 10.0 * cost_sum(ev, with.trajectory));
 }
 
 // A budget no plan can keep (the delta-v spent is >= 0, the bound is -0.5):

@@ -228,8 +228,7 @@ void ConvexSubproblem::add_row_curvature() {
 // D(|u|) is bilinear and holds a smoothed norm). Its PSD part enters the
 // player's own block at knot k.
 void ConvexSubproblem::add_dynamics_curvature(int i, int k) {
-  const Eigen::VectorXd nu =
-      penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
+  const Eigen::VectorXd nu = penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
   if (!(nu.array() != 0.0).any()) return;
   const Eigen::MatrixXd H =
       -evaluator_.weighted_dynamics_hessian(i, reference_, k, nu, A_[i][k], B_[i][k]);

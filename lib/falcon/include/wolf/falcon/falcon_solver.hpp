@@ -25,8 +25,8 @@ namespace wolf {
 struct FalconSettings {
   ScvxSettings scvx;
   IpoptOptions ipopt;
-  double proximal_weight = 0.0;  // see ConvexSubproblem::set_proximal_weight
-  bool row_curvature = true;     // see ConvexSubproblem::set_row_curvature
+  double proximal_weight = 0.0;     // see ConvexSubproblem::set_proximal_weight
+  bool row_curvature = true;        // see ConvexSubproblem::set_row_curvature
   bool dynamics_curvature = false;  // see ConvexSubproblem::set_dynamics_curvature
   // Start each convex subproblem after an accepted step from the previous
   // one's primal-dual solution (cold after a rejected step or a failed
