@@ -336,6 +336,15 @@ Game crossing_game_with_budget(double delta_v_m_s) {
   return game;
 }
 
+// FALCON from the zero-control rollout with one curvature option set.
+FalconResult solve_with(const Game& game, bool FalconSettings::*option, bool on,
+                        int max_iterations) {
+  FalconSettings settings;
+  settings.*option = on;
+  settings.scvx.max_iterations = max_iterations;
+  return FalconSolver(game, settings).solve(zero_control_rollout(game));
+}
+
 // Both players' costs of a two-player plan.
 double cost_sum(GameEvaluator& ev, const GameTrajectory& z) {
   return ev.player_cost(0, z) + ev.player_cost(1, z);
@@ -344,11 +353,8 @@ double cost_sum(GameEvaluator& ev, const GameTrajectory& z) {
 TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls) {
   const Game game = crossing_game_with_budget(2.5);
   GameEvaluator ev(game);
-  auto solve = [&](bool curvature) {
-    FalconSettings settings;
-    settings.row_curvature = curvature;
-    settings.scvx.max_iterations = 150;
-    return FalconSolver(game, settings).solve(zero_control_rollout(game));
+  const auto solve = [&](bool on) {
+    return solve_with(game, &FalconSettings::row_curvature, on, 150);
   };
   const FalconResult with = solve(true), without = solve(false);
   EXPECT_LT(with.final_infeasibility, 1e-6);
@@ -434,11 +440,8 @@ Game crossing_game_with_delta_v_state(double delta_v_m_s) {
 TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDynamicsStall) {
   const Game game = crossing_game_with_delta_v_state(2.5);
   GameEvaluator ev(game);
-  auto solve = [&](bool curvature) {
-    FalconSettings settings;
-    settings.dynamics_curvature = curvature;
-    settings.scvx.max_iterations = 300;
-    return FalconSolver(game, settings).solve(zero_control_rollout(game));
+  const auto solve = [&](bool on) {
+    return solve_with(game, &FalconSettings::dynamics_curvature, on, 300);
   };
   const FalconResult with = solve(true), without = solve(false);
   ASSERT_EQ(with.status, FalconStatus::kConverged) << with.message;
