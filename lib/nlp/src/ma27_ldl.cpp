@@ -6,7 +6,6 @@
 #include <climits>
 #include <cstdint>
 #include <mutex>
-#include <new>
 #include <stdexcept>
 
 #include "wolf/nlp/sparse_ldl.hpp"
@@ -106,8 +105,8 @@ void ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/, int* /
     for (int k = 0; k < n; ++k) *OPS += static_cast<double>(IKEEP[2 * n + k]) * IKEEP[2 * n + k];
   } catch (const std::invalid_argument&) {
     INFO[0] = 1;  // an index out of range
-  } catch (const std::bad_alloc&) {
-    INFO[0] = -1;
+  } catch (...) {
+    INFO[0] = -1;  // out of memory: nothing may propagate into Ipopt's Fortran-style call
   }
 }
 
