@@ -22,11 +22,10 @@ falcon:
   # primal-dual solution (falcon.warm_start in configs/default.yaml).
   warm_start: true
   # The multiplier-weighted curvature of the dynamics in the model
-  # (falcon.dynamics_curvature in configs/default.yaml). WOLF jamming, full
-  # 600 s pass, seeds 1, 2, 3, without -> with: fallbacks flown 11, 22, 8 ->
-  # 5, 6, 5; steps converged 46, 34, 49 -> 51, 49, 52 of 60 (docs/results.md).
-  # Sun-blocking needs it not (3 SCP iterations per step either way) and pays
-  # 0.041 -> 0.057 s per step for it.
+  # (falcon.dynamics_curvature in configs/default.yaml): the jamming game's
+  # WOLF steps stall on the tube layer's dynamics without it; sun-blocking
+  # converges either way and pays about 40 % per step for it
+  # (docs/results.md, "WOLF").
   dynamics_curvature: true
 
 receding_horizon:
