@@ -87,8 +87,8 @@ falcon:
   row_curvature: true
   # The same for the dynamics: the penalty's second-order change through the
   # defects, -(1/2) d' Hess(nu' F) d with nu = lambda + w xi, by its PSD part
-  # in each player's own block (forward differences of the RK4 step's exact
-  # Jacobians: one per state and control per knot and SCP iteration). The
+  # in each player's own block (forward differences of the RK4 step's
+  # weighted gradient: one per state and control per knot and SCP iteration). The
   # tube layer's Phi' = -alpha Phi + D(|u|) is bilinear and holds a smoothed
   # norm; without this term the receding-horizon steps of the jamming game
   # stall on it. Vanishes at a fixed point; false is FALCON as published.
@@ -103,9 +103,11 @@ falcon:
   ipopt_tol: 1.0e-8
   ipopt_max_iter: 500
   ipopt_mehrotra: false      # Mehrotra predictor-corrector
-  # Factorisation of Ipopt's KKT systems: ldl (WOLF's fixed-pattern sparse
-  # LDL', analysed once per subproblem, through Ipopt's MA27 interface; about
-  # three times faster on FALCON's subproblems, the same iterates) or mumps.
+  # Factorisation of the convex subproblems' KKT systems in Ipopt: ldl
+  # (WOLF's fixed-pattern sparse LDL' without pivoting, analysed once per
+  # subproblem, through Ipopt's MA27 interface; about three times faster, the
+  # same iterates) or mumps. The Nash certificate's nonconvex problems always
+  # use MUMPS.
   ipopt_linear_solver: ldl
   # Nash certificate after the solve: final (each player's own nonlinear
   # problem with the others fixed, solved by Ipopt from the equilibrium) or off.

@@ -448,8 +448,10 @@ TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDy
   EXPECT_NEAR(with.trajectory.X[0](4, game.intervals), 2.5, 1e-5);  // the budget binds
   IpoptOptions cert;
   cert.tol = 1e-10;
-  for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
+  for (const NashGap& g : nash_certificate(ev, with.trajectory, cert)) {
+    EXPECT_EQ(g.status, NlpStatus::kSolved) << g.player;
     EXPECT_LT(std::abs(g.relative_gap), 1e-6) << g.player;
+  }
   EXPECT_NE(without.status, FalconStatus::kConverged);
   EXPECT_GT(cost_sum(ev, without.trajectory), 10.0 * cost_sum(ev, with.trajectory));
 }

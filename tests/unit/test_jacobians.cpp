@@ -146,6 +146,13 @@ TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
     EXPECT_LE(test::worst_excess(Bd, Bd_fd, 1e-8, 1e-6), 0.0) << "h=" << h << "\nBd =\n"
                                                               << Bd << "\nFD =\n"
                                                               << Bd_fd;
+    // The adjoint pass gives the same weighted gradient as the sensitivities.
+    const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+    Eigen::VectorXd gx(n), gu(nu);
+    rk4.weighted_gradient(c.t, h, c.x, c.u, weights, gx, gu);
+    const Eigen::VectorXd gx_ref = Ad.transpose() * weights, gu_ref = Bd.transpose() * weights;
+    EXPECT_LE((gx - gx_ref).norm(), 1e-12 * std::max(1.0, gx_ref.norm())) << "h=" << h;
+    EXPECT_LE((gu - gu_ref).norm(), 1e-12 * std::max(1.0, gu_ref.norm())) << "h=" << h;
   }
 }
 

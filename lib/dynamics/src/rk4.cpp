@@ -9,6 +9,11 @@ Rk4Discretization::Rk4Discretization(const DynamicsModel& model) : model_(model)
     kx_[s].resize(n, n);
     ku_[s].resize(n, m);
   }
+  for (int s = 0; s < 4; ++s) {
+    A_stages_[s].resize(n, n);
+    B_stages_[s].resize(n, m);
+  }
+  adjoint_.resize(n);
   stage_x_.resize(n);
   x_.resize(n);
   A_stage_.resize(n, n);
@@ -49,6 +54,31 @@ void Rk4Discretization::step_with_jacobians(double t, double h, const VecRef& x,
   A_d.setIdentity();
   A_d += h / 6.0 * (kx_[0] + 2.0 * kx_[1] + 2.0 * kx_[2] + kx_[3]);
   B_d = h / 6.0 * (ku_[0] + 2.0 * ku_[1] + 2.0 * ku_[2] + ku_[3]);
+}
+
+// F = x + sum_s w_s k_s, k_s = f(X_s, u), X_s = x + c_s h k_{s-1} (w = h b).
+// Backwards: the adjoint of k_s is a_s = w_s nu + c_{s+1} h A_{s+1}' a_{s+1}
+// (the last term absent for s = 3); then grad_x = nu + sum_s A_s' a_s and
+// grad_u = sum_s B_s' a_s.
+void Rk4Discretization::weighted_gradient(double t, double h, const VecRef& x, const VecRef& u,
+                                          const VecRef& nu, VecOut grad_x, VecOut grad_u) {
+  for (int s = 0; s < 4; ++s) {
+    const double c = kStageTime[s];
+    stage_x_ = x;
+    if (s > 0) stage_x_.noalias() += c * h * k_[s - 1];
+    model_.dynamics(t + c * h, stage_x_, u, k_[s]);
+    model_.jacobians(t + c * h, stage_x_, u, A_stages_[s], B_stages_[s]);
+  }
+  grad_x = nu;
+  grad_u.setZero();
+  Eigen::VectorXd& stage_adjoint = stage_x_;  // A_{s+1}' a_{s+1}, reused
+  for (int s = 3; s >= 0; --s) {
+    adjoint_ = h * kStageWeight[s] * nu;
+    if (s < 3) adjoint_.noalias() += kStageTime[s + 1] * h * stage_adjoint;
+    stage_adjoint.noalias() = A_stages_[s].transpose() * adjoint_;
+    grad_x += stage_adjoint;
+    grad_u.noalias() += B_stages_[s].transpose() * adjoint_;
+  }
 }
 
 void Rk4Discretization::stage(int s, VecOut X_s, MatOut dX_dx, MatOut dX_du) const {

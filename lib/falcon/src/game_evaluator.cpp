@@ -130,17 +130,16 @@ Eigen::MatrixXd GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajec
                                                          const Eigen::MatrixXd& A,
                                                          const Eigen::MatrixXd& B) {
   const int n = game_.layout.n(i), m = game_.layout.m(i);
-  Eigen::VectorXd w(n + m), F(n), gradient(n + m);
+  Eigen::VectorXd w(n + m), gradient(n + m);
   w << z.X[i].col(k), z.U[i].col(k);
   gradient << A.transpose() * nu, B.transpose() * nu;
-  Eigen::MatrixXd Ah(n, n), Bh(n, m);
   std::vector<int> all(static_cast<std::size_t>(n + m));
   for (int j = 0; j < n + m; ++j) all[static_cast<std::size_t>(j)] = j;
   const Eigen::MatrixXd H = forward_difference_columns(
       [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-        rk4_[i].step_with_jacobians(game_.time(k), game_.dt_s, v.head(n), v.tail(m), F, Ah, Bh);
         Eigen::VectorXd g(n + m);
-        g << Ah.transpose() * nu, Bh.transpose() * nu;
+        rk4_[i].weighted_gradient(game_.time(k), game_.dt_s, v.head(n), v.tail(m), nu, g.head(n),
+                                  g.tail(m));
         return g;
       },
       w, gradient, all);

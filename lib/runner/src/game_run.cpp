@@ -94,7 +94,6 @@ FalconSettings falcon_settings(const FalconConfig& c) {
 IpoptOptions certificate_options(const FalconConfig& c) {
   IpoptOptions o;
   o.tol = c.certificate_tol;
-  o.linear_solver = c.ipopt_linear_solver;
   o.max_iter = c.ipopt_max_iter;
   return o;
 }

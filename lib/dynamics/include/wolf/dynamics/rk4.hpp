@@ -19,6 +19,11 @@ class Rk4Discretization {
   void step(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next);
   void step_with_jacobians(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next,
                            MatOut A_d, MatOut B_d);
+  // Gradient of nu' F(t, h, x, u): A_d' nu and B_d' nu by the adjoint of the
+  // four stages (matrix-vector products only, no sensitivity matrices). A
+  // step like the others: stage() refers to it afterwards.
+  void weighted_gradient(double t, double h, const VecRef& x, const VecRef& u, const VecRef& nu,
+                         VecOut grad_x, VecOut grad_u);
 
   // After step_with_jacobians (and before the next step): stage s (0..3) state X_s = x + c_s h
   // k_{s-1}, its time t + c_s h, and its sensitivities to x and u. Quadratures over the interval
@@ -35,6 +40,8 @@ class Rk4Discretization {
   Eigen::VectorXd stage_x_;
   Eigen::MatrixXd A_stage_, B_stage_;
   Eigen::MatrixXd kx_[4], ku_[4];
+  Eigen::MatrixXd A_stages_[4], B_stages_[4];  // stage Jacobians of the adjoint pass
+  Eigen::VectorXd adjoint_;
 };
 
 }  // namespace wolf

@@ -22,9 +22,17 @@
 
 namespace wolf {
 
+// Ipopt on the convex subproblems: the sparse LDL' (their W + Sigma is
+// positive semidefinite).
+inline IpoptOptions convex_subproblem_ipopt() {
+  IpoptOptions o;
+  o.linear_solver = LinearSolver::kLdl;
+  return o;
+}
+
 struct FalconSettings {
   ScvxSettings scvx;
-  IpoptOptions ipopt;
+  IpoptOptions ipopt = convex_subproblem_ipopt();
   double proximal_weight = 0.0;     // see ConvexSubproblem::set_proximal_weight
   bool row_curvature = true;        // see ConvexSubproblem::set_row_curvature
   bool dynamics_curvature = false;  // see ConvexSubproblem::set_dynamics_curvature

@@ -47,14 +47,18 @@ struct NlpResult {
   int iterations = 0;
 };
 
-// Factorisation of Ipopt's KKT systems: the fixed-pattern sparse LDL' of
-// sparse_ldl.hpp, which Ipopt calls through its MA27 interface, or MUMPS
-// (Ipopt's own default in Debian's build).
+// Factorisation of Ipopt's KKT systems: MUMPS (pivoting; any NLP) or the
+// fixed-pattern sparse LDL' of sparse_ldl.hpp, which Ipopt calls through its
+// MA27 interface: without pivoting, so for convex problems (W + Sigma
+// positive semidefinite), where it is as exact and about three times
+// faster. On a nonconvex NLP an indefinite W shows up as a wrong inertia
+// and Ipopt's regularisation takes over (a Nash certificate's best response
+// stalled that way where MUMPS solved it).
 enum class LinearSolver { kMumps, kLdl };
 
 struct IpoptOptions {
   double tol = 1e-8;
-  LinearSolver linear_solver = LinearSolver::kLdl;
+  LinearSolver linear_solver = LinearSolver::kMumps;
   int max_iter = 500;
   double max_cpu_time_s = 1e6;
   bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
