@@ -89,6 +89,21 @@ TEST(ScenarioLoading, WrongSize) {
                           "got 2 values"));
 }
 
+// An integer out of its range is reported and never sizes a state: a
+// double integrator of dimension -2 stopped the fuzzer on a negative vector
+// size (the reader returned the value it had just refused).
+TEST(ScenarioLoading, AnIntegerOutOfRangeIsLocatedAndSizesNothing) {
+  const std::string agent = R"(
+  - name: b
+    model: double_integrator
+    dim: -2
+    initial_state: {position_m: [3.0, -0.05], velocity_m_s: [0.0, 0.0]}
+)";
+  const std::vector<std::string> errors = errors_of(kValid + agent);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors.front(), "s.yaml:22:10: agents[1].dim: must be in [1, 3], got -2");
+}
+
 TEST(ScenarioLoading, NonPhysicalValues) {
   EXPECT_THAT(
       errors_of(replace(kValid, "mass_kg: 100.0", "mass_kg: -5")),

@@ -456,6 +456,8 @@ long MapReader::integer(const std::string& key, long lo, long hi) {
     diag_.add(value, child_path(key),
               "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
                   std::to_string(v));
+    // The error is recorded; what the caller sizes with stays in range.
+    return std::clamp(v, lo, hi);
   }
   return v;
 }
