@@ -24,7 +24,7 @@ falcon:
   # The multiplier-weighted curvature of the dynamics in the model
   # (falcon.dynamics_curvature in configs/default.yaml): the jamming game's
   # WOLF steps stall on the tube layer's dynamics without it; sun-blocking
-  # converges either way and pays about 40 % per step for it
+  # converges either way and pays about 16 % per step for it
   # (docs/results.md, "WOLF").
   dynamics_curvature: true
 
