@@ -127,6 +127,8 @@ void ma27bd(int* N, int* NZ, const int* IRN, const int* ICN, double* A, int* LA,
     INFO[0] = -4, INFO[1] = static_cast<int>(need.reals);
     return;
   }
+  // MA27BD's IW may be fresh memory at any call, so the permuted pattern is
+  // rebuilt with every factorisation (O(NZ), beside its fill-sized cost).
   IW[0] = static_cast<int>(lnz);
   IW[1] = nz;
   const Views v = views(n, IW, A);

@@ -120,6 +120,27 @@ std::vector<int> minimum_degree(const Adjacency& a, int n) {
   return {order.indices().data(), order.indices().data() + n};
 }
 
+// The upper triangle of P A P' by columns: start (n + 1 pointers), rows
+// (one per entry, repeated entries kept), and with values the entries'
+// values in the same slots; inverse gets P's inverse, next is workspace.
+void permuted_upper(const Pattern& p, std::span<const int> perm, std::span<int> inverse,
+                    std::span<int> start, std::span<int> rows, std::span<int> next,
+                    std::span<const double> values = {}, std::span<double> slot_values = {}) {
+  const int n = p.n;
+  for (int i = 0; i < n; ++i) inverse[perm[i]] = i;
+  std::fill(start.begin(), start.end(), 0);
+  for (int e = 0; e < p.nonzeros(); ++e)
+    ++start[std::max(inverse[p.rows[e] - p.base], inverse[p.cols[e] - p.base]) + 1];
+  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+  std::copy(start.begin(), start.end() - 1, next.begin());  // insertion points
+  for (int e = 0; e < p.nonzeros(); ++e) {
+    const int r = inverse[p.rows[e] - p.base], c = inverse[p.cols[e] - p.base];
+    const int slot = next[std::max(r, c)]++;
+    rows[slot] = std::min(r, c);
+    if (!values.empty()) slot_values[slot] = values[e];
+  }
+}
+
 }  // namespace
 
 std::int64_t analyze(const Pattern& p, const Symbolic& s) {
@@ -146,21 +167,10 @@ std::int64_t analyze(const Pattern& p, const Symbolic& s) {
       place(v);
   }
 
-  // Elimination tree and column counts of the permuted matrix (up-looking).
-  std::vector<int> inverse(n);
-  for (int i = 0; i < n; ++i) inverse[s.perm[i]] = i;
-  std::vector<int> start(n + 1, 0), rows;
-  for (int e = 0; e < p.nonzeros(); ++e) {
-    const int r = inverse[p.rows[e] - p.base], c = inverse[p.cols[e] - p.base];
-    if (r != c) ++start[std::max(r, c) + 1];
-  }
-  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  rows.resize(start[n]);
-  std::vector<int> next(start.begin(), start.end() - 1), flag(n);
-  for (int e = 0; e < p.nonzeros(); ++e) {
-    const int r = inverse[p.rows[e] - p.base], c = inverse[p.cols[e] - p.base];
-    if (r != c) rows[next[std::max(r, c)]++] = std::min(r, c);
-  }
+  // Elimination tree and column counts of the permuted matrix (up-looking;
+  // the diagonal entries are skipped by the flags).
+  std::vector<int> inverse(n), start(n + 1), rows(p.rows.size()), next(n), flag(n);
+  permuted_upper(p, s.perm, inverse, start, rows, next);
   std::int64_t total = 0;
   for (int col = 0; col < n; ++col) {
     s.parent[col] = -1;
@@ -179,20 +189,9 @@ std::int64_t analyze(const Pattern& p, const Symbolic& s) {
 
 FactorInfo factorize(const Pattern& p, std::span<const double> values, const Symbolic& s,
                      const Factor& f) {
-  const int n = p.n, nz = p.nonzeros();
+  const int n = p.n;
   // The permuted upper triangle by columns (repeated entries kept: summed below).
-  for (int i = 0; i < n; ++i) f.inverse[s.perm[i]] = i;
-  std::fill(f.Kp.begin(), f.Kp.end(), 0);
-  for (int e = 0; e < nz; ++e)
-    ++f.Kp[std::max(f.inverse[p.rows[e] - p.base], f.inverse[p.cols[e] - p.base]) + 1];
-  for (int i = 0; i < n; ++i) f.Kp[i + 1] += f.Kp[i];
-  std::copy(f.Kp.begin(), f.Kp.end() - 1, f.row_counts.begin());  // insertion points
-  for (int e = 0; e < nz; ++e) {
-    const int r = f.inverse[p.rows[e] - p.base], c = f.inverse[p.cols[e] - p.base];
-    const int slot = f.row_counts[std::max(r, c)]++;
-    f.Ki[slot] = std::min(r, c);
-    f.Kx[slot] = values[e];
-  }
+  permuted_upper(p, s.perm, f.inverse, f.Kp, f.Ki, f.row_counts, values, f.Kx);
   f.Lp[0] = 0;
   for (int i = 0; i < n; ++i) f.Lp[i + 1] = f.Lp[i] + s.counts[i];
 
@@ -325,7 +324,7 @@ FactorInfo SparseLdl::factorize(std::span<const double> values) {
 
 void SparseLdl::solve(std::span<double> b) {
   if (static_cast<int>(b.size()) != n_) throw std::invalid_argument("ldl: right-hand side size");
-  ldl::solve(perm_, factor(), b, work_, 3);
+  ldl::solve(perm_, factor(), b, work_, kMaxRefinementSteps);
 }
 
 }  // namespace wolf::ldl

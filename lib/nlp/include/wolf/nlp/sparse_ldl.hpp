@@ -36,6 +36,7 @@ inline constexpr double kSingularPivotRatio = 1e-12;
 // error max_i |b - K x|_i / (|b| + |K| |x|)_i is at most
 // kRefinedBackwardError, while each step halves it.
 inline constexpr double kRefinedBackwardError = 1e-15;
+inline constexpr int kMaxRefinementSteps = 3;  // SparseLdl::solve's
 // Doubles of workspace a refined solve needs per row (a plain one: 1).
 inline constexpr int kRefinedSolveWorkspace = 5;
 
@@ -96,7 +97,7 @@ class SparseLdl {
   // Pattern indices are 0-based.
   SparseLdl(int n, std::vector<int> rows, std::vector<int> cols);
   FactorInfo factorize(std::span<const double> values);
-  void solve(std::span<double> b);  // with up to 3 refinement steps
+  void solve(std::span<double> b);  // with up to kMaxRefinementSteps refinement steps
   std::int64_t factor_nonzeros() const { return static_cast<std::int64_t>(li_.size()); }
   const std::vector<int>& permutation() const { return perm_; }
 
