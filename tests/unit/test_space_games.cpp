@@ -11,6 +11,7 @@
 #include "wolf/game/jamming.hpp"
 #include "wolf/game/keep_out.hpp"
 #include "wolf/game/sun_blocking.hpp"
+#include "wolf/runner/game_run.hpp"
 #include "wolf/runner/space_games.hpp"
 
 namespace wolf {
@@ -481,6 +482,20 @@ TEST_F(SunBlockingFixture, TheTruthBatteryPaysThrustPowerOnTheExactThrustNorm) {
                             params_.thrust_power_max_W * thrust_N / params_.target_thrust_max_N;
     EXPECT_NEAR(ydot(0), expected, 1e-6) << "|F| = " << thrust_N;
   }
+}
+
+TEST(FalconConfig, LinearSolverAndDynamicsCurvatureReachTheSettings) {
+  const ConfigSpec c = load_config(std::nullopt, {});
+  // The convex subproblems' linear solver and the dynamics' curvature reach
+  // FALCON's settings; the certificate keeps MUMPS whatever the key says.
+  EXPECT_EQ(falcon_settings(c.falcon).ipopt.linear_solver, LinearSolver::kLdl);
+  EXPECT_FALSE(falcon_settings(c.falcon).dynamics_curvature);
+  const ConfigSpec m =
+      load_config(std::nullopt, {parse_override("falcon.ipopt_linear_solver=mumps", 1),
+                                 parse_override("falcon.dynamics_curvature=true", 2)});
+  EXPECT_EQ(falcon_settings(m.falcon).ipopt.linear_solver, LinearSolver::kMumps);
+  EXPECT_TRUE(falcon_settings(m.falcon).dynamics_curvature);
+  EXPECT_EQ(certificate_options(c.falcon).linear_solver, LinearSolver::kMumps);
 }
 
 }  // namespace
