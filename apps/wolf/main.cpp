@@ -12,10 +12,10 @@
 #include "wolf/core/error.hpp"
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/runner/summarize.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace {
 

@@ -10,8 +10,8 @@
 
 #include "wolf/core/statistics.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace {
 

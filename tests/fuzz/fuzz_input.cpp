@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "wolf/core/error.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/game_run.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;

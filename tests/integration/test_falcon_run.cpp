@@ -8,8 +8,8 @@
 #include "../support/lq_games.hpp"
 #include "../support/scratch_directory.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 #ifndef WOLF_SOURCE_DIR
 #error "WOLF_SOURCE_DIR must be defined"

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/game_run.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 #ifndef WOLF_SOURCE_DIR
 #error "WOLF_SOURCE_DIR must be defined"

@@ -11,9 +11,9 @@
 #include "wolf/core/error.hpp"
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace wolf {
 namespace {

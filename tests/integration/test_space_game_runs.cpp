@@ -9,9 +9,10 @@
 #include <filesystem>
 
 #include "../support/scratch_directory.hpp"
+#include "wolf/games/jamming/plugin.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace wolf {
 namespace {
@@ -96,8 +97,10 @@ TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
   const Eigen::VectorXd rows = h5.read_matrix("/solver/private_multipliers").col(0);
   ASSERT_EQ(rows.size(), 1);
   EXPECT_GT(rows(0), 0.0);
+  const double p_bar =
+      dynamic_cast<const JammingSection&>(*scenario.game->sections.at(0)).params.detection_bound;
   const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
-  EXPECT_NEAR(p_det, scenario.game->jamming->params.detection_bound, 0.02) << report.summary;
+  EXPECT_NEAR(p_det, p_bar, 0.02) << report.summary;
   // The truth accounting reads the budget off the integrated intensity (not
   // a quadrature of the sampled rate, which is off by ~1e-5 here).
   const std::vector<std::string> names =
@@ -106,7 +109,7 @@ TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
   ASSERT_LT(row, static_cast<long>(names.size()));
   const Eigen::MatrixXd table = h5.read_matrix("/metrics/constraints");
   const double lambda_max = h5.read_matrix("/metrics/jamming/lambda_detection").maxCoeff();
-  const double bound = -std::log(1.0 - scenario.game->jamming->params.detection_bound);
+  const double bound = -std::log(1.0 - p_bar);
   EXPECT_NEAR(table(row, 0), bound - lambda_max, 1e-12);
   EXPECT_EQ(table(row, 1), lambda_max > bound ? 1.0 : 0.0);
   std::filesystem::remove_all(dir);

@@ -12,8 +12,8 @@
 #include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/run_modes.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace wolf {
 namespace {

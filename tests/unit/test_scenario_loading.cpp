@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "wolf/io/scenario.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace wolf {
 namespace {

@@ -8,11 +8,12 @@
 #include "../support/finite_difference.hpp"
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
-#include "wolf/game/jamming.hpp"
 #include "wolf/game/keep_out.hpp"
-#include "wolf/game/sun_blocking.hpp"
+#include "wolf/games/jamming/model.hpp"
+#include "wolf/games/jamming/plugin.hpp"
+#include "wolf/games/sun_blocking/model.hpp"
+#include "wolf/games/sun_blocking/plugin.hpp"
 #include "wolf/runner/game_run.hpp"
-#include "wolf/runner/space_games.hpp"
 
 namespace wolf {
 namespace {
@@ -364,7 +365,7 @@ TEST_F(SunBlockingFixture, TermsAreFiniteToSecondOrderAtExtremeGeometry) {
   const AutoDiffStageCost<NetPowerStage> power(NetPowerStage{model}, 1.0);
   BatterySpec battery;
   battery.capacity_J = 1e5;
-  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<std::optional<double>>());
   const KeepOutConstraint keep_out(layout_, 0, 0, 1, 0, 3, 5.0);
   const double t = 50.0;
   const Eigen::VectorXd base = stage(t, 20.0 * sun_H(t));
@@ -418,7 +419,7 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
   battery.capacity_J = 1e5;
   battery.initial_soc = 0.5;
   battery.safe_mode_soc = 0.3;
-  auto safe = std::make_shared<SafeMode>();
+  auto safe = std::make_shared<std::optional<double>>();
   const BatteryEnergy energy(model, layout_, battery, safe);
   const TruthResult r = frozen_battery(energy, w0, 200.0, 10.0);
   ASSERT_EQ(r.status, SimStatus::kSuccess);
@@ -427,14 +428,14 @@ TEST_F(SunBlockingFixture, BatteryIntegratesConstantNetPowerAndEntersSafeMode) {
     EXPECT_NEAR(r.coupled(k, 0), 5e4 + p_net * r.t_s(k), 1e-4) << r.t_s(k);
   EXPECT_NEAR(p, p_net * 10.0, 1e-6);
   // Safe mode when the charge reaches 30 %: (0.5 - 0.3) 1e5 J / 150 W.
-  ASSERT_TRUE(safe->t_s.has_value());
-  EXPECT_NEAR(*safe->t_s, 0.2e5 / -p_net, 1e-3);
+  ASSERT_TRUE(safe->has_value());
+  EXPECT_NEAR(**safe, 0.2e5 / -p_net, 1e-3);
   ASSERT_EQ(r.coupled_events.size(), 1u);
 
   // From 0.5 % charge the same load empties the battery within 4 s; it then
   // stays empty (at most 1 mJ) and never turns negative.
   battery.initial_soc = 0.005;
-  const BatteryEnergy low(model, layout_, battery, std::make_shared<SafeMode>());
+  const BatteryEnergy low(model, layout_, battery, std::make_shared<std::optional<double>>());
   const TruthResult e = frozen_battery(low, w0, 200.0, 10.0);
   ASSERT_EQ(e.status, SimStatus::kSuccess);
   EXPECT_GE(e.coupled.col(0).minCoeff(), 0.0);
@@ -453,7 +454,7 @@ TEST_F(SunBlockingFixture, AFullBatteryInTheSunNeverChargesBeyondItsCapacity) {
   battery.capacity_J = 1e5;
   battery.initial_soc = 0.999;
   battery.safe_mode_soc = 0.3;
-  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<std::optional<double>>());
   const TruthResult r = frozen_battery(energy, w0, 60.0, 1.0);
   ASSERT_EQ(r.status, SimStatus::kSuccess);
   // Beyond the capacity only by the integrator's error (rtol 1e-10 of 1e5 J).
@@ -469,7 +470,7 @@ TEST_F(SunBlockingFixture, TheTruthBatteryPaysThrustPowerOnTheExactThrustNorm) {
   battery.capacity_J = 1e5;
   battery.initial_soc = 0.5;
   battery.safe_mode_soc = 0.0;
-  const BatteryEnergy energy(model, layout_, battery, std::make_shared<SafeMode>());
+  const BatteryEnergy energy(model, layout_, battery, std::make_shared<std::optional<double>>());
   const Eigen::VectorXd w0 = stage(0.0, -30.0 * sun_H(0.0));
   const auto q = model->evaluate<double>(0.0, w0);
   for (const double thrust_N : {0.0, 0.5}) {

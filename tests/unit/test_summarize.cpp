@@ -136,9 +136,11 @@ TEST_F(Summarize, StatisticsMatchHandComputedValues) {
   EXPECT_DOUBLE_EQ(percentile(s[0].scp_iterations, 0.5), 20.0);
   EXPECT_DOUBLE_EQ(percentile(s[0].scp_iterations, 0.9), 28.0);  // 20 + 0.8 (30 - 20)
   EXPECT_DOUBLE_EQ(percentile(s[0].step_times_s, 0.5), 2.0);
-  EXPECT_DOUBLE_EQ(percentile(s[0].sinr_min_dB, 0.5), 2.0);   // mins 2, 1, 5
-  EXPECT_DOUBLE_EQ(percentile(s[0].sinr_mean_dB, 0.5), 4.0);  // means 4, 1, 8
-  EXPECT_DOUBLE_EQ(percentile(s[0].final_p_det, 0.5), 0.2);
+  EXPECT_DOUBLE_EQ(percentile(s[0].games.at("jamming").at("sinr_min_dB"), 0.5),
+                   2.0);  // mins 2, 1, 5
+  EXPECT_DOUBLE_EQ(percentile(s[0].games.at("jamming").at("sinr_mean_dB"), 0.5),
+                   4.0);  // means 4, 1, 8
+  EXPECT_DOUBLE_EQ(percentile(s[0].games.at("jamming").at("final_p_det"), 0.5), 0.2);
   const std::string json = format_summary_json(s);
   EXPECT_NE(json.find("\"violations\": 1"), std::string::npos) << json;
   EXPECT_NE(json.find("\"failures\": 1"), std::string::npos) << json;

@@ -54,7 +54,7 @@ std::vector<ConstraintAccount> account_constraints(const Game& game, const Truth
       scale = std::max(scale, size);
     };
     if (con.timing == Constraint::Timing::kIntegral) {
-      const std::optional<Eigen::VectorXd> spent = states.spent_history(con.name, truth);
+      const std::optional<Eigen::VectorXd> spent = states.spent_history(con, truth);
       if (!spent)
         throw std::logic_error("integral constraint " + con.name +
                                " has no truth state integrating it");

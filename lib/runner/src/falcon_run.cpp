@@ -7,11 +7,11 @@
 #include "wolf/core/statistics.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
+#include "wolf/games/truth_states.hpp"
 #include "wolf/runner/constraint_metrics.hpp"
 #include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
-#include "wolf/runner/space_games.hpp"
 
 namespace wolf {
 namespace {
@@ -43,7 +43,6 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const PreparedGame prepared = prepare_game(scenario, &config);
   const BuiltScenario& built = prepared.built;
   const Game& game = prepared.game;
-  const SpaceGameModels& models = prepared.models;
   FalconSolver solver(game, falcon_settings(config.falcon));
   const FalconResult result = solver.solve(zero_control_rollout(game));
   if (result.status == FalconStatus::kFailed) throw RunError("FALCON failed: " + result.message);
@@ -59,8 +58,8 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   for (std::size_t i = 0; i < built.agents.size(); ++i)
     plans.push_back(plan_law(game, result.trajectory.U[i]));
   for (const auto& p : plans) plan_laws.push_back(&p);
-  const GameTruthStates truth_states(scenario, models, game.layout);
-  std::vector<std::unique_ptr<SafeModeGate>> gates;
+  const GameTruthStates truth_states(prepared.games);
+  std::vector<std::unique_ptr<ShutdownGate>> gates;
   const std::vector<const ControlLaw*> laws = gated_laws(plan_laws, truth_states, gates);
   const TruthResult checked = fly(scenario, config, built, laws, options.seed,
                                   truth_states.states(), check_subdivision(config));
@@ -73,8 +72,7 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
                    "falcon",  wall_time_s, &falcon, {}};
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    metrics_summary =
-        write_run_metrics(h5, scenario, config, prepared, truth, checked, truth_states);
+    metrics_summary = write_run_metrics(h5, config, prepared, truth, checked, truth_states);
   };
   write_run_file(options.output_path, record);
   char tail[256];

@@ -17,8 +17,20 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
       tubes ? tube_augmentation(scenario, p.built, *config, *tubes) : PlayerAugmentation{});
   // A plan converged to eps_feas keeps every row as written.
   if (config) p.game.constraint_backoff = config->falcon.scvx.eps_feas;
-  p.models = make_space_game_models(scenario, p.built, p.game.layout);
-  add_space_game_terms(scenario, p.models, p.game);
+  if (scenario.game && !scenario.game->sections.empty()) {
+    std::vector<Player> players;  // the scenario's players alone: the truth's layout
+    for (const auto& a : p.built.agents) {
+      Player q;
+      q.model = std::shared_ptr<const DynamicsModel>(a.model.get(), [](auto*) {});
+      players.push_back(std::move(q));
+    }
+    const JointLayout truth_layout(players);
+    // A game section names spacecraft, which need the chief orbit.
+    for (const auto& section : scenario.game->sections) {
+      p.games.push_back(section->build({*p.built.chief, p.game.layout, truth_layout}));
+      p.games.back()->add_terms(p.game);
+    }
+  }
   p.game.finalize();
   if (tubes) make_robust(p.game, *config, *tubes);
   return p;
@@ -107,27 +119,26 @@ PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U) {
 
 std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& laws,
                                           const GameTruthStates& states,
-                                          std::vector<std::unique_ptr<SafeModeGate>>& gates) {
+                                          std::vector<std::unique_ptr<ShutdownGate>>& gates) {
   std::vector<const ControlLaw*> flown = laws;
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    if (states.safe_mode_agent() == static_cast<int>(i)) {
-      gates.push_back(std::make_unique<SafeModeGate>(*laws[i], states.safe_mode()));
-      flown[i] = gates.back().get();
-    }
+  for (const AgentShutdown& off : states.shutdowns()) {
+    const auto i = static_cast<std::size_t>(off.agent);
+    gates.push_back(std::make_unique<ShutdownGate>(*flown[i], off));
+    flown[i] = gates.back().get();
   }
   return flown;
 }
 
-std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
-                              const ConfigSpec& config, const PreparedGame& prepared,
-                              const TruthResult& truth, const TruthResult& checked,
-                              const GameTruthStates& states) {
+std::string write_run_metrics(Hdf5Writer& h5, const ConfigSpec& config,
+                              const PreparedGame& prepared, const TruthResult& truth,
+                              const TruthResult& checked, const GameTruthStates& states) {
   std::vector<ConstraintAccount> accounts =
       account_constraints(prepared.game, checked, states, config.integrator);
   for (ConstraintAccount& a : account_actuators(prepared.built, checked, config.falcon.ipopt_tol))
     accounts.push_back(std::move(a));
-  return write_game_metrics(h5, scenario, prepared.models, prepared.game.layout, truth, states) +
-         write_constraint_metrics(h5, accounts);
+  std::string summary;
+  for (const auto& g : prepared.games) summary += g->write_metrics(h5, truth, states);
+  return summary + write_constraint_metrics(h5, accounts);
 }
 
 }  // namespace wolf

@@ -171,7 +171,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                                      "receding_horizon.replan_interval_s", config.sources);
   const int horizon =
       whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.sources);
-  const GameTruthStates truth_states(scenario, nominal.models, nominal.game.layout);
+  const GameTruthStates truth_states(nominal.games);
   FalconSettings settings = falcon_settings(config.falcon);
   if (rh.w_init) settings.scvx.w_init = *rh.w_init;
 
@@ -202,11 +202,12 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       }
       game.players[i].x0 = x0;
     }
-    // A player disabled by its safe mode drifts: the others plan against that.
-    if (const auto disabled = truth_states.safe_mode_agent();
-        disabled && truth_states.safe_mode()->t_s) {
-      Player& p = game.players[static_cast<std::size_t>(*disabled)];
-      const int m = built.agents[static_cast<std::size_t>(*disabled)].model->control_dim();
+    // A player switched off by a truth event (a safe mode) drifts: the
+    // others plan against that.
+    for (const AgentShutdown& off : truth_states.shutdowns()) {
+      if (!truth_states.shutdown_time(off.agent)) continue;
+      Player& p = game.players[static_cast<std::size_t>(off.agent)];
+      const int m = built.agents[static_cast<std::size_t>(off.agent)].model->control_dim();
       p.u_lower.head(m).setZero();
       p.u_upper.head(m).setZero();
     }
@@ -217,7 +218,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     // rate below it exists; the last look-ahead may spend all that is left.
     for (auto& c : game.constraints)
       if (c.timing == Constraint::Timing::kIntegral) {
-        const std::optional<double> spent = truth_states.spent(c.name, coupled_values);
+        const std::optional<double> spent = truth_states.spent(c, coupled_values);
         if (!spent) throw std::logic_error("integral constraint " + c.name + " has no truth state");
         c.integral_bound = paced_budget(c.integral_bound - *spent, game.t0_s,
                                         game.time(game.intervals), base.time(base.intervals));
@@ -258,7 +259,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
 
     const int fly_intervals = std::min(replan, game.intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
-    std::vector<std::unique_ptr<SafeModeGate>> gates;
+    std::vector<std::unique_ptr<ShutdownGate>> gates;
     const TruthResult checked_segment =
         fly_segment(scenario, config, built, gated_laws(laws.laws, truth_states, gates),
                     options.seed, truth_states.states(), game.t0_s, game.time(fly_intervals),
@@ -300,8 +301,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
     write_steps(h5, steps);
     if (rh.iteration_log)
       write_iteration_log(h5, "/solver/step_iterations", step_iterations, step_of_iteration);
-    metrics_summary =
-        write_run_metrics(h5, scenario, config, nominal, truth, checked, truth_states);
+    metrics_summary = write_run_metrics(h5, config, nominal, truth, checked, truth_states);
     if (tubes) metrics_summary += audit.write(h5, truth, config.wolf.rate_bound_rad_s);
   };
   write_run_file(options.output_path, record);

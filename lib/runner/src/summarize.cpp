@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wolf/core/error.hpp"
+#include "wolf/games/registry.hpp"
 #include "wolf/io/hdf5_file.hpp"
 
 namespace wolf {
@@ -44,10 +45,6 @@ std::vector<RunEntry> read_manifest(const std::string& path) {
   }
   if (!errors.empty()) throw InputError(errors);
   return entries;
-}
-
-double mean(const Eigen::MatrixXd& v) {
-  return v.size() ? v.mean() : NAN;
 }
 
 // A dataset of a result file with at least `rows` rows and `cols` columns;
@@ -89,22 +86,10 @@ ModeSummary read_run(const std::string& path) {
         static_cast<double>(h5.int_attribute("/solver/summary", "iterations")));
     s.step_times_s.push_back(h5.double_attribute("/solver/summary", "total_time_s"));
   }
-  if (h5.exists("/metrics/jamming")) {
-    const Eigen::MatrixXd sinr = read_table(h5, "/metrics/jamming/sinr_dB", 1, 1);
-    const Eigen::MatrixXd p = read_table(h5, "/metrics/jamming/p_det", 1, 1);
-    s.sinr_min_dB.push_back(sinr.minCoeff());
-    s.sinr_mean_dB.push_back(mean(sinr));
-    s.final_p_det.push_back(p(p.rows() - 1, 0));
-  }
-  if (h5.exists("/metrics/sun_blocking")) {
-    const Eigen::MatrixXd soc = read_table(h5, "/metrics/sun_blocking/state_of_charge", 1, 1);
-    s.final_soc.push_back(soc(soc.rows() - 1, 0));
-    s.mean_panel_gain.push_back(mean(read_table(h5, "/metrics/sun_blocking/panel_gain", 1, 1)));
-    const double t = h5.double_attribute("/metrics/sun_blocking", "safe_mode_time_s");
-    if (std::isfinite(t)) {
-      s.safe_mode_runs = 1;
-      s.safe_mode_time_s.push_back(t);
-    }
+  for (const auto& plugin : game_plugins()) {
+    if (!h5.exists("/metrics/" + plugin->key())) continue;
+    CampaignFields& fields = s.games[plugin->key()];
+    for (const auto& [name, value] : plugin->summarize_run(h5)) fields[name].push_back(value);
   }
   return s;
 }
@@ -122,16 +107,11 @@ void add_run(std::map<std::string, ModeSummary>& by_mode, const RunEntry& entry)
     s.runs += r.runs;
     s.accounted += r.accounted;
     s.violations += r.violations;
-    s.safe_mode_runs += r.safe_mode_runs;
     append(s.worst_tube_utilisation, r.worst_tube_utilisation);
     append(s.scp_iterations, r.scp_iterations);
     append(s.step_times_s, r.step_times_s);
-    append(s.sinr_min_dB, r.sinr_min_dB);
-    append(s.sinr_mean_dB, r.sinr_mean_dB);
-    append(s.final_p_det, r.final_p_det);
-    append(s.final_soc, r.final_soc);
-    append(s.mean_panel_gain, r.mean_panel_gain);
-    append(s.safe_mode_time_s, r.safe_mode_time_s);
+    for (const auto& [game, fields] : r.games)
+      for (const auto& [name, values] : fields) append(s.games[game][name], values);
   } catch (const std::exception&) {  // unreadable, incomplete or damaged: a failed run
     const std::string mode = entry.mode.empty() ? "unknown" : entry.mode;
     ModeSummary& s = by_mode[mode];
@@ -216,16 +196,9 @@ std::string format_summary_text(const std::vector<ModeSummary>& summaries) {
     if (!s.step_times_s.empty())
       text += "  solve wall time: median " + number(percentile(s.step_times_s, 0.5)) + " s, p90 " +
               number(percentile(s.step_times_s, 0.9)) + " s\n";
-    if (!s.sinr_min_dB.empty())
-      text += "  jamming: SINR min " + number(percentile(s.sinr_min_dB, 0.5)) + " dB, mean " +
-              number(percentile(s.sinr_mean_dB, 0.5)) + " dB, final P_det " +
-              number(percentile(s.final_p_det, 0.5)) + " (medians over runs)\n";
-    if (!s.final_soc.empty())
-      text += "  sun-blocking: safe mode in " + std::to_string(s.safe_mode_runs) +
-              " runs (median " + number(percentile(s.safe_mode_time_s, 0.5)) +
-              " s), final state of charge " + number(percentile(s.final_soc, 0.5)) +
-              ", panel gain " + number(percentile(s.mean_panel_gain, 0.5)) +
-              " (medians over runs)\n";
+    for (const auto& plugin : game_plugins())
+      if (const auto it = s.games.find(plugin->key()); it != s.games.end())
+        text += plugin->summary_text(it->second);
   }
   return text;
 }
@@ -256,14 +229,21 @@ std::string format_summary_json(const std::vector<ModeSummary>& summaries) {
                    ", \"median\": " + number(percentile(s.worst_tube_utilisation, 0.5), "%.17g") +
                    "}") +
         ", \"scp_iterations\": " + stat(s.scp_iterations) +
-        ", \"solve_time_s\": " + stat(s.step_times_s) +
-        ", \"sinr_min_dB\": " + stat(s.sinr_min_dB) +
-        ", \"sinr_mean_dB\": " + stat(s.sinr_mean_dB) +
-        ", \"final_p_det\": " + stat(s.final_p_det) +
-        ", \"safe_mode_runs\": " + std::to_string(s.safe_mode_runs) +
-        ", \"safe_mode_time_s\": " + stat(s.safe_mode_time_s) +
-        ", \"final_state_of_charge\": " + stat(s.final_soc) +
-        ", \"panel_gain\": " + stat(s.mean_panel_gain) + "}";
+        ", \"solve_time_s\": " + stat(s.step_times_s);
+    // Every registered game's fields, null (or 0 runs) where no run had them.
+    for (const auto& plugin : game_plugins()) {
+      const auto game = s.games.find(plugin->key());
+      for (const SummaryField& field : plugin->summary_fields()) {
+        std::vector<double> values;
+        if (game != s.games.end())
+          if (const auto it = game->second.find(field.name); it != game->second.end())
+            values = it->second;
+        json += ", " + json_string(field.name) + ": " +
+                (field.kind == SummaryField::Kind::kCount ? std::to_string(values.size())
+                                                          : stat(values));
+      }
+    }
+    json += "}";
   }
   return json + "]}\n";
 }

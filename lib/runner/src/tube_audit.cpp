@@ -44,11 +44,10 @@ void TubeAudit::add_segment(const std::vector<std::unique_ptr<SlidingModeControl
     std::vector<bool> in_attitude_bound(static_cast<std::size_t>(q), false);
     if (bounds.attitude_bound_index() >= 0)
       for (int j : bounds.attitude_pairs()) in_attitude_bound[static_cast<std::size_t>(j)] = true;
-    const auto& safe = states.safe_mode()->t_s;
     for (Eigen::Index k = 0; k < K; ++k) {
       const double t = segment.t_s(k);
       auto row = r.row(k).segment(i * kBounds, kBounds);
-      if (states.safe_mode_agent() == static_cast<int>(i) && safe && t >= *safe) {
+      if (const auto off = states.shutdown_time(static_cast<int>(i)); off && t >= *off) {
         row.setConstant(kNaN);
         continue;
       }

@@ -48,6 +48,15 @@ class ConstraintFunction {
   virtual void jacobian(double t, const VecRef& w, MatOut J) const = 0;  // dim x nw
 };
 
+// What the truth integrates an integral constraint's rate by (its spent
+// amount), named by identity: the game that adds the constraint creates one
+// tag and gives it to the constraint and to the truth state that integrates
+// it, so a run finds that state from any build of the game (the nominal one or
+// WOLF's robust one, which copy the tag). `what` names it in messages.
+struct TruthIntegral {
+  std::string what;
+};
+
 struct Constraint {
   // kPath: c(t_k, w_k) <= 0 at knots 1..K; kTerminal: at K only;
   // kIntegral: integral over [t_0, t_K] of c(t, w(t)) <= integral_bound (one
@@ -66,6 +75,8 @@ struct Constraint {
   // cubic-penalty accumulator, integral over [t_k, t_k+1] of max(0, c)^3 <= eps.
   bool continuous_time = false;
   double integral_bound = 0.0;  // kIntegral only
+  // kIntegral only: the truth state that integrates the rate (see TruthIntegral).
+  std::shared_ptr<const TruthIntegral> truth_integral;
 };
 
 struct Player {

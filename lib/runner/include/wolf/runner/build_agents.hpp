@@ -7,7 +7,7 @@
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/model.hpp"
-#include "wolf/io/scenario.hpp"
+#include "wolf/scenario/scenario.hpp"
 #include "wolf/sim/control_law.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 

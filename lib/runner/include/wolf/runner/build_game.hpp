@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "wolf/game/game.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 namespace wolf {
 

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "wolf/game/game.hpp"
+#include "wolf/games/truth_states.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/runner/build_agents.hpp"
-#include "wolf/runner/space_games.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {

@@ -6,20 +6,20 @@
 #include <vector>
 
 #include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/games/truth_states.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
-#include "wolf/runner/space_games.hpp"
 #include "wolf/runner/tube_game.hpp"
+#include "wolf/scenario/scenario.hpp"
 #include "wolf/sim/control_law.hpp"
 
 namespace wolf {
 
-// A scenario's game with its space-game terms, ready to solve.
+// A scenario's game with its game sections' terms, ready to solve.
 struct PreparedGame {
   BuiltScenario built;
   Game game;
-  SpaceGameModels models;
+  std::vector<std::shared_ptr<const GameInstance>> games;  // one per game section
 };
 
 // The scenario's game; with `config`, planned falcon.eps_feas inside every
@@ -46,18 +46,18 @@ IpoptOptions certificate_options(const FalconConfig& config);
 // Zero-order hold of the plan's controls on [t_k, t_k+1).
 PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U);
 
-// The laws flown by the truth simulation: the given ones, the safe-mode agent's gated.
+// The laws flown by the truth simulation: the given ones, gated where a truth
+// event may switch the agent off (GameTruthStates::shutdowns).
 std::vector<const ControlLaw*> gated_laws(const std::vector<const ControlLaw*>& laws,
                                           const GameTruthStates& states,
-                                          std::vector<std::unique_ptr<SafeModeGate>>& gates);
+                                          std::vector<std::unique_ptr<ShutdownGate>>& gates);
 
 // The game metrics on the recorded samples `truth` and the constraint
 // accounting (the game's constraints, then every agent's actuator limits) on
 // the finer `checked` ones (fly's check_subdivision); returns their summary
 // lines.
-std::string write_run_metrics(Hdf5Writer& h5, const ScenarioSpec& scenario,
-                              const ConfigSpec& config, const PreparedGame& prepared,
-                              const TruthResult& truth, const TruthResult& checked,
-                              const GameTruthStates& states);
+std::string write_run_metrics(Hdf5Writer& h5, const ConfigSpec& config,
+                              const PreparedGame& prepared, const TruthResult& truth,
+                              const TruthResult& checked, const GameTruthStates& states);
 
 }  // namespace wolf

@@ -9,8 +9,8 @@
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/io/hdf5_file.hpp"
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
+#include "wolf/scenario/scenario.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {

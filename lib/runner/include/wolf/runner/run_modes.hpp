@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
+#include "wolf/scenario/scenario.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {

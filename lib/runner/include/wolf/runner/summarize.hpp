@@ -2,10 +2,12 @@
 // `wolf summarize`: statistics of many result files (a campaign), per mode.
 // Inputs are result files or manifests (scripts/montecarlo.sh's CSV: a run
 // counts as failed unless its status is ok and its file is complete).
+#include <map>
 #include <string>
 #include <vector>
 
 #include "wolf/core/statistics.hpp"
+#include "wolf/games/game_plugin.hpp"
 
 namespace wolf {
 
@@ -19,10 +21,9 @@ struct ModeSummary {
   std::vector<double> scp_iterations;          // per solve (per step in falcon-rh)
   std::vector<double> step_times_s;            // per solve (per step in falcon-rh)
   std::vector<double> worst_tube_utilisation;  // per wolf run: worst over agents and time
-  // Game metrics, one value per completed run.
-  std::vector<double> sinr_min_dB, sinr_mean_dB, final_p_det;
-  std::vector<double> safe_mode_time_s, final_soc, mean_panel_gain;
-  int safe_mode_runs = 0;
+  // The games' summary fields (GamePlugin::summary_fields), by game key: one
+  // value per completed run that has it.
+  std::map<std::string, CampaignFields> games;
 };
 
 // Throws InputError for an input that is neither a readable manifest nor a file name.

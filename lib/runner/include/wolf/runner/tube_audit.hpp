@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "wolf/games/truth_states.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/runner/build_agents.hpp"
-#include "wolf/runner/space_games.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 #include "wolf/tube/plan_reference.hpp"
 #include "wolf/tube/sliding_mode.hpp"

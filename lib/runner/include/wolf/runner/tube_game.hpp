@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
-#include "wolf/io/scenario.hpp"
 #include "wolf/runner/build_agents.hpp"
 #include "wolf/runner/build_game.hpp"
+#include "wolf/scenario/scenario.hpp"
 #include "wolf/tube/robust_constraints.hpp"
 #include "wolf/tube/tube_model.hpp"
 

@@ -1,4 +1,4 @@
-#include "wolf/game/jamming.hpp"
+#include "wolf/games/jamming/model.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "wolf/game/sun_blocking.hpp"
+#include "wolf/games/sun_blocking/model.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -13,8 +13,7 @@
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/falcon/scvx.hpp"
-#include "wolf/game/jamming.hpp"
-#include "wolf/game/sun_blocking.hpp"
+#include "wolf/games/game_plugin.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/nlp/ipopt_solver.hpp"
 #include "wolf/sim/model_error.hpp"
@@ -61,25 +60,6 @@ struct KeepOutSpec {
   bool continuous_time = true;
 };
 
-struct JammingSpec {
-  JammingParameters params;  // player indices filled from the names
-  GroundStation station;
-  double sinr_weight = 1.0;  // cost per unit SINR per second
-};
-
-struct BatterySpec {
-  double capacity_J = 0.0;
-  double initial_soc = 1.0;
-  double safe_mode_soc = 0.2;
-  double clamp_width_J = 100.0;  // smoothing of the full-battery clamp
-};
-
-struct SunBlockingSpec {
-  SunBlockingParameters params;
-  double power_weight = 1.0;  // cost per watt per second
-  BatterySpec battery;
-};
-
 // The discretised game played in --mode falcon.
 struct GameSpec {
   double dt_s = 0.0;
@@ -89,8 +69,9 @@ struct GameSpec {
   std::optional<double> continuous_time_depth_m;
   int continuous_time_substeps = 4;
   std::vector<KeepOutSpec> keep_out;
-  std::optional<JammingSpec> jamming;
-  std::optional<SunBlockingSpec> sun_blocking;
+  // The sections of the registered games (games/registry.hpp) present, in
+  // the registry's order.
+  std::vector<std::shared_ptr<const GameSection>> sections;
 };
 
 struct ScenarioSpec {

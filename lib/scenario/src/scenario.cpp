@@ -1,4 +1,4 @@
-#include "wolf/io/scenario.hpp"
+#include "wolf/scenario/scenario.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "wolf/dynamics/linear_model.hpp"
+#include "wolf/games/registry.hpp"
 
 namespace wolf {
 namespace {
@@ -266,113 +267,6 @@ void read_costs(MapReader agent, AgentSpec& a, int joint_nx) {
   }
 }
 
-// Index of the agent named by `key`; it must be a spacecraft.
-int spacecraft_index(MapReader& r, const std::string& key, const std::vector<AgentSpec>& agents) {
-  const std::string name = r.string(key);
-  for (std::size_t i = 0; i < agents.size(); ++i) {
-    if (agents[i].name != name) continue;
-    if (agents[i].model != ModelKind::kSpacecraft)
-      r.error(key, "agent '" + name + "' is not a spacecraft");
-    return static_cast<int>(i);
-  }
-  if (!name.empty()) r.error(key, "no agent named '" + name + "'");
-  return -1;
-}
-
-Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& def) {
-  const Eigen::VectorXd v = r.optional_vector(key, 3).value_or(def);
-  if (!(v.norm() > 0.0)) {
-    r.error(key, "must be a non-zero vector");
-    return def;
-  }
-  return v.normalized();
-}
-
-JammingSpec read_jamming(MapReader r, const std::vector<AgentSpec>& agents) {
-  constexpr double deg = std::numbers::pi / 180.0;
-  JammingSpec j;
-  JammingParameters& p = j.params;
-  p.target = spacecraft_index(r, "target", agents);
-  p.jammer = spacecraft_index(r, "jammer", agents);
-  if (p.target >= 0 && p.target == p.jammer) r.error("jammer", "must differ from the target");
-  {
-    MapReader g = r.map("ground_station");
-    j.station.latitude_rad = g.number("latitude_deg", in_range(-90.0, 90.0)) * deg;
-    j.station.longitude_rad = g.number("longitude_deg", in_range(-180.0, 360.0)) * deg;
-    j.station.altitude_m = g.number("altitude_m", 0.0, in_range(-500.0, 10000.0));
-    j.station.gmst_at_epoch_rad = g.number("gmst_at_epoch_deg", 0.0) * deg;
-    g.finish();
-  }
-  const std::size_t reported = r.diagnostics().list().size();
-  p.g_min = r.number("g_min", 0.01, in_half_open(0.0, 0.5));
-  const double target_bw = r.number("target_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
-  const double jammer_bw = r.number("jammer_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
-  // All three valid (an invalid mapping reads as zeros without a new error).
-  if (r.diagnostics().list().size() == reported && target_bw > 0.0 && jammer_bw > 0.0) {
-    p.target_beta = gain_beta(target_bw, p.g_min);
-    p.jammer_beta = gain_beta(jammer_bw, p.g_min);
-  }
-  p.target_boresight_B = unit_vector(r, "target_boresight_B", Eigen::Vector3d::UnitX());
-  p.jammer_boresight_B = unit_vector(r, "jammer_boresight_B", Eigen::Vector3d::UnitX());
-  p.sigma_r = std::pow(10.0, r.number("sigma_r_dB", in_range(-30.0, 80.0)) / 10.0);
-  p.d_eq_m = r.number("d_eq_m", positive());
-  p.d_eps_m = r.number("d_eps_m", 1.0, positive());
-  j.sinr_weight = r.number("sinr_weight", positive());
-  MapReader d = r.map("detection");
-  p.rf_rate_at_ref_per_s = d.number("rf_rate_at_ref_per_s", non_negative());
-  p.rf_ref_range_m = d.number("ref_range_m", positive());
-  p.thruster_rate_per_m_s2_s = d.number("thruster_rate_per_m_s2_s", non_negative());
-  p.eps_accel_m_s2 = d.number("eps_accel_m_s2", 1e-4, positive());
-  p.detection_bound = d.number("p_bar", in_range(1e-9, 1.0 - 1e-9));
-  d.finish();
-  if (p.jammer >= 0) p.jammer_mass_kg = agents[p.jammer].spacecraft.mass_kg;
-  r.finish();
-  return j;
-}
-
-SunBlockingSpec read_sun_blocking(MapReader r, const std::vector<AgentSpec>& agents) {
-  constexpr double deg = std::numbers::pi / 180.0;
-  SunBlockingSpec sb;
-  SunBlockingParameters& p = sb.params;
-  p.blocker = spacecraft_index(r, "blocker", agents);
-  p.target = spacecraft_index(r, "target", agents);
-  if (p.blocker >= 0 && p.blocker == p.target) r.error("target", "must differ from the blocker");
-  {
-    MapReader s = r.map("sun");
-    p.sun_N = unit_from_ra_dec(s.number("right_ascension_deg", in_range(-360.0, 360.0)) * deg,
-                               s.number("declination_deg", in_range(-90.0, 90.0)) * deg);
-    p.sun_angular_radius_rad = s.number("angular_radius_deg", 0.2666, in_open(0.0, 90.0)) * deg;
-    p.irradiance_W_m2 = s.number("irradiance_W_m2", 1361.0, positive());
-    p.sun_rings = static_cast<int>(s.integer("quadrature_rings", 2, 0, 10));
-    s.finish();
-  }
-  p.disk_radius_m = r.number("disk_radius_m", positive());
-  p.disk_normal_B = unit_vector(r, "disk_normal_B", Eigen::Vector3d::UnitX());
-  p.eps_ray = r.number("eps_ray", 1e-3, positive());
-  p.delta_lambda_m = r.number("delta_lambda_m", positive());
-  p.delta_R_m = r.number("delta_R_m", positive());
-  p.wing_inner_m = r.number("wing_inner_m", non_negative());
-  p.wing_length_m = r.number("wing_length_m", positive());
-  p.wing_width_m = r.number("wing_width_m", positive());
-  p.wing_points_y = static_cast<int>(r.integer("wing_points_y", 3, 1, 20));
-  p.wing_points_z = static_cast<int>(r.integer("wing_points_z", 2, 1, 20));
-  p.efficiency = r.number("efficiency", in_range(1e-6, 1.0));
-  p.eps_cos = r.number("eps_cos", 0.05, positive());
-  p.bus_power_W = r.number("bus_power_W", non_negative());
-  p.thrust_power_max_W = r.number("thrust_power_max_W", non_negative());
-  p.eps_thrust_N = r.number("eps_thrust_N", 1e-3, positive());
-  if (p.target >= 0) p.target_thrust_max_N = agents[p.target].thrust_max_N;
-  sb.power_weight = r.number("power_weight", positive());
-  MapReader b = r.map("battery");
-  sb.battery.capacity_J = b.number("capacity_J", positive());
-  sb.battery.initial_soc = b.number("initial_soc", in_range(0.0, 1.0));
-  sb.battery.safe_mode_soc = b.number("safe_mode_soc", in_range(0.0, 1.0));
-  sb.battery.clamp_width_J = b.number("clamp_width_J", 100.0, positive());
-  b.finish();
-  r.finish();
-  return sb;
-}
-
 GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double duration_s) {
   GameSpec g;
   g.dt_s = r.number("dt_s", positive());
@@ -419,10 +313,20 @@ GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double dur
     c.finish();
     g.keep_out.push_back(k);
   }
-  if (r.has("jamming")) g.jamming = read_jamming(r.map("jamming"), agents);
-  if (r.has("sun_blocking")) g.sun_blocking = read_sun_blocking(r.map("sun_blocking"), agents);
-  if (g.jamming && g.sun_blocking)
-    r.error("sun_blocking", "a game is either jamming or sun-blocking");
+  std::vector<AgentInfo> players;
+  for (const AgentSpec& a : agents)
+    players.push_back(
+        {a.name, a.model == ModelKind::kSpacecraft, a.spacecraft.mass_kg, a.thrust_max_N});
+  std::string first;  // the first game section read
+  for (const auto& plugin : game_plugins()) {
+    const std::string key = plugin->key();
+    if (!r.has(key)) continue;
+    g.sections.push_back(plugin->read(r.map(key), players));
+    if (first.empty())
+      first = key;
+    else
+      r.error(key, "a scenario plays one game: it has " + first + " already");
+  }
   r.finish();
   return g;
 }

@@ -1,0 +1,129 @@
+#pragma once
+// A game as a plug-in. Everything WOLF knows of one game sits behind this
+// interface, in the game's own folder lib/games/<game>/: its YAML section
+// under `game:`, its cost and constraint terms, its truth states, its metrics
+// (/metrics/<key>) and its fields in `wolf summarize`. The loader, the runner
+// and the summary name no game; they iterate over game_plugins()
+// (registry.hpp). docs/adding-a-game.md shows a game added this way.
+//
+// Three stages, one class each:
+//   GamePlugin    the game's kind: reads its section, summarises its metrics;
+//   GameSection   a section as read (parameters, agents resolved to indices),
+//                 shared by every build of a run's game;
+//   GameInstance  the game built for one joint layout: terms, truth states,
+//                 metrics.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wolf/dynamics/chief_orbit.hpp"
+#include "wolf/game/game.hpp"
+#include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/yaml_reader.hpp"
+#include "wolf/sim/truth_simulator.hpp"
+
+namespace wolf {
+
+class GameTruthStates;
+
+// What a game's section may know of the scenario's agents while it is read.
+struct AgentInfo {
+  std::string name;
+  bool spacecraft = false;  // state [r_DC_H, v_DC_H, sigma_BN, omega_BN_B], control [F_H, tau_B]
+  double mass_kg = 0.0;
+  double thrust_max_N = 0.0;
+};
+
+// What a game is built on.
+struct GameContext {
+  const ChiefOrbit& chief;
+  // The joint layout the terms read: the scenario's players, possibly
+  // augmented with WOLF's tube states (each player's own states first).
+  const JointLayout& layout;
+  // The joint layout of the scenario's players alone: the truth's states and
+  // plant inputs, which the game's truth states read.
+  const JointLayout& truth_layout;
+};
+
+// When a truth event switched an agent off (its control law outputs zero from
+// then on, and the planners hold its controls at zero): e.g. a safe mode.
+struct AgentShutdown {
+  int agent = 0;
+  std::shared_ptr<std::optional<double>> t_s = std::make_shared<std::optional<double>>();
+};
+
+// A coupled truth state of a game, and the integral constraint whose rate it
+// integrates (none: a state of the game's own, e.g. a battery).
+struct GameTruthState {
+  std::shared_ptr<const CoupledState> state;
+  std::shared_ptr<const TruthIntegral> integrates;
+};
+
+class GameInstance {
+ public:
+  virtual ~GameInstance() = default;
+  // Adds the game's cost terms and constraints to a game whose players are
+  // built; an integral constraint carries its TruthIntegral.
+  virtual void add_terms(Game& game) const = 0;
+  // The coupled states flown with the truth simulation.
+  virtual std::vector<GameTruthState> truth_states() const = 0;
+  virtual std::optional<AgentShutdown> shutdown() const { return std::nullopt; }
+  // Writes the game's metrics under /metrics/<key> from the recorded truth;
+  // returns the run summary's lines.
+  virtual std::string write_metrics(Hdf5Writer& h5, const TruthResult& truth,
+                                    const GameTruthStates& states) const = 0;
+};
+
+class GameSection {
+ public:
+  virtual ~GameSection() = default;
+  virtual std::unique_ptr<GameInstance> build(const GameContext& context) const = 0;
+};
+
+// One run's value of each of a game's summary fields, by field name.
+using RunFields = std::map<std::string, double>;
+// A mode's values of each field over its completed runs.
+using CampaignFields = std::map<std::string, std::vector<double>>;
+
+// A field of `wolf summarize`: one value per run (a statistic over runs), or a
+// count of the runs where an event happened (value 1).
+struct SummaryField {
+  std::string name;  // the JSON key
+  enum class Kind { kStatistic, kCount } kind = Kind::kStatistic;
+};
+
+class GamePlugin {
+ public:
+  virtual ~GamePlugin() = default;
+  // Its section under `game:` and its metrics group /metrics/<key>.
+  virtual std::string key() const = 0;
+  // Reads the section; every problem is a located diagnostic of `r`.
+  virtual std::shared_ptr<const GameSection> read(MapReader r,
+                                                  const std::vector<AgentInfo>& agents) const = 0;
+  virtual std::vector<SummaryField> summary_fields() const = 0;
+  // A run's fields from its /metrics/<key> group (present); throws RunError
+  // on a damaged file.
+  virtual RunFields summarize_run(const Hdf5Reader& h5) const = 0;
+  // The text lines of a mode's summary (medians over runs).
+  virtual std::string summary_text(const CampaignFields& fields) const = 0;
+};
+
+// Reading helpers for the sections.
+
+// The index of the spacecraft named by `key`; -1 (with a located error) when
+// no agent has that name or it is not a spacecraft.
+int spacecraft_index(MapReader& r, const std::string& key, const std::vector<AgentInfo>& agents);
+// A non-zero 3-vector `key` (default `fallback`), normalised.
+Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& fallback);
+
+// Summary helpers.
+
+// The first column of dataset `path`, which must hold a value; else RunError
+// (a damaged file).
+Eigen::VectorXd read_series(const Hdf5Reader& h5, const std::string& path);
+// The median over runs of field `name` ("%.4g"; "null" without a value).
+std::string median_text(const CampaignFields& fields, const std::string& name);
+
+}  // namespace wolf

@@ -1,0 +1,186 @@
+#include "wolf/games/jamming/plugin.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+#include "wolf/core/error.hpp"
+#include "wolf/games/truth_states.hpp"
+
+namespace wolf {
+namespace {
+
+constexpr const char* kGroup = "/metrics/jamming";
+
+class JammingInstance final : public GameInstance {
+ public:
+  JammingInstance(const JammingSection& section, const GameContext& context)
+      : section_(section),
+        model_(std::make_shared<JammingModel>(context.layout, context.chief, section.station,
+                                              section.params)),
+        truth_model_(std::make_shared<JammingModel>(context.truth_layout, context.chief,
+                                                    section.station, section.params)),
+        truth_layout_(context.truth_layout),
+        intensity_(std::make_shared<DetectionIntensity>(truth_model_, truth_layout_)) {}
+
+  void add_terms(Game& game) const override {
+    const JammingParameters& p = section_.params;
+    // The target maximises SINR, the jammer minimises it.
+    game.players[p.target].costs.push_back(
+        std::make_shared<AutoDiffStageCost<SinrStage>>(SinrStage{model_}, -section_.sinr_weight));
+    game.players[p.jammer].costs.push_back(
+        std::make_shared<AutoDiffStageCost<SinrStage>>(SinrStage{model_}, section_.sinr_weight));
+    Constraint detection;
+    detection.name = "detection_budget";
+    detection.function = std::make_shared<AutoDiffConstraint<DetectionRate>>(DetectionRate{model_});
+    detection.owner = p.jammer;
+    detection.timing = Constraint::Timing::kIntegral;
+    detection.integral_bound = model_->intensity_bound();
+    detection.truth_integral = section_.detection;
+    game.constraints.push_back(std::move(detection));
+  }
+
+  std::vector<GameTruthState> truth_states() const override {
+    return {{intensity_, section_.detection}};
+  }
+
+  std::string write_metrics(Hdf5Writer& h5, const TruthResult& truth,
+                            const GameTruthStates& states) const override {
+    const Eigen::Index K = truth.t_s.size();
+    const Eigen::VectorXd lambda = states.history(*intensity_, truth).col(0);
+    Eigen::VectorXd sinr(K), sinr_db(K), c_Tg(K), c_JT(K), c_TJ(K), departure(K), range(K),
+        p_det(K);
+    for (Eigen::Index k = 0; k < K; ++k) {
+      const auto q =
+          truth_model_->evaluate<double>(truth.t_s(k), truth_stage(truth_layout_, truth, k));
+      sinr(k) = q.sinr;
+      sinr_db(k) = 10.0 * std::log10(q.sinr);
+      c_Tg(k) = q.c_Tg;
+      c_JT(k) = q.c_JT;
+      c_TJ(k) = q.c_TJ;
+      departure(k) = std::acos(std::clamp(q.c_Tg, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+      range(k) = q.range_m;
+      p_det(k) = 1.0 - std::exp(-lambda(k));
+    }
+    const std::string g = std::string(kGroup) + "/";
+    h5.write_vector(g + "t_s", truth.t_s);
+    h5.write_vector(g + "sinr", sinr);
+    h5.write_vector(g + "sinr_dB", sinr_db);
+    h5.write_vector(g + "lambda_detection", lambda);
+    h5.write_vector(g + "p_det", p_det);
+    h5.write_vector(g + "c_Tg", c_Tg);
+    h5.write_vector(g + "c_JT", c_JT);
+    h5.write_vector(g + "c_TJ", c_TJ);
+    h5.write_vector(g + "ground_pointing_departure_deg", departure);
+    h5.write_vector(g + "range_m", range);
+    const double p_bar = section_.params.detection_bound;
+    h5.set_attribute(kGroup, "p_bar", p_bar);
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "jamming: SINR min %.2f dB, mean %.2f dB; final P_det %.4f (bound %.4f)\n",
+                  sinr_db.minCoeff(), sinr_db.mean(), p_det(K - 1), p_bar);
+    std::string summary = line;
+    std::snprintf(line, sizeof line,
+                  "  ground-pointing departure mean %.2f deg, range %.1f .. %.1f m\n",
+                  departure.mean(), range.minCoeff(), range.maxCoeff());
+    return summary + line;
+  }
+
+ private:
+  JammingSection section_;                     // a copy: the instance may outlive the scenario
+  std::shared_ptr<const JammingModel> model_;  // on the planning layout
+  std::shared_ptr<const JammingModel> truth_model_;  // on the truth's
+  JointLayout truth_layout_;
+  std::shared_ptr<const DetectionIntensity> intensity_;
+};
+
+class JammingPlugin final : public GamePlugin {
+ public:
+  std::string key() const override { return "jamming"; }
+
+  std::shared_ptr<const GameSection> read(MapReader r,
+                                          const std::vector<AgentInfo>& agents) const override {
+    constexpr double deg = std::numbers::pi / 180.0;
+    auto j = std::make_shared<JammingSection>();
+    JammingParameters& p = j->params;
+    p.target = spacecraft_index(r, "target", agents);
+    p.jammer = spacecraft_index(r, "jammer", agents);
+    if (p.target >= 0 && p.target == p.jammer) r.error("jammer", "must differ from the target");
+    {
+      MapReader g = r.map("ground_station");
+      j->station.latitude_rad = g.number("latitude_deg", in_range(-90.0, 90.0)) * deg;
+      j->station.longitude_rad = g.number("longitude_deg", in_range(-180.0, 360.0)) * deg;
+      j->station.altitude_m = g.number("altitude_m", 0.0, in_range(-500.0, 10000.0));
+      j->station.gmst_at_epoch_rad = g.number("gmst_at_epoch_deg", 0.0) * deg;
+      g.finish();
+    }
+    const std::size_t reported = r.diagnostics().list().size();
+    p.g_min = r.number("g_min", 0.01, in_half_open(0.0, 0.5));
+    const double target_bw = r.number("target_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
+    const double jammer_bw = r.number("jammer_beamwidth_deg", in_range(1e-3, 359.0)) * deg;
+    // All three valid (an invalid mapping reads as zeros without a new error).
+    if (r.diagnostics().list().size() == reported && target_bw > 0.0 && jammer_bw > 0.0) {
+      p.target_beta = gain_beta(target_bw, p.g_min);
+      p.jammer_beta = gain_beta(jammer_bw, p.g_min);
+    }
+    p.target_boresight_B = unit_vector(r, "target_boresight_B", Eigen::Vector3d::UnitX());
+    p.jammer_boresight_B = unit_vector(r, "jammer_boresight_B", Eigen::Vector3d::UnitX());
+    p.sigma_r = std::pow(10.0, r.number("sigma_r_dB", in_range(-30.0, 80.0)) / 10.0);
+    p.d_eq_m = r.number("d_eq_m", positive());
+    p.d_eps_m = r.number("d_eps_m", 1.0, positive());
+    j->sinr_weight = r.number("sinr_weight", positive());
+    MapReader d = r.map("detection");
+    p.rf_rate_at_ref_per_s = d.number("rf_rate_at_ref_per_s", non_negative());
+    p.rf_ref_range_m = d.number("ref_range_m", positive());
+    p.thruster_rate_per_m_s2_s = d.number("thruster_rate_per_m_s2_s", non_negative());
+    p.eps_accel_m_s2 = d.number("eps_accel_m_s2", 1e-4, positive());
+    p.detection_bound = d.number("p_bar", in_range(1e-9, 1.0 - 1e-9));
+    d.finish();
+    if (p.jammer >= 0) p.jammer_mass_kg = agents[p.jammer].mass_kg;
+    r.finish();
+    return j;
+  }
+
+  std::vector<SummaryField> summary_fields() const override {
+    return {{"sinr_min_dB"}, {"sinr_mean_dB"}, {"final_p_det"}};
+  }
+
+  RunFields summarize_run(const Hdf5Reader& h5) const override {
+    const std::string g = std::string(kGroup) + "/";
+    const Eigen::VectorXd sinr = read_series(h5, g + "sinr_dB");
+    const Eigen::VectorXd p = read_series(h5, g + "p_det");
+    return {{"sinr_min_dB", sinr.minCoeff()},
+            {"sinr_mean_dB", sinr.mean()},
+            {"final_p_det", p(p.size() - 1)}};
+  }
+
+  std::string summary_text(const CampaignFields& f) const override {
+    return "  jamming: SINR min " + median_text(f, "sinr_min_dB") + " dB, mean " +
+           median_text(f, "sinr_mean_dB") + " dB, final P_det " + median_text(f, "final_p_det") +
+           " (medians over runs)\n";
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<GameInstance> JammingSection::build(const GameContext& context) const {
+  return std::make_unique<JammingInstance>(*this, context);
+}
+
+DetectionIntensity::DetectionIntensity(std::shared_ptr<const JammingModel> model,
+                                       const JointLayout& layout)
+    : model_(std::move(model)), layout_(layout), vars_({{"lambda_detection", 1, "1"}}) {}
+
+void DetectionIntensity::rate(double t, const std::vector<Eigen::VectorXd>& x,
+                              const std::vector<Eigen::VectorXd>& u, const VecRef&,
+                              VecOut ydot) const {
+  joint_stage_vector(layout_, x, u, w_);
+  ydot(0) = model_->evaluate<double>(t, w_).detection_rate_per_s;
+}
+
+std::unique_ptr<GamePlugin> make_jamming_plugin() {
+  return std::make_unique<JammingPlugin>();
+}
+
+}  // namespace wolf

@@ -1,0 +1,48 @@
+#include "wolf/games/game_plugin.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "wolf/core/error.hpp"
+#include "wolf/core/statistics.hpp"
+
+namespace wolf {
+
+int spacecraft_index(MapReader& r, const std::string& key, const std::vector<AgentInfo>& agents) {
+  const std::string name = r.string(key);
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    if (agents[i].name != name) continue;
+    if (!agents[i].spacecraft) r.error(key, "agent '" + name + "' is not a spacecraft");
+    return static_cast<int>(i);
+  }
+  if (!name.empty()) r.error(key, "no agent named '" + name + "'");
+  return -1;
+}
+
+Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
+  const Eigen::VectorXd v = r.optional_vector(key, 3).value_or(fallback);
+  if (!(v.norm() > 0.0)) {
+    r.error(key, "must be a non-zero vector");
+    return fallback;
+  }
+  return v.normalized();
+}
+
+Eigen::VectorXd read_series(const Hdf5Reader& h5, const std::string& path) {
+  const Eigen::MatrixXd m = h5.read_matrix(path);
+  if (m.rows() < 1 || m.cols() < 1)
+    throw RunError(path + " is damaged: " + std::to_string(m.rows()) + " x " +
+                   std::to_string(m.cols()));
+  return m.col(0);
+}
+
+std::string median_text(const CampaignFields& fields, const std::string& name) {
+  const auto it = fields.find(name);
+  const double v = it == fields.end() ? NAN : percentile(it->second, 0.5);
+  if (!std::isfinite(v)) return "null";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+}  // namespace wolf
