@@ -13,8 +13,8 @@
 
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
-#include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
+#include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/nlp/sparse_ldl.hpp"
 
 namespace wolf {

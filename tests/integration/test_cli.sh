@@ -177,9 +177,16 @@ expect_status 2 "validate: WOLF on linear agents" "$wolf" validate "$project/sce
   --mode wolf
 expect_in "$work/stderr" "lq_game.yaml:24:12: agents[0].model: --mode wolf tracks" "model located"
 expect_status 2 "validate: WOLF on a double integrator without a bound" "$wolf" validate \
-  "$project/scenarios/crossing_game.yaml" --mode wolf --set agents[0].accel_max_m_s2=0
+  "$project/scenarios/crossing_game.yaml" --mode wolf --set agents[0].accel_max_m_s2=0 \
+  --set game.constraints[0].continuous_time=false
 expect_in "$work/stderr" "--set[1]:1:26: agents[0].accel_max_m_s2: --mode wolf needs a control bound" \
   "control bound located"
+# The depth between knots needs the relative acceleration bounded: one
+# unbounded player (accel_max_m_s2 0) leaves no accumulator bound.
+expect_status 2 "validate: a keep-out depth with an unbounded player" "$wolf" validate \
+  "$project/scenarios/crossing_game.yaml" --mode falcon --set agents[0].accel_max_m_s2=0
+expect_in "$work/stderr" "crossing_game.yaml:20:7: game.constraints[0]: game.continuous_time_depth_m needs both keep-out players' acceleration bounds" \
+  "unbounded keep-out player located"
 expect_status 2 "validate: a Hessian bound on a block no player has" "$wolf" validate \
   "$project/scenarios/jamming.yaml" --config "$project/configs/space_games.yaml" \
   --set 'wolf.hessian_bounds.detection_budget={other: 1, nobody.sigma_BN: 1}'

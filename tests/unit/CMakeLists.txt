@@ -15,16 +15,16 @@ wolf_unit_test(test_scenario_loading wolf_scenario GTest::gmock)
 wolf_unit_test(test_falcon_lq wolf_falcon)
 wolf_unit_test(test_ipopt_solver wolf_nlp)
 wolf_unit_test(test_sparse_ldl wolf_nlp)
-wolf_unit_test(test_falcon_nonlinear wolf_falcon wolf_sim SLOW
+wolf_unit_test(test_falcon_nonlinear wolf_falcon wolf_games wolf_sim SLOW
                FalconNonlinear.RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetStalls
                FalconNonlinear.AnImpossibleBudgetIsReportedInfeasible
                FalconNonlinear.DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDynamicsStall)
 wolf_unit_test(test_space_games wolf_runner)
 wolf_unit_test(test_disturbance wolf_sim wolf_dynamics)
 wolf_unit_test(test_model_error wolf_sim wolf_dynamics)
-wolf_unit_test(test_tightening wolf_tube wolf_sim)
+wolf_unit_test(test_tightening wolf_tube wolf_games wolf_sim)
 wolf_unit_test(test_sliding_mode wolf_tube wolf_sim wolf_dynamics)
-wolf_unit_test(test_tube_model wolf_tube wolf_game)
+wolf_unit_test(test_tube_model wolf_tube wolf_games)
 wolf_unit_test(test_summarize wolf_runner)
 wolf_unit_test(test_smooth wolf_game)
 wolf_unit_test(test_attitude_bound wolf_tube wolf_sim wolf_dynamics)

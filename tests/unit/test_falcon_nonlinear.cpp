@@ -14,9 +14,9 @@
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/game/autodiff_terms.hpp"
-#include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
 #include "wolf/game/space_geometry.hpp"
+#include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
 namespace wolf {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
 #include "wolf/tube/tightening.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "../support/finite_difference.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
-#include "wolf/game/keep_out.hpp"
+#include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/tube/robust_constraints.hpp"
 #include "wolf/tube/sliding_mode.hpp"
 #include "wolf/tube/tightening.hpp"

@@ -178,15 +178,15 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 }
 
 // SQP's Lagrangian Hessian for the penalised rows: the linearised rows carry
-// no curvature, so near the minimum of a convex term of a row (e.g. the
-// smoothed thrust norm of the detection rate at small thrust) the model
+// no curvature, so near the minimum of a convex term of a row (e.g. a
+// smoothed thrust norm in a rate at small thrust) the model
 // over-predicts every step's reduction and the trust region stalls. Each row
 // r gets the weight nu_r = mu_r + w max(0, c_r), the derivative of the
 // penalty mu zeta + (w/2) zeta^2 at the reference; nu' Hess c at each knot the
 // block reads (an integral's integrand times dt, at the knots' stage vectors)
 // enters the own block of each player the row is linearised in (every
 // player for a shared row, the owner for a private one) by its PSD part
-// only, so concave rows (keep-outs) keep the inner linearisation of the
+// only, so concave rows (a minimum distance) keep the inner linearisation of the
 // convex-concave procedure.
 // The added terms vanish at a fixed point: the equilibrium does not move.
 void ConvexSubproblem::add_row_curvature() {

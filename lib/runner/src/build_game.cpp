@@ -5,7 +5,6 @@
 #include <limits>
 
 #include "wolf/core/error.hpp"
-#include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
 
 namespace wolf {
@@ -17,17 +16,6 @@ Eigen::VectorXd spacecraft_state_scale() {
   Eigen::VectorXd s(12);
   s << 10, 10, 10, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.01, 0.01, 0.01;
   return s;
-}
-
-int position_dim(const AgentSpec& a) {
-  return a.model == ModelKind::kSpacecraft ? 3 : a.dim;
-}
-
-// The largest acceleration the agent's controls give its position (m/s^2;
-// 0: unbounded).
-double acceleration_bound(const AgentSpec& a) {
-  if (a.model == ModelKind::kSpacecraft) return a.thrust_max_N / a.spacecraft.mass_kg;
-  return a.model == ModelKind::kDoubleIntegrator ? a.accel_max_m_s2 : 0.0;
 }
 
 // A joint-state matrix or vector of the scenario's players, placed into the
@@ -96,12 +84,6 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
     }
     game.players.push_back(std::move(p));
   }
-  for (std::size_t c = 0; c < spec.game->keep_out.size(); ++c) {
-    const KeepOutSpec& k = spec.game->keep_out[c];
-    if (position_dim(spec.agents[k.player_a]) != position_dim(spec.agents[k.player_b]))
-      error("game.constraints[" + std::to_string(c) + "]",
-            "keep-out players have positions of different dimension");
-  }
   if (!errors.empty()) throw InputError(errors);
 
   const JointLayout scenario_layout(game.players);
@@ -117,28 +99,6 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
           place(q.Qf, index, layout.nx()), x_ref));
     }
   }
-  for (std::size_t c = 0; c < spec.game->keep_out.size(); ++c) {
-    const KeepOutSpec& k = spec.game->keep_out[c];
-    Constraint con;
-    con.name = "keep_out_" + spec.agents[k.player_a].name + "_" + spec.agents[k.player_b].name;
-    con.function = std::make_shared<KeepOutConstraint>(
-        layout, k.player_a, 0, k.player_b, 0, position_dim(spec.agents[k.player_a]), k.radius_m);
-    con.continuous_time = k.continuous_time;
-    game.constraints.push_back(std::move(con));
-    if (spec.game->continuous_time_depth_m && k.continuous_time) {
-      const double a =
-          acceleration_bound(spec.agents[k.player_a]) + acceleration_bound(spec.agents[k.player_b]);
-      if (a > 0.0) {
-        game.continuous_time_eps =
-            std::min(game.continuous_time_eps,
-                     keep_out_accumulator_eps(*spec.game->continuous_time_depth_m, a));
-      } else {
-        error("game.continuous_time_depth_m",
-              "needs both keep-out players' acceleration bounds (thrust_max_N, accel_max_m_s2)");
-      }
-    }
-  }
-  if (!errors.empty()) throw InputError(errors);
   game.finalize();
   return game;
 }

@@ -202,8 +202,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       }
       game.players[i].x0 = x0;
     }
-    // A player switched off by a truth event (a safe mode) drifts: the
-    // others plan against that.
+    // A player switched off by a truth event drifts: the others plan
+    // against that.
     for (const AgentShutdown& off : truth_states.shutdowns()) {
       if (!truth_states.shutdown_time(off.agent)) continue;
       Player& p = game.players[static_cast<std::size_t>(off.agent)];

@@ -3,7 +3,6 @@
 #include <limits>
 
 #include "wolf/core/error.hpp"
-#include "wolf/game/keep_out.hpp"
 #include "wolf/game/quadratic_cost.hpp"
 #include "wolf/tube/tightening.hpp"
 
@@ -208,13 +207,12 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
   for (Constraint& c : game.constraints) {
     Eigen::VectorXd h;
     double smoothing = 0.0, margin = 0.0;
-    const auto* keep_out = dynamic_cast<const KeepOutConstraint*>(c.function.get());
     const auto configured = config.wolf.hessian_bounds.find(c.name);
     if (configured != config.wolf.hessian_bounds.end()) {
       h = hessian_diagonal(game, configured->second, config.sources, errors);
       smoothing = configured->second.gradient_smoothing;
-    } else if (keep_out) {
-      h = Eigen::VectorXd::Constant(L.nw(), keep_out_hessian_bound(0.5 * keep_out->radius_m()));
+    } else if (c.curvature.hessian_bound) {
+      h = Eigen::VectorXd::Constant(L.nw(), *c.curvature.hessian_bound);
     } else {
       errors.push_back(config.sources.at("wolf.hessian_bounds." + c.name,
                                          "constraint '" + c.name +
@@ -222,17 +220,17 @@ void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes) {
                                              "(no computed bound for it)"));
       continue;
     }
-    if (keep_out) {
-      // Between knots c = r - |d| has c'' = -|d|'' <= |d''| <= a_a + a_b (the
-      // nominal accelerations the bounded controls give), so knots held at
-      // -(a_a + a_b) dt^2 / 8 keep the nominal out in continuous time. The
-      // differential drift of two spacecraft at keep-out range (3 n^2 |d| +
+    if (const auto& players = c.curvature.relative_position_of) {
+      // Between knots a row c 1-Lipschitz in the relative position d (a
+      // distance r - |d|) has c'' <= |d''| <= a_a + a_b (the nominal
+      // accelerations the bounded controls give), so knots held at
+      // -(a_a + a_b) dt^2 / 8 keep the nominal inside in continuous time. The
+      // differential drift of two spacecraft at close range (3 n^2 |d| +
       // 2 n |d'| ~ 1e-4 m/s^2 in LEO) is left out, two orders below thrust.
       const auto accel = [&](int i) {
         return tubes.models[static_cast<std::size_t>(i)]->bounds().control_acceleration();
       };
-      margin =
-          (accel(keep_out->player_a()) + accel(keep_out->player_b())) * game.dt_s * game.dt_s / 8.0;
+      margin = (accel(players->first) + accel(players->second)) * game.dt_s * game.dt_s / 8.0;
     }
     c.function =
         std::make_shared<TightenedConstraint>(c.function, tubes.views, h, smoothing, margin);

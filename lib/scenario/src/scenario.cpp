@@ -267,6 +267,28 @@ void read_costs(MapReader agent, AgentSpec& a, int joint_nx) {
   }
 }
 
+// What the game sections may know of an agent.
+AgentInfo agent_info(const AgentSpec& a) {
+  AgentInfo info;
+  info.name = a.name;
+  info.spacecraft = a.model == ModelKind::kSpacecraft;
+  info.mass_kg = a.spacecraft.mass_kg;
+  info.thrust_max_N = a.thrust_max_N;
+  switch (a.model) {
+    case ModelKind::kSpacecraft:
+      info.position_dim = 3;
+      info.acceleration_max_m_s2 = a.thrust_max_N / a.spacecraft.mass_kg;
+      break;
+    case ModelKind::kDoubleIntegrator:
+      info.position_dim = a.dim;
+      info.acceleration_max_m_s2 = a.accel_max_m_s2;
+      break;
+    case ModelKind::kLinear:
+      break;
+  }
+  return info;
+}
+
 GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double duration_s) {
   GameSpec g;
   g.dt_s = r.number("dt_s", positive());
@@ -284,44 +306,22 @@ GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double dur
     g.continuous_time_depth_m = r.number("continuous_time_depth_m", 0.0, positive());
   }
   g.continuous_time_substeps = static_cast<int>(r.integer("continuous_time_substeps", 4, 1, 64));
+  SectionContext context;
+  for (const AgentSpec& a : agents) context.agents.push_back(agent_info(a));
+  context.continuous_time_depth_m = g.continuous_time_depth_m;
+  std::vector<std::string> types;
+  for (const auto& plugin : constraint_plugins()) types.push_back(plugin->type());
   for (const auto& [node, path] : r.sequence("constraints", /*optional=*/true)) {
     MapReader c(node, path, r.diagnostics());
-    c.choice("type", {"keep_out"}, "");
-    KeepOutSpec k;
-    const auto players = c.sequence("players");
-    if (players.size() != 2) {
-      c.error("players", "expected two agent names");
-    } else {
-      int index[2] = {-1, -1};
-      for (int j = 0; j < 2; ++j) {
-        const std::string name = players[j].first.IsScalar() ? players[j].first.Scalar() : "";
-        for (std::size_t i = 0; i < agents.size(); ++i)
-          if (agents[i].name == name) index[j] = static_cast<int>(i);
-        if (index[j] < 0) {
-          r.diagnostics().add(players[j].first, players[j].second, "no agent named '" + name + "'");
-        } else if (agents[index[j]].model == ModelKind::kLinear) {
-          r.diagnostics().add(players[j].first, players[j].second,
-                              "keep-out needs a position: agent '" + name + "' is linear");
-        }
-      }
-      if (index[0] >= 0 && index[0] == index[1]) c.error("players", "must be two different agents");
-      k.player_a = index[0];
-      k.player_b = index[1];
-    }
-    k.radius_m = c.number("radius_m", positive());
-    k.continuous_time = c.boolean("continuous_time", true);
-    c.finish();
-    g.keep_out.push_back(k);
+    const std::string type = c.choice("type", types, "");
+    for (const auto& plugin : constraint_plugins())
+      if (plugin->type() == type) g.sections.push_back(plugin->read(c, context));
   }
-  std::vector<AgentInfo> players;
-  for (const AgentSpec& a : agents)
-    players.push_back(
-        {a.name, a.model == ModelKind::kSpacecraft, a.spacecraft.mass_kg, a.thrust_max_N});
   std::string first;  // the first game section read
   for (const auto& plugin : game_plugins()) {
     const std::string key = plugin->key();
     if (!r.has(key)) continue;
-    g.sections.push_back(plugin->read(r.map(key), players));
+    g.sections.push_back(plugin->read(r.map(key), context));
     if (first.empty())
       first = key;
     else
@@ -593,7 +593,9 @@ ConfigSpec load_config(const std::optional<std::string>& path,
             if (key == "other") {
               b.other = value;
             } else if (key.find('.') == std::string::npos) {
-              blocks.error(key, "expected PLAYER.BLOCK (e.g. jammer.sigma_BN) or other");
+              blocks.error(key,
+                           "expected PLAYER.BLOCK (an agent and a block of its state or control, "
+                           "e.g. inspector.sigma_BN) or other");
             } else {
               b.blocks[key] = value;
             }

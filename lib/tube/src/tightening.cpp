@@ -13,9 +13,4 @@ double tightened_constraint(double c, const Eigen::Ref<const Eigen::VectorXd>& g
   return c + gradient.cwiseAbs().dot(gamma) + 0.5 * hessian_bound * gamma.squaredNorm();
 }
 
-double keep_out_hessian_bound(double min_separation_m) {
-  if (!(min_separation_m > 0.0)) throw std::invalid_argument("separation bound must be positive");
-  return 2.0 / min_separation_m;
-}
-
 }  // namespace wolf

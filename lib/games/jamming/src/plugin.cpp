@@ -100,7 +100,8 @@ class JammingPlugin final : public GamePlugin {
   std::string key() const override { return "jamming"; }
 
   std::shared_ptr<const GameSection> read(MapReader r,
-                                          const std::vector<AgentInfo>& agents) const override {
+                                          const SectionContext& context) const override {
+    const std::vector<AgentInfo>& agents = context.agents;
     constexpr double deg = std::numbers::pi / 180.0;
     auto j = std::make_shared<JammingSection>();
     JammingParameters& p = j->params;
@@ -179,8 +180,8 @@ void DetectionIntensity::rate(double t, const std::vector<Eigen::VectorXd>& x,
   ydot(0) = model_->evaluate<double>(t, w_).detection_rate_per_s;
 }
 
-std::unique_ptr<GamePlugin> make_jamming_plugin() {
-  return std::make_unique<JammingPlugin>();
+void register_jamming(PluginRegistry& registry) {
+  registry.add(std::make_unique<const JammingPlugin>());
 }
 
 }  // namespace wolf

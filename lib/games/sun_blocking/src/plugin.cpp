@@ -92,7 +92,8 @@ class SunBlockingPlugin final : public GamePlugin {
   std::string key() const override { return "sun_blocking"; }
 
   std::shared_ptr<const GameSection> read(MapReader r,
-                                          const std::vector<AgentInfo>& agents) const override {
+                                          const SectionContext& context) const override {
+    const std::vector<AgentInfo>& agents = context.agents;
     constexpr double deg = std::numbers::pi / 180.0;
     auto sb = std::make_shared<SunBlockingSection>();
     SunBlockingParameters& p = sb->params;
@@ -209,8 +210,8 @@ void BatteryEnergy::on_event(int, double t) const {
   if (!*safe_mode_t_s_) *safe_mode_t_s_ = t;
 }
 
-std::unique_ptr<GamePlugin> make_sun_blocking_plugin() {
-  return std::make_unique<SunBlockingPlugin>();
+void register_sun_blocking(PluginRegistry& registry) {
+  registry.add(std::make_unique<const SunBlockingPlugin>());
 }
 
 }  // namespace wolf

@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wolf/dynamics/model.hpp"
@@ -77,6 +78,18 @@ struct Constraint {
   double integral_bound = 0.0;  // kIntegral only
   // kIntegral only: the truth state that integrates the rate (see TruthIntegral).
   std::shared_ptr<const TruthIntegral> truth_integral;
+  // What the game that adds the constraint knows of its rows' curvature, for
+  // WOLF's tightening (lib/tube) and inter-knot margin.
+  struct Curvature {
+    // |d2c/dw2| <= hessian_bound, the same for every component of w, over
+    // the region the robust planner flies; none: the config gives the bound
+    // (wolf.hessian_bounds).
+    std::optional<double> hessian_bound;
+    // Rows 1-Lipschitz in the position of one player relative to another (a
+    // distance): between knots c'' <= a_first + a_second, the two players'
+    // nominal acceleration bounds.
+    std::optional<std::pair<int, int>> relative_position_of;
+  } curvature;
 };
 
 struct Player {

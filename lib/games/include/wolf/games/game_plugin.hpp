@@ -1,17 +1,20 @@
 #pragma once
-// A game as a plug-in. Everything WOLF knows of one game sits behind this
-// interface, in the game's own folder lib/games/<game>/: its YAML section
-// under `game:`, its cost and constraint terms, its truth states, its metrics
-// (/metrics/<key>) and its fields in `wolf summarize`. The loader, the runner
-// and the summary name no game; they iterate over game_plugins()
-// (registry.hpp). docs/adding-a-game.md shows a game added this way.
+// Games and constraint types as plug-ins. Everything WOLF knows of one game
+// sits behind this interface, in the game's own folder lib/games/<game>/: its
+// YAML section under `game:`, its cost and constraint terms, its truth states,
+// its metrics (/metrics/<key>) and its fields in `wolf summarize`. A
+// constraint type (an entry of `game.constraints` with its `type`) is a
+// plug-in of the same shape without metrics. The loader, the runner and the
+// summary name no game; they iterate over the registry (registry.hpp).
+// docs/adding-a-game.md shows a game added this way.
 //
 // Three stages, one class each:
-//   GamePlugin    the game's kind: reads its section, summarises its metrics;
+//   GamePlugin,   the kind: reads its section (a game) or entry (a
+//   ConstraintPlugin  constraint type); a game also summarises its metrics;
 //   GameSection   a section as read (parameters, agents resolved to indices),
 //                 shared by every build of a run's game;
-//   GameInstance  the game built for one joint layout: terms, truth states,
-//                 metrics.
+//   GameInstance  the section built for one joint layout: terms, truth
+//                 states, metrics.
 #include <map>
 #include <memory>
 #include <optional>
@@ -28,12 +31,25 @@ namespace wolf {
 
 class GameTruthStates;
 
-// What a game's section may know of the scenario's agents while it is read.
+// What a section may know of one of the scenario's agents while it is read.
 struct AgentInfo {
   std::string name;
   bool spacecraft = false;  // state [r_DC_H, v_DC_H, sigma_BN, omega_BN_B], control [F_H, tau_B]
-  double mass_kg = 0.0;
+  double mass_kg = 0.0;     // spacecraft
   double thrust_max_N = 0.0;
+  // The position components that start its state (0: none, a linear model).
+  int position_dim = 0;
+  // The largest acceleration its controls give its position (0: unbounded).
+  double acceleration_max_m_s2 = 0.0;
+};
+
+// What a section may know of the scenario while it is read.
+struct SectionContext {
+  std::vector<AgentInfo> agents;
+  // game.continuous_time_depth_m: the depth (m) a path constraint may be
+  // entered between knots; none: game.continuous_time_eps bounds the
+  // accumulator directly.
+  std::optional<double> continuous_time_depth_m;
 };
 
 // What a game is built on.
@@ -68,12 +84,14 @@ class GameInstance {
   // built; an integral constraint carries its TruthIntegral.
   virtual void add_terms(Game& game) const = 0;
   // The coupled states flown with the truth simulation.
-  virtual std::vector<GameTruthState> truth_states() const = 0;
+  virtual std::vector<GameTruthState> truth_states() const { return {}; }
   virtual std::optional<AgentShutdown> shutdown() const { return std::nullopt; }
   // Writes the game's metrics under /metrics/<key> from the recorded truth;
   // returns the run summary's lines.
-  virtual std::string write_metrics(Hdf5Writer& h5, const TruthResult& truth,
-                                    const GameTruthStates& states) const = 0;
+  virtual std::string write_metrics(Hdf5Writer& /*h5*/, const TruthResult& /*truth*/,
+                                    const GameTruthStates& /*states*/) const {
+    return {};
+  }
 };
 
 class GameSection {
@@ -101,13 +119,24 @@ class GamePlugin {
   virtual std::string key() const = 0;
   // Reads the section; every problem is a located diagnostic of `r`.
   virtual std::shared_ptr<const GameSection> read(MapReader r,
-                                                  const std::vector<AgentInfo>& agents) const = 0;
+                                                  const SectionContext& context) const = 0;
   virtual std::vector<SummaryField> summary_fields() const = 0;
   // A run's fields from its /metrics/<key> group (present); throws RunError
   // on a damaged file.
   virtual RunFields summarize_run(const Hdf5Reader& h5) const = 0;
   // The text lines of a mode's summary (medians over runs).
   virtual std::string summary_text(const CampaignFields& fields) const = 0;
+};
+
+class ConstraintPlugin {
+ public:
+  virtual ~ConstraintPlugin() = default;
+  // Its `type` in the entries of `game.constraints`.
+  virtual std::string type() const = 0;
+  // Reads one entry (its `type` already read); every problem is a located
+  // diagnostic of `r`.
+  virtual std::shared_ptr<const GameSection> read(MapReader r,
+                                                  const SectionContext& context) const = 0;
 };
 
 // Reading helpers for the sections.

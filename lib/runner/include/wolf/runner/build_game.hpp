@@ -1,7 +1,8 @@
 #pragma once
 // Turns a validated scenario with a `game` section into a FALCON game:
 // players from the built agents (models, initial states, hard convex bounds,
-// trust-region scales), their cost terms, and the shared constraints.
+// trust-region scales) and their quadratic costs; the game sections add
+// their terms after (game_run.hpp).
 #include <functional>
 #include <vector>
 
@@ -23,7 +24,7 @@ inline constexpr double kPlannedMrpBound = 2.0;
 using PlayerAugmentation = std::function<void(std::vector<Player>& players)>;
 
 // Throws InputError when the scenario cannot be played as a game (no game
-// section, a player without cost, scripted schedules, mismatched keep-out).
+// section, a player without cost, scripted schedules).
 Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
                 const PlayerAugmentation& augment = {});
 

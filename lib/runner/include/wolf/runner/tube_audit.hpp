@@ -8,7 +8,8 @@
 //   correction  max_k |u_k - u*_k| / du_k        (the controller's correction bound)
 // A ratio above 1 means the truth left a bound the tightening relied on. The
 // plan's first sample has zero error and zero P and Gamma: its ratios are 0.
-// After an agent's safe mode (it no longer tracks) its ratios are NaN.
+// After a truth event switched an agent off (it no longer tracks) its ratios
+// are NaN.
 #include <memory>
 #include <string>
 #include <vector>

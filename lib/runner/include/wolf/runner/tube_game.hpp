@@ -36,10 +36,10 @@ PlayerAugmentation tube_augmentation(const ScenarioSpec& scenario, const BuiltSc
                                      const ConfigSpec& config, TubeGame& tubes);
 
 // Tightens every constraint of `game` (built with the augmentation), adds the
-// authority rows and the tube-control costs. H_max: computed for keep-outs
-// (keep_out_hessian_bound at half the radius, valid while each player's
-// position bound stays below a quarter of it), else wolf.hessian_bounds.NAME
-// of the config; a constraint with neither is an InputError. Keep-outs also
+// authority rows and the tube-control costs. H_max: wolf.hessian_bounds.NAME
+// of the config, else the bound the constraint's game gives
+// (Constraint::curvature); a constraint
+// with neither is an InputError. Rows 1-Lipschitz in a relative position also
 // get the margin (a_a + a_b) dt^2 / 8 that covers the nominal between knots.
 void make_robust(Game& game, const ConfigSpec& config, TubeGame& tubes);
 

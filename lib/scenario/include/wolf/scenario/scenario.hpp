@@ -54,23 +54,16 @@ struct AgentSpec {
   double accel_max_m_s2 = 0.0;  // double_integrator norm bound; 0: none
 };
 
-struct KeepOutSpec {
-  int player_a = 0, player_b = 1;  // agent indices
-  double radius_m = 0.0;
-  bool continuous_time = true;
-};
-
 // The discretised game played in --mode falcon.
 struct GameSpec {
   double dt_s = 0.0;
   double continuous_time_eps = 1e-3;
-  // The depth (m) a keep-out may be entered between knots; when given, the
-  // accumulator's eps follows from it (keep_out_accumulator_eps).
+  // The depth (m) a path constraint may be entered between knots; when
+  // given, each constraint type derives its accumulator bound from it.
   std::optional<double> continuous_time_depth_m;
   int continuous_time_substeps = 4;
-  std::vector<KeepOutSpec> keep_out;
-  // The sections of the registered games (games/registry.hpp) present, in
-  // the registry's order.
+  // The plug-ins' sections (games/registry.hpp): the `game.constraints`
+  // entries in their order, then the game's section.
   std::vector<std::shared_ptr<const GameSection>> sections;
 };
 
@@ -118,7 +111,7 @@ struct RecedingHorizonConfig {
 
 // A bound for the tightening (robust_constraints.hpp): either one H_max for
 // every component (the paper) or a diagonal bound per block of the joint
-// stage vector ("player.block", e.g. "jammer.sigma_BN") with `other` for the
+// stage vector ("player.block", e.g. "inspector.sigma_BN") with `other` for the
 // rest.
 struct HessianBoundSpec {
   std::map<std::string, double> blocks;

@@ -25,7 +25,7 @@ struct PlayerTube {
 // gradient magnitude smoothed on the fraction kappa in [0, 1] of the scale
 // h_j gamma_j by which the gradient can change across the box (kappa = 0:
 // |g|, the paper's theorem). |g| is not differentiable where a component
-// crosses zero (a detection rate at zero thrust, an antenna on boresight),
+// crosses zero (a smoothed thrust norm at zero thrust, a gain on boresight),
 // and the SCP stalls on such a kink where the row is active (measured in
 // docs/method.md; kappa = 1 over-tightens). Since S_rj <= |g_rj|
 // + kappa h_j gamma_j, the row is the theorem with at most kappa h_j
@@ -35,13 +35,14 @@ struct PlayerTube {
 // magnitudes) gives the same guarantee by the same Taylor argument,
 //   c(psi* + d) <= c + grad c' d + (1/2) d' diag(h) d,
 // and is much less conservative for constraints whose curvature sits in a
-// few components (a detection rate that is sharp in pointing, mild in thrust).
+// few components (a rate that is sharp in pointing, mild in thrust).
 // Its exact
 // Jacobian needs grad(S_r' gamma) = Hess c_r ((g_r / S_r) o gamma) (gamma
 // held), taken by a central difference of the inner Jacobian along that
 // direction; the rest is analytic.
 // The constant margin >= 0 covers what the nominal's constraint can rise
-// between the knots, where the rows are not imposed (make_robust: keep-outs).
+// between the knots, where the rows are not imposed (make_robust: rows
+// 1-Lipschitz in a relative position).
 class TightenedConstraint final : public ConstraintFunction {
  public:
   TightenedConstraint(std::shared_ptr<const ConstraintFunction> inner,

@@ -1,7 +1,7 @@
 #pragma once
 // Robust constraint tightening (the paper's theorem in "Constraint
 // Tightening"): with every agent's deviation from its nominal trajectory in
-// the box |psi~_j| <= gamma_j (gamma = Phi / alpha from the tubes) and a
+// the box |psi~_j| <= gamma_j (gamma from the tubes, tube_model.hpp) and a
 // bound H_max on the spectral norm of C's Hessian over that region,
 //   C(psi*) + |grad C(psi*)|' gamma + (H_max / 2) |gamma|^2 <= 0
 // guarantees C(psi* + psi~) <= 0 for every deviation in the box (Taylor with
@@ -14,10 +14,5 @@ namespace wolf {
 // over all agents). Throws std::invalid_argument unless H_max >= 0 and gamma >= 0.
 double tightened_constraint(double c, const Eigen::Ref<const Eigen::VectorXd>& gradient,
                             const Eigen::Ref<const Eigen::VectorXd>& gamma, double hessian_bound);
-
-// H_max of the keep-out c = r_min - |p_a - p_b| over the region where the
-// separation stays above `min_separation_m` (> 0): the Hessian of -|d| in
-// (p_a, p_b) has spectral norm 2 / |d|, at most 2 / min_separation_m.
-double keep_out_hessian_bound(double min_separation_m);
 
 }  // namespace wolf

@@ -71,8 +71,9 @@ std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, doubl
 // applied controls) as functions of (Phi, alpha) and the nominal control u*,
 // with their derivatives. The Jacobian blocks |P_*|, |A_*| are the
 // elementwise largest over a set of reference states spanning the region the
-// agent is expected to fly (spacecraft: |sigma| up to 1, body rates up to a
-// configured bound; see runner/tube_game.hpp), times `coupling_margin` >= 1.
+// agent is expected to fly (spacecraft: |sigma| up to the planning bound,
+// body rates up to a configured bound; see spacecraft_reference_states),
+// times `coupling_margin` >= 1.
 //
 // The disturbance is a fraction f of the applied control per control block b
 // (the paper's runs: 3 %): |d_b| <= f |u_b| <= f (|u*_b| + |du_b|), so in the

@@ -6,6 +6,7 @@
 
 #include "wolf/games/game_plugin.hpp"
 #include "wolf/games/jamming/model.hpp"
+#include "wolf/games/registry.hpp"
 
 namespace wolf {
 
@@ -36,6 +37,6 @@ class DetectionIntensity final : public CoupledState {
   mutable Eigen::VectorXd w_;
 };
 
-std::unique_ptr<GamePlugin> make_jamming_plugin();
+void register_jamming(PluginRegistry& registry);
 
 }  // namespace wolf

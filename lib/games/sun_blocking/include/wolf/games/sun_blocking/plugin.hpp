@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "wolf/games/game_plugin.hpp"
+#include "wolf/games/registry.hpp"
 #include "wolf/games/sun_blocking/model.hpp"
 
 namespace wolf {
@@ -53,6 +54,6 @@ class BatteryEnergy final : public CoupledState {
   mutable Eigen::VectorXd w_;
 };
 
-std::unique_ptr<GamePlugin> make_sun_blocking_plugin();
+void register_sun_blocking(PluginRegistry& registry);
 
 }  // namespace wolf

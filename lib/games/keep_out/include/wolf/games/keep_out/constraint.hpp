@@ -19,6 +19,11 @@ namespace wolf {
 // few centimetres on the crossing game (docs/method.md).
 double keep_out_accumulator_eps(double depth_m, double relative_accel_m_s2);
 
+// H_max of the keep-out c = r_min - |p_a - p_b| over the region where the
+// separation stays above `min_separation_m` (> 0): the Hessian of -|d| in
+// (p_a, p_b) has spectral norm 2 / |d|, at most 2 / min_separation_m.
+double keep_out_hessian_bound(double min_separation_m);
+
 class KeepOutConstraint final : public ConstraintFunction {
  public:
   // position_offset_*: offset of the position block inside each player's state.

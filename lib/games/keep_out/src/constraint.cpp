@@ -1,4 +1,4 @@
-#include "wolf/game/keep_out.hpp"
+#include "wolf/games/keep_out/constraint.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +9,11 @@ double keep_out_accumulator_eps(double depth_m, double relative_accel_m_s2) {
   if (!(depth_m > 0.0) || !(relative_accel_m_s2 > 0.0))
     throw std::invalid_argument("keep-out depth and relative acceleration must be positive");
   return 16.0 / 35.0 * std::sqrt(2.0 / relative_accel_m_s2) * std::pow(depth_m, 3.5);
+}
+
+double keep_out_hessian_bound(double min_separation_m) {
+  if (!(min_separation_m > 0.0)) throw std::invalid_argument("separation bound must be positive");
+  return 2.0 / min_separation_m;
 }
 
 KeepOutConstraint::KeepOutConstraint(const JointLayout& layout, int player_a, int position_offset_a,
