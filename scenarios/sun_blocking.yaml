@@ -12,7 +12,7 @@
 # with its disk facing the Sun, so the target starts fully shaded (the disk's
 # umbra is R_B / tan(rho_sun) = 645 m long).
 #
-# Reading of the paper's power law (see lib/game/sun_blocking.hpp): kappa_plus,
+# Reading of the paper's power law (see lib/games/sun_blocking/include/wolf/games/sun_blocking/model.hpp): kappa_plus,
 # kappa_minus are each wing's area-averaged occlusion in [0, 1] and A_p is ONE
 # wing's area, so full shade gives no power.
 

@@ -46,3 +46,8 @@ add_test(NAME montecarlo_slurm
 set_tests_properties(montecarlo_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 set_tests_properties(cli_exit_codes plots montecarlo_campaigns PROPERTIES LABELS integration)
 set_tests_properties(regression_golden_files montecarlo_slurm PROPERTIES LABELS slow)
+
+# The method's libraries name no game, and lib/io links no domain library.
+add_test(NAME generic_libraries_name_no_game
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_generic_libraries.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(generic_libraries_name_no_game PROPERTIES LABELS integration)
