@@ -4,4 +4,4 @@ add_library(wolf_runner src/build_agents.cpp src/build_game.cpp src/run_file.cpp
                         src/tube_game.cpp src/tube_audit.cpp src/game_run.cpp
                         src/horizon_run.cpp)
 target_include_directories(wolf_runner PUBLIC include)
-target_link_libraries(wolf_runner PUBLIC wolf_scenario wolf_games wolf_io wolf_sim wolf_dynamics wolf_falcon wolf_tube)
+target_link_libraries(wolf_runner PUBLIC wolf_scenario wolf_games wolf_mpc wolf_io wolf_sim wolf_dynamics wolf_falcon wolf_tube)

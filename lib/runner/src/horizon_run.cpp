@@ -8,8 +8,8 @@
 
 #include "wolf/core/error.hpp"
 #include "wolf/core/statistics.hpp"
-#include "wolf/dynamics/rk4.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
+#include "wolf/mpc/receding_horizon.hpp"
 #include "wolf/runner/game_run.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
@@ -19,33 +19,6 @@
 
 namespace wolf {
 namespace {
-
-// The warm start of a step: the previous plan's controls shifted by `shift`
-// knots (the last one held beyond its end), rolled out from the measured
-// states through the game's RK4 map, so that it is dynamically feasible.
-GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Game& game) {
-  GameTrajectory z;
-  const int K = game.intervals;
-  for (std::size_t i = 0; i < previous.X.size(); ++i) {
-    const Player& p = game.players[i];
-    const Eigen::MatrixXd& U = previous.U[i];
-    Eigen::MatrixXd Xs(p.model->state_dim(), K + 1), Us(U.rows(), K);
-    for (int k = 0; k < K; ++k) Us.col(k) = U.col(std::min<Eigen::Index>(k + shift, U.cols() - 1));
-    Rk4Discretization rk4(*p.model);
-    Xs.col(0) = p.x0;
-    for (int k = 0; k < K; ++k)
-      rk4.step(game.time(k), game.dt_s, Xs.col(k), Us.col(k), Xs.col(k + 1));
-    z.X.push_back(std::move(Xs));
-    z.U.push_back(std::move(Us));
-  }
-  return z;
-}
-
-// The share of a whole-game budget with `left` unspent at t0_s that a plan
-// over [t0_s, t1_s] may spend, the game ending at t_end_s.
-double paced_budget(double left, double t0_s, double t1_s, double t_end_s) {
-  return left * (t1_s - t0_s) / (t_end_s - t0_s);
-}
 
 // Appends `segment` to `all`. The sample at the junction is taken from the
 // segment (inputs are right-continuous: the new plan's value from then on).
@@ -163,17 +136,17 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const PreparedGame planning =
       robust ? prepare_game(scenario, &config, &tube_game) : PreparedGame{};
   const TubeGame* tubes = robust ? &tube_game : nullptr;
-  const PreparedGame& planner = robust ? planning : nominal;
   const BuiltScenario& built = nominal.built;
-  const Game& base = planner.game;
+  const Game& base = robust ? planning.game : nominal.game;
   const RecedingHorizonConfig& rh = config.receding_horizon;
   const int replan = whole_intervals(rh.replan_interval_s, base.dt_s,
                                      "receding_horizon.replan_interval_s", config.sources);
   const int horizon =
       whole_intervals(rh.horizon_s, base.dt_s, "receding_horizon.horizon_s", config.sources);
   const GameTruthStates truth_states(nominal.games);
-  FalconSettings settings = falcon_settings(config.falcon);
-  if (rh.w_init) settings.scvx.w_init = *rh.w_init;
+  RecedingHorizonSettings settings{replan, horizon, falcon_settings(config.falcon)};
+  if (rh.w_init) settings.falcon.scvx.w_init = *rh.w_init;
+  RecedingHorizonPlanner planner(base, settings);
 
   std::vector<Eigen::VectorXd> x_measured, coupled_values;
   for (const auto& a : built.agents) x_measured.push_back(a.x0);
@@ -185,62 +158,30 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   std::vector<StepRecord> steps;
   std::vector<IterationRecord> step_iterations;  // with receding_horizon.iteration_log
   std::vector<int> step_of_iteration;
-  GameTrajectory previous;
-  for (int k0 = 0; k0 < base.intervals; k0 += replan) {
-    const auto step_start = std::chrono::steady_clock::now();
-    Game game = base;
-    game.t0_s = base.time(k0);
-    game.intervals = std::min(horizon, base.intervals - k0);
+  for (const int k0 : planner.step_starts()) {
+    Measurement measured;
     // Every plan starts at the measured state (and, with tubes, a fresh layer
     // around it: the error is zero there) with the cutoff frequency carried on.
-    for (std::size_t i = 0; i < game.players.size(); ++i) {
+    for (std::size_t i = 0; i < built.agents.size(); ++i) {
       Eigen::VectorXd x0 = x_measured[i];
       if (tubes) {
         const Eigen::VectorXd z = tubes->initial_state(static_cast<int>(i), alpha[i]);
         x0.conservativeResize(x_measured[i].size() + z.size());
         x0.tail(z.size()) = z;
       }
-      game.players[i].x0 = x0;
+      measured.x0.push_back(std::move(x0));
+      measured.controls_off.push_back(truth_states.shutdown_time(static_cast<int>(i))
+                                          ? built.agents[i].model->control_dim()
+                                          : 0);
     }
-    // A player switched off by a truth event drifts: the others plan
-    // against that.
-    for (const AgentShutdown& off : truth_states.shutdowns()) {
-      if (!truth_states.shutdown_time(off.agent)) continue;
-      Player& p = game.players[static_cast<std::size_t>(off.agent)];
-      const int m = built.agents[static_cast<std::size_t>(off.agent)].model->control_dim();
-      p.u_lower.head(m).setZero();
-      p.u_upper.head(m).setZero();
-    }
-    // Whole-game budgets (integral constraints) are paced: a look-ahead may
-    // spend the share of what the truth has left that its length is of the
-    // game still to play. A plan that spends exactly its share leaves the
-    // next step the same rate, so the budget never runs dry while a turned-away
-    // rate below it exists; the last look-ahead may spend all that is left.
-    for (auto& c : game.constraints)
-      if (c.timing == Constraint::Timing::kIntegral) {
-        const std::optional<double> spent = truth_states.spent(c, coupled_values);
-        if (!spent) throw std::logic_error("integral constraint " + c.name + " has no truth state");
-        c.integral_bound = paced_budget(c.integral_bound - *spent, game.t0_s,
-                                        game.time(game.intervals), base.time(base.intervals));
-      }
-    game.finalize();
-    const GameTrajectory guess =
-        previous.X.empty() ? zero_control_rollout(game) : shifted_plan(previous, replan, game);
-    FalconSolver solver(game, settings);
-    const FalconResult result = solver.solve(guess);
-    // A step flies its plan when FALCON converged, or stopped at the
-    // iteration limit on an iterate that meets the dynamics and every
-    // (tightened) constraint to eps_feas. Otherwise (failed, infeasible, or an
-    // infeasible last iterate) the fallback flies: the warm start, i.e. the
-    // previous plan shifted and rolled out from the measured state (at the
-    // first step the zero-control rollout).
-    const bool plan_feasible = result.status == FalconStatus::kConverged ||
-                               (result.status == FalconStatus::kMaxIterations &&
-                                result.final_infeasibility <= settings.scvx.eps_feas);
-    const bool fallback = !plan_feasible;
-    const GameTrajectory plan = fallback ? guess : result.trajectory;
-    const double solve_time_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - step_start).count();
+    for (const Constraint& c : base.constraints)
+      measured.spent.push_back(c.timing == Constraint::Timing::kIntegral
+                                   ? truth_states.spent(c, coupled_values)
+                                   : std::nullopt);
+    const PlannedStep step = planner.plan(k0, measured);
+    const Game& game = step.game;
+    const FalconResult& result = step.result;
+    const GameTrajectory& plan = step.flown;
     double nash_gap = std::numeric_limits<double>::quiet_NaN();
     if (rh.step_certificate) {
       GameEvaluator evaluator(game);
@@ -253,11 +194,11 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
         step_iterations.push_back(it);
         step_of_iteration.push_back(static_cast<int>(steps.size()));
       }
-    steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, solve_time_s,
-                     result.status, result.final_infeasibility, fallback, nash_gap,
+    steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, step.solve_time_s,
+                     result.status, result.final_infeasibility, step.fallback, nash_gap,
                      result.message});
 
-    const int fly_intervals = std::min(replan, game.intervals);
+    const int fly_intervals = step.flown_intervals;
     const StepLaws laws = step_laws(game, plan, built, tubes);
     std::vector<std::unique_ptr<ShutdownGate>> gates;
     const TruthResult checked_segment =
@@ -281,7 +222,6 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
           segment.coupled.bottomRows(1).middleCols(column, c->layout().size()).transpose());
       column += c->layout().size();
     }
-    previous = plan;
     if (options.progress) {
       const std::vector<double> times = StepStatistics(steps).times;
       std::fprintf(stderr, "\r  t = %.0f / %.0f s, %zu steps, median step %.3f s",

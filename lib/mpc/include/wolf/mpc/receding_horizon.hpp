@@ -1,0 +1,89 @@
+#pragma once
+// The receding-horizon planner of falcon-rh and wolf. Every
+// `replan_intervals` knots the game is solved over the next
+// `horizon_intervals` knots (capped at the game's end) from the measured
+// state, its whole-game budgets paced, warm-started from the previous step's
+// flown plan; when the solve gives no plan to fly, the fallback flies.
+// Planning only: measuring and flying are the caller's.
+#include <optional>
+#include <vector>
+
+#include "wolf/falcon/falcon_solver.hpp"
+#include "wolf/game/game.hpp"
+
+namespace wolf {
+
+struct RecedingHorizonSettings {
+  int replan_intervals = 1;   // the plan is flown this many knots before the next solve
+  int horizon_intervals = 1;  // look-ahead of each solve
+  FalconSettings falcon;
+};
+
+// What the truth tells a step.
+struct Measurement {
+  // Each player's initial state of the step (with any planning states, such
+  // as WOLF's tube states, appended).
+  std::vector<Eigen::VectorXd> x0;
+  // Per constraint of the game: how much of an integral constraint the truth
+  // has spent so far (none for the other timings).
+  std::vector<std::optional<double>> spent;
+  // Per player: how many of its leading controls (its own, before any
+  // planning controls appended) a truth event has switched off; they are
+  // held at zero, the player drifts and the others plan against that.
+  std::vector<int> controls_off;
+};
+
+// The share of a whole-game budget with `left` unspent at t0_s that a plan
+// over [t0_s, t1_s] may spend, the game ending at t_end_s. A plan that
+// spends exactly its share leaves the next step the same rate, so the budget
+// never runs dry while a turned-away rate below it exists; the last
+// look-ahead may spend all that is left.
+double paced_budget(double left, double t0_s, double t1_s, double t_end_s);
+
+// The warm start of a step: the previous plan's controls shifted by `shift`
+// knots (the last one held beyond its end), rolled out from the step's
+// initial states through the game's RK4 map, so that it is dynamically
+// feasible.
+GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Game& game);
+
+// The fallback policy: a step flies its plan when FALCON converged, or
+// stopped at the iteration limit on an iterate that meets the dynamics and
+// every (tightened) constraint to eps_feas. Otherwise (failed, infeasible, or
+// an infeasible last iterate) it flies the warm start: the previous plan
+// shifted and rolled out from the measured state, at the first step the
+// zero-control rollout.
+bool plan_is_flyable(const FalconResult& result, double eps_feas);
+
+struct PlannedStep {
+  Game game;  // the step's game: start time, look-ahead, initial states, paced budgets
+  FalconResult result;
+  GameTrajectory flown;  // the plan, or the fallback
+  bool fallback = false;
+  double solve_time_s = 0.0;  // building the step's game, solving, deciding
+  int flown_intervals = 0;    // knots flown before the next step
+};
+
+class RecedingHorizonPlanner {
+ public:
+  // `base`: the whole game (its t0, intervals and integral bounds).
+  RecedingHorizonPlanner(Game base, RecedingHorizonSettings settings);
+
+  // The first knot of every step: 0, replan, 2 replan, ... before the end.
+  std::vector<int> step_starts() const;
+  // The step's game at knot k0 for the measurement; throws std::logic_error
+  // for an integral constraint without its spent amount.
+  Game step_game(int k0, const Measurement& measurement) const;
+  // Solves the step at knot k0, warm-started from the last step's flown plan,
+  // and keeps its flown plan for the next step.
+  PlannedStep plan(int k0, const Measurement& measurement);
+
+  const Game& base() const { return base_; }
+  const RecedingHorizonSettings& settings() const { return settings_; }
+
+ private:
+  Game base_;
+  RecedingHorizonSettings settings_;
+  GameTrajectory previous_;  // the last flown plan; empty before the first step
+};
+
+}  // namespace wolf
