@@ -214,5 +214,18 @@ TEST(Rk4, IsFourthOrderAccurate) {
   EXPECT_NEAR(error(20) / error(40), 16.0, 1.0);
 }
 
+// The named offsets of a spacecraft's state and control are its layouts'.
+TEST(SpacecraftLayout, NamedOffsetsAreTheLayoutsBlocks) {
+  const VectorLayout x = spacecraft_state_layout(), u = spacecraft_control_layout();
+  EXPECT_EQ(x.offset_of("r_DC_H_m"), spacecraft::kPosition);
+  EXPECT_EQ(x.offset_of("v_DC_H_m_s"), spacecraft::kVelocity);
+  EXPECT_EQ(x.offset_of("sigma_BN"), spacecraft::kAttitude);
+  EXPECT_EQ(x.offset_of("omega_BN_B_rad_s"), spacecraft::kBodyRate);
+  EXPECT_EQ(x.size(), spacecraft::kStateDim);
+  EXPECT_EQ(u.offset_of("thrust_H_N"), spacecraft::kThrust);
+  EXPECT_EQ(u.offset_of("torque_B_N_m"), spacecraft::kTorque);
+  EXPECT_EQ(u.size(), spacecraft::kControlDim);
+}
+
 }  // namespace
 }  // namespace wolf

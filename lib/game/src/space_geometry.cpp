@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "wolf/dynamics/spacecraft_model.hpp"
+
 namespace wolf {
 
 Eigen::Vector3d GroundStation::position_N(double t_s) const {
@@ -34,12 +36,21 @@ double gain_beta(double beamwidth_rad, double g_min) {
   return std::log((1.0 - g_min) / (0.5 - g_min)) / (1.0 - std::cos(beamwidth_rad / 2.0));
 }
 
-std::vector<int> positions_attitudes_thrust(int x_a, int x_b, int u) {
+SpacecraftStage::SpacecraftStage(const JointLayout& layout, int player)
+    : r(layout.x_offset(player) + spacecraft::kPosition),
+      sigma(layout.x_offset(player) + spacecraft::kAttitude),
+      thrust(layout.w_u_offset(player) + spacecraft::kThrust) {
+  if (layout.n(player) < spacecraft::kStateDim || layout.m(player) < spacecraft::kControlDim)
+    throw std::invalid_argument("a space game's players must be spacecraft");
+}
+
+std::vector<int> positions_attitudes_thrust(const SpacecraftStage& a, const SpacecraftStage& b,
+                                            const SpacecraftStage& thrusting) {
   std::vector<int> inputs;
-  for (const int x : {x_a, x_b})
-    for (const int first : {x, x + 6})  // r_DC_H, sigma_BN
+  for (const SpacecraftStage* s : {&a, &b})
+    for (const int first : {s->r, s->sigma})
       for (int k = 0; k < 3; ++k) inputs.push_back(first + k);
-  for (int k = 0; k < 3; ++k) inputs.push_back(u + k);
+  for (int k = 0; k < 3; ++k) inputs.push_back(thrusting.thrust + k);
   return inputs;
 }
 

@@ -23,7 +23,7 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
   for (const AgentSpec& a : spec.agents) {
     BuiltAgent agent;
     agent.name = a.name;
-    agent.model_kind = to_string(a.model);
+    agent.kind = a.model;
     switch (a.model) {
       case ModelKind::kSpacecraft:
         agent.model = make_spacecraft_model(*built.chief, a.spacecraft);

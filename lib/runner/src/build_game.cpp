@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "wolf/core/error.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/game/quadratic_cost.hpp"
 
 namespace wolf {
@@ -13,8 +14,11 @@ namespace {
 // Trust-region scale of the spacecraft state: the step |x - xbar|_j <= r
 // scale_j is measured in units of 10 m, 0.1 m/s, 0.1 (MRP) and 0.01 rad/s.
 Eigen::VectorXd spacecraft_state_scale() {
-  Eigen::VectorXd s(12);
-  s << 10, 10, 10, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.01, 0.01, 0.01;
+  Eigen::VectorXd s(spacecraft::kStateDim);
+  s.segment<3>(spacecraft::kPosition).setConstant(10.0);
+  s.segment<3>(spacecraft::kVelocity).setConstant(0.1);
+  s.segment<3>(spacecraft::kAttitude).setConstant(0.1);
+  s.segment<3>(spacecraft::kBodyRate).setConstant(0.01);
   return s;
 }
 
@@ -76,8 +80,9 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
     p.model = std::shared_ptr<const DynamicsModel>(built.agents[i].model.get(), [](auto*) {});
     p.x0 = a.x0;
     if (a.model == ModelKind::kSpacecraft) {
-      p.control_norm_bounds = {{0, 3, a.thrust_max_N}, {3, 3, a.torque_max_N_m}};
-      p.state_norm_bounds = {{6, 3, kPlannedMrpBound}};
+      p.control_norm_bounds = {{spacecraft::kThrust, 3, a.thrust_max_N},
+                               {spacecraft::kTorque, 3, a.torque_max_N_m}};
+      p.state_norm_bounds = {{spacecraft::kAttitude, 3, kPlannedMrpBound}};
       p.state_scale = spacecraft_state_scale();
     } else if (a.model == ModelKind::kDoubleIntegrator && a.accel_max_m_s2 > 0.0) {
       p.control_norm_bounds = {{0, a.dim, a.accel_max_m_s2}};

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "wolf/core/error.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
@@ -89,11 +90,12 @@ std::string truth_summary(const BuiltScenario& built, const TruthResult& truth) 
   for (std::size_t i = 0; i < built.agents.size(); ++i) {
     const BuiltAgent& a = built.agents[i];
     const Eigen::VectorXd x_final = truth.agents[i].x.bottomRows(1).transpose();
-    s += "  " + a.name + " (" + a.model_kind + "): ";
-    if (a.model_kind == "spacecraft") {
+    s += "  " + a.name + " (" + to_string(a.kind) + "): ";
+    if (a.kind == ModelKind::kSpacecraft) {
       s += format("final |r_DC_H| = %.3f m, |v_DC_H| = %.4f m/s, |omega_BN_B| = %.3e rad/s\n",
-                  x_final.segment<3>(0).norm(), x_final.segment<3>(3).norm(),
-                  x_final.segment<3>(9).norm());
+                  x_final.segment<3>(spacecraft::kPosition).norm(),
+                  x_final.segment<3>(spacecraft::kVelocity).norm(),
+                  x_final.segment<3>(spacecraft::kBodyRate).norm());
     } else {
       s += format("final |x| = %.6g\n", x_final.norm());
     }

@@ -170,7 +170,7 @@ void write_run_file(const std::string& path, const RunRecord& rec) {
       write_with_columns(h5, base + "/truth/x", traj.x, agent.model->state_layout());
       write_with_columns(h5, base + "/truth/u", traj.u, agent.model->control_layout());
       write_with_columns(h5, base + "/truth/d", traj.d, agent.model->control_layout());
-      h5.set_attribute(base, "model", agent.model_kind);
+      h5.set_attribute(base, "model", std::string(to_string(agent.kind)));
       if (rec.scenario->model_error) {
         const ModelErrorDraw e =
             draw_model_error(*rec.scenario->model_error, rec.seed, static_cast<int>(i));

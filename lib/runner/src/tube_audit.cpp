@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "wolf/core/statistics.hpp"
+#include "wolf/dynamics/spacecraft_model.hpp"
 
 namespace wolf {
 namespace {
@@ -163,8 +164,9 @@ std::string TubeAudit::write(Hdf5Writer& h5, const TruthResult& truth,
   // The correction bound covers body rates up to wolf.rate_bound_rad_s.
   double rate = 0.0;
   for (std::size_t i = 0; i < built_.agents.size(); ++i)
-    if (built_.agents[i].model_kind == "spacecraft")
-      rate = std::max(rate, truth.agents[i].x.rightCols(3).rowwise().norm().maxCoeff());
+    if (built_.agents[i].kind == ModelKind::kSpacecraft)
+      rate = std::max(
+          rate, truth.agents[i].x.middleCols(spacecraft::kBodyRate, 3).rowwise().norm().maxCoeff());
   h5.set_attribute("/metrics/tube", "largest_body_rate_rad_s", rate);
   h5.set_attribute("/metrics/tube", "rate_bound_rad_s", rate_bound_rad_s);
   if (rate > rate_bound_rad_s) {

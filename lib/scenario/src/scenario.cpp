@@ -125,7 +125,8 @@ Eigen::VectorXd read_blocks(MapReader r, const VectorLayout& layout) {
 // Control norms are bounded like the planner's second-order cones.
 void check_segment_bounds(MapReader& s, const AgentSpec& a, const Eigen::VectorXd& u) {
   if (a.model != ModelKind::kSpacecraft) return;
-  const double thrust = u.segment<3>(0).norm(), torque = u.segment<3>(3).norm();
+  const double thrust = u.segment<3>(spacecraft::kThrust).norm();
+  const double torque = u.segment<3>(spacecraft::kTorque).norm();
   if (thrust > a.thrust_max_N * (1.0 + 1e-12))
     s.error("thrust_H_N", "norm " + std::to_string(thrust) +
                               " N exceeds thrust_max_N = " + std::to_string(a.thrust_max_N) + " N");
@@ -185,11 +186,13 @@ AgentSpec read_agent(MapReader r, double duration_s) {
     a.thrust_max_N = r.number("thrust_max_N", positive());
     a.torque_max_N_m = r.number("torque_max_N_m", positive());
     a.x0 = read_blocks(r.map("initial_state"), spacecraft_state_layout());
-    if (a.x0.segment<3>(6).norm() > 1.0)
+    const double sigma = a.x0.segment<3>(spacecraft::kAttitude).norm();
+    const double omega = a.x0.segment<3>(spacecraft::kBodyRate).norm();
+    if (sigma > 1.0)
       r.error("initial_state", "|sigma_BN| must be <= 1 (use the shadow set -sigma/|sigma|^2)");
-    if (a.x0.segment<3>(9).norm() > kMaxBodyRate_rad_s)
+    if (omega > kMaxBodyRate_rad_s)
       r.error("initial_state", "|omega_BN_B| must be at most " + format_number(kMaxBodyRate_rad_s) +
-                                   " rad/s, got " + format_number(a.x0.segment<3>(9).norm()));
+                                   " rad/s, got " + format_number(omega));
     controls = spacecraft_control_layout();
   } else if (model == "double_integrator") {
     a.model = ModelKind::kDoubleIntegrator;
@@ -220,7 +223,7 @@ AgentSpec read_agent(MapReader r, double duration_s) {
 int state_dim(const AgentSpec& a) {
   switch (a.model) {
     case ModelKind::kSpacecraft:
-      return 12;
+      return spacecraft::kStateDim;
     case ModelKind::kDoubleIntegrator:
       return 2 * a.dim;
     case ModelKind::kLinear:
@@ -368,12 +371,14 @@ ScenarioSpec read_scenario(YamlDocument doc) {
     const bool chief_clear_of_the_earth =
         spec.chief &&
         spec.chief->semi_major_axis_m * (1.0 - spec.chief->eccentricity) > kEarthEquatorialRadius_m;
-    if (a.model == ModelKind::kSpacecraft && a.x0.size() == 12 && chief_clear_of_the_earth) {
+    if (a.model == ModelKind::kSpacecraft && a.x0.size() == spacecraft::kStateDim &&
+        chief_clear_of_the_earth) {
       // Hill frame: x along the chief's position, at r_C = p / (1 + e cos nu).
       const KeplerElements& c = *spec.chief;
       const double r_C = c.semi_major_axis_m * (1.0 - c.eccentricity * c.eccentricity) /
                          (1.0 + c.eccentricity * std::cos(c.true_anomaly_rad));
-      const Eigen::Vector3d r_DN_H = Eigen::Vector3d(r_C, 0.0, 0.0) + a.x0.head<3>();
+      const Eigen::Vector3d r_DN_H =
+          Eigen::Vector3d(r_C, 0.0, 0.0) + a.x0.segment<3>(spacecraft::kPosition);
       if (r_DN_H.norm() <= kEarthEquatorialRadius_m)
         diag.add_at(path + ".initial_state.r_DC_H_m",
                     "puts the agent " + format_number(r_DN_H.norm()) +

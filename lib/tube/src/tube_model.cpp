@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/game/smooth.hpp"
 
 namespace wolf {
@@ -22,18 +23,21 @@ constexpr double kMagnitudeSmoothing = 1e-3;
 
 SlidingPairs spacecraft_pairs(double lambda_translation, double lambda_rotation) {
   SlidingPairs p;
-  p.position = {0, 1, 2, 6, 7, 8};
-  p.velocity = {3, 4, 5, 9, 10, 11};
+  using namespace spacecraft;
+  // Translation: r with v; attitude: sigma with omega.
+  p.position = {kPosition, kPosition + 1, kPosition + 2, kAttitude, kAttitude + 1, kAttitude + 2};
+  p.velocity = {kVelocity, kVelocity + 1, kVelocity + 2, kBodyRate, kBodyRate + 1, kBodyRate + 2};
   p.lambda.resize(6);
   p.lambda << Eigen::Vector3d::Constant(lambda_translation),
       Eigen::Vector3d::Constant(lambda_rotation);
-  p.mrp_offset = 6;
+  p.mrp_offset = kAttitude;
   return p;
 }
 
 std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, double rate_bound,
                                                          double sigma_bound) {
-  std::vector<Eigen::Vector3d> sigmas = {x0.segment<3>(6)}, omegas = {x0.segment<3>(9)};
+  std::vector<Eigen::Vector3d> sigmas = {x0.segment<3>(spacecraft::kAttitude)};
+  std::vector<Eigen::Vector3d> omegas = {x0.segment<3>(spacecraft::kBodyRate)};
   for (int i = 0; i < 3; ++i)
     for (const double sign : {1.0, -1.0}) {
       sigmas.push_back(sign * sigma_bound * Eigen::Vector3d::Unit(i));
@@ -43,8 +47,8 @@ std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, doubl
   for (const auto& sigma : sigmas)
     for (const auto& omega : omegas) {
       Eigen::VectorXd x = x0;
-      x.segment<3>(6) = sigma;
-      x.segment<3>(9) = omega;
+      x.segment<3>(spacecraft::kAttitude) = sigma;
+      x.segment<3>(spacecraft::kBodyRate) = omega;
       states.push_back(x);
     }
   return states;

@@ -10,11 +10,8 @@ JammingModel::JammingModel(const JointLayout& layout, ChiefOrbit chief, GroundSt
     : chief_(std::move(chief)),
       station_(station),
       p_(params),
-      xo_T_(layout.x_offset(params.target)),
-      xo_J_(layout.x_offset(params.jammer)),
-      uo_J_(layout.w_u_offset(params.jammer)) {
-  if (layout.n(params.target) < 12 || layout.n(params.jammer) < 12)
-    throw std::invalid_argument("jamming players must be spacecraft");
+      T_(layout, params.target),
+      J_(layout, params.jammer) {
   if (!(params.detection_bound > 0.0 && params.detection_bound < 1.0))
     throw std::invalid_argument("detection probability bound must be in (0, 1)");
 }
@@ -24,7 +21,7 @@ double JammingModel::intensity_bound() const {
 }
 
 std::vector<int> JammingModel::inputs() const {
-  return positions_attitudes_thrust(xo_T_, xo_J_, uo_J_);
+  return positions_attitudes_thrust(T_, J_, J_);
 }
 
 }  // namespace wolf

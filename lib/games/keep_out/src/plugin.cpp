@@ -28,6 +28,7 @@ class KeepOutInstance final : public GameInstance {
     const KeepOutSection& k = section_;
     Constraint c;
     c.name = k.name;
+    // Both models a keep-out accepts start their state with the position.
     c.function = std::make_shared<KeepOutConstraint>(layout_, k.player_a, 0, k.player_b, 0,
                                                      k.position_dim, k.radius_m);
     c.continuous_time = k.continuous_time;

@@ -31,11 +31,8 @@ SunBlockingModel::SunBlockingModel(const JointLayout& layout, ChiefOrbit chief,
     : chief_(std::move(chief)),
       p_(params),
       quadrature_(solar_disk_quadrature(params.sun_rings)),
-      xo_B_(layout.x_offset(params.blocker)),
-      xo_T_(layout.x_offset(params.target)),
-      uo_T_(layout.w_u_offset(params.target)) {
-  if (layout.n(params.blocker) < 12 || layout.n(params.target) < 12)
-    throw std::invalid_argument("sun-blocking players must be spacecraft");
+      B_(layout, params.blocker),
+      T_(layout, params.target) {
   if (!(params.disk_radius_m > 0.0 && params.delta_R_m > 0.0 && params.delta_lambda_m > 0.0))
     throw std::invalid_argument("disk radius and smoothing widths must be positive");
   for (int iy = 0; iy < params.wing_points_y; ++iy)
@@ -59,7 +56,7 @@ std::vector<Eigen::Vector3d> SunBlockingModel::rays_H(double t) const {
 }
 
 std::vector<int> SunBlockingModel::inputs() const {
-  return positions_attitudes_thrust(xo_B_, xo_T_, uo_T_);
+  return positions_attitudes_thrust(B_, T_, T_);
 }
 
 }  // namespace wolf

@@ -21,6 +21,19 @@ struct SpacecraftParameters {
 VectorLayout spacecraft_state_layout();
 VectorLayout spacecraft_control_layout();
 
+// The blocks of those layouts by name, for code that indexes a spacecraft's
+// state or control (tests check them against the layouts' offset_of).
+namespace spacecraft {
+inline constexpr int kPosition = 0;  // r_DC_H_m
+inline constexpr int kVelocity = 3;  // v_DC_H_m_s
+inline constexpr int kAttitude = 6;  // sigma_BN
+inline constexpr int kBodyRate = 9;  // omega_BN_B_rad_s
+inline constexpr int kStateDim = 12;
+inline constexpr int kThrust = 0;  // thrust_H_N
+inline constexpr int kTorque = 3;  // torque_B_N_m
+inline constexpr int kControlDim = 6;
+}  // namespace spacecraft
+
 std::unique_ptr<StackedModel> make_spacecraft_model(const ChiefOrbit& chief,
                                                     const SpacecraftParameters& params);
 

@@ -13,6 +13,7 @@
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/mrp.hpp"
+#include "wolf/game/game.hpp"
 #include "wolf/game/smooth.hpp"
 
 namespace wolf {
@@ -44,9 +45,20 @@ Vec3<T> body_axis_H(const Eigen::Matrix3d& dcm_HN, const Vec3<T>& sigma_BN,
   return dcm_HN.cast<T>() * (dcm_NB * axis_B.cast<T>());
 }
 
-// The stage indices of two spacecraft's positions and MRPs (state offsets
-// x_a, x_b) and one's thrust (control offset u): what a space-game term reads.
-std::vector<int> positions_attitudes_thrust(int x_a, int x_b, int u);
+// Where a spacecraft player's blocks sit in the joint stage vector w.
+struct SpacecraftStage {
+  // Throws std::invalid_argument unless the player's state starts with a
+  // spacecraft's (spacecraft_model.hpp).
+  SpacecraftStage(const JointLayout& layout, int player);
+  int r;       // r_DC_H_m
+  int sigma;   // sigma_BN
+  int thrust;  // thrust_H_N
+};
+
+// The stage indices of both players' positions and attitudes and of one
+// thrust: what the space games' terms read.
+std::vector<int> positions_attitudes_thrust(const SpacecraftStage& a, const SpacecraftStage& b,
+                                            const SpacecraftStage& thrusting);
 
 // beta with g(cos(Theta / 2)) = 1/2 for the full half-power beam width Theta;
 // needs g_min < 1/2.

@@ -15,7 +15,7 @@ namespace wolf {
 
 struct BuiltAgent {
   std::string name;
-  std::string model_kind;  // "spacecraft", "double_integrator", "linear"
+  ModelKind kind = ModelKind::kSpacecraft;
   std::unique_ptr<DynamicsModel> model;
   std::unique_ptr<ControlLaw> schedule;  // the scripted open-loop controls
   Eigen::VectorXd x0;

@@ -54,9 +54,9 @@ class JammingModel {
   Quantities<T> evaluate(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w) const {
     using std::sqrt;
     const ChiefState c = chief_.at(t);
-    const Vec3<T> r_T = w.template segment<3>(xo_T_), r_J = w.template segment<3>(xo_J_);
-    const Vec3<T> sigma_T = w.template segment<3>(xo_T_ + 6);
-    const Vec3<T> sigma_J = w.template segment<3>(xo_J_ + 6);
+    const Vec3<T> r_T = w.template segment<3>(T_.r), r_J = w.template segment<3>(J_.r);
+    const Vec3<T> sigma_T = w.template segment<3>(T_.sigma);
+    const Vec3<T> sigma_J = w.template segment<3>(J_.sigma);
     const Eigen::Vector3d r_G_H = c.dcm_HN * (station_.position_N(t) - c.r_CN_N);
     const Vec3<T> to_G = r_G_H.cast<T>() - r_T;
     const Vec3<T> l_TG = to_G / to_G.norm();
@@ -81,7 +81,7 @@ class JammingModel {
     const T g_JT = antenna_gain(q.c_JT, p_.g_min, p_.jammer_beta);
     q.sinr =
         p_.sigma_r * g_Tg / (1.0 + p_.sigma_r * (p_.d_eq_m * p_.d_eq_m / d_eps2) * g_JT * g_TJ);
-    const Vec3<T> accel = w.template segment<3>(uo_J_) / p_.jammer_mass_kg;
+    const Vec3<T> accel = w.template segment<3>(J_.thrust) / p_.jammer_mass_kg;
     q.detection_rate_per_s =
         p_.rf_rate_at_ref_per_s * p_.rf_ref_range_m * p_.rf_ref_range_m * g_JT / d_eps2 +
         p_.thruster_rate_per_m_s2_s * smooth_norm(accel, p_.eps_accel_m_s2);
@@ -99,7 +99,7 @@ class JammingModel {
   ChiefOrbit chief_;
   GroundStation station_;
   JammingParameters p_;
-  int xo_T_, xo_J_, uo_J_;
+  SpacecraftStage T_, J_;  // the target and the jammer in w
 };
 
 // SINR as a stage function (the target pays -weight SINR, the jammer +weight SINR).

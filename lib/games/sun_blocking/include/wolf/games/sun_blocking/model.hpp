@@ -95,11 +95,11 @@ class SunBlockingModel {
     const ChiefState c = chief_.at(t);
     const std::vector<Eigen::Vector3d> rays = rays_H(t);
     const Eigen::Vector3d s_H = c.dcm_HN * p_.sun_N;
-    const Vec3<T> r_B = w.template segment<3>(xo_B_), r_T = w.template segment<3>(xo_T_);
+    const Vec3<T> r_B = w.template segment<3>(B_.r), r_T = w.template segment<3>(T_.r);
     const Vec3<T> n_B =
-        body_axis_H<T>(c.dcm_HN, Vec3<T>(w.template segment<3>(xo_B_ + 6)), p_.disk_normal_B);
+        body_axis_H<T>(c.dcm_HN, Vec3<T>(w.template segment<3>(B_.sigma)), p_.disk_normal_B);
     const Eigen::Matrix<T, 3, 3> dcm_HB =
-        c.dcm_HN.cast<T>() * mrp::dcm_BN<T>(Vec3<T>(w.template segment<3>(xo_T_ + 6))).transpose();
+        c.dcm_HN.cast<T>() * mrp::dcm_BN<T>(Vec3<T>(w.template segment<3>(T_.sigma))).transpose();
     Quantities<T> q;
     q.kappa_plus = T(0.0);
     q.kappa_minus = T(0.0);
@@ -115,7 +115,7 @@ class SunBlockingModel {
     q.panel_gain = smooth_positive<T>(n_arr.dot(s_H.cast<T>()), p_.eps_cos);
     q.p_gen_W = p_.efficiency * p_.irradiance_W_m2 * q.panel_gain * wing_area() *
                 (2.0 - q.kappa_plus - q.kappa_minus);
-    const Vec3<T> thrust = w.template segment<3>(uo_T_);
+    const Vec3<T> thrust = w.template segment<3>(T_.thrust);
     const T thrust_N =
         thrust_norm == ThrustNorm::kExact ? thrust.norm() : smooth_norm(thrust, p_.eps_thrust_N);
     const T p_thr = p_.thrust_power_max_W * thrust_N / p_.target_thrust_max_N;
@@ -134,7 +134,7 @@ class SunBlockingModel {
   SunBlockingParameters p_;
   SunQuadrature quadrature_;
   std::vector<Eigen::Vector2d> wing_points_;  // (y, z) of the plus wing's midpoints
-  int xo_B_, xo_T_, uo_T_;
+  SpacecraftStage B_, T_;                     // the blocker and the target in w
 };
 
 // Net power of the target as a stage function (target pays -weight P_net,
