@@ -13,6 +13,7 @@
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
 #include "wolf/runner/game_run.hpp"
+#include "wolf/runner/output_schema.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/runner/summarize.hpp"
 #include "wolf/scenario/scenario.hpp"
@@ -141,6 +142,9 @@ int main(int argc, char** argv) {
       ->required();
   summarize->add_flag("--json", json, "Machine-readable output");
 
+  CLI::App* schema = app.add_subcommand(
+      "schema", "Print the result files' format (every dataset, shape, unit) as Markdown");
+
   wolf::install_interrupt_cleanup();
   try {
     app.parse(argc, argv);
@@ -156,6 +160,10 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (schema->parsed()) {
+      std::cout << wolf::output_format_document();
+      return 0;
+    }
     if (summarize->parsed()) {
       const auto summaries = wolf::summarize_runs(summarize_inputs);
       std::cout << (json ? wolf::format_summary_json(summaries)

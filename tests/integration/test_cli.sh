@@ -36,6 +36,15 @@ demo=$project/scenarios/formation_demo.yaml
 
 expect_status 0 "--version" "$wolf" --version
 expect_in "$work/stdout" "wolf " "--version output"
+# docs/output-format.md is the schema the writer checks every dataset against.
+expect_status 0 "schema" "$wolf" schema
+if diff -u "$project/docs/output-format.md" "$work/stdout" >"$work/diff"; then
+  echo "ok: docs/output-format.md is wolf schema's output"
+else
+  echo "FAIL: docs/output-format.md differs from wolf schema (regenerate it):"
+  head -20 "$work/diff"
+  failures=$((failures + 1))
+fi
 
 expect_status 0 "validate the default scenario" "$wolf" validate "$demo" --config "$project/configs/default.yaml"
 

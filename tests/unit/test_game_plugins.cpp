@@ -120,6 +120,9 @@ class RendezvousPlugin final : public GamePlugin {
     r.finish();
     return s;
   }
+  std::vector<OutputDataset> outputs() const override {
+    return {{"/metrics/rendezvous/fuel", "K", "m2/s3", "the chaser's fuel, integrated"}};
+  }
   std::vector<SummaryField> summary_fields() const override { return {{"final_fuel"}}; }
   RunFields summarize_run(const Hdf5Reader& h5) const override {
     const Eigen::VectorXd fuel = read_series(h5, "/metrics/rendezvous/fuel");

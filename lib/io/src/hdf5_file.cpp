@@ -155,11 +155,13 @@ void Hdf5Writer::write_matrix(const std::string& path, const Eigen::MatrixXd& m)
   const RowMajor row_major = m;
   const hsize_t dims[2] = {static_cast<hsize_t>(m.rows()), static_cast<hsize_t>(m.cols())};
   write_dataset(file_, path, row_major.data(), 2, dims);
+  datasets_.push_back(path);
 }
 
 void Hdf5Writer::write_vector(const std::string& path, const Eigen::VectorXd& v) {
   const hsize_t dims[1] = {static_cast<hsize_t>(v.size())};
   write_dataset(file_, path, v.data(), 1, dims);
+  datasets_.push_back(path);
 }
 
 void Hdf5Writer::create_group(const std::string& path) {

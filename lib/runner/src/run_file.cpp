@@ -1,9 +1,11 @@
 #include "wolf/runner/run_file.hpp"
 
 #include <array>
+#include <stdexcept>
 
 #include "wolf/core/version.hpp"
 #include "wolf/io/hdf5_file.hpp"
+#include "wolf/runner/output_schema.hpp"
 
 namespace wolf {
 namespace {
@@ -187,6 +189,11 @@ void write_run_file(const std::string& path, const RunRecord& rec) {
     h5.set_attribute("/run", "integrator_steps", static_cast<std::int64_t>(truth.steps));
     h5.set_attribute("/run", "state_events", static_cast<std::int64_t>(truth.events));
     h5.set_attribute("/run", "wall_time_s", rec.wall_time_s);
+    // A file in the documented format only.
+    const std::vector<std::string> undeclared = undeclared_datasets(output_schema(), h5.datasets());
+    if (!undeclared.empty())
+      throw std::logic_error("dataset " + undeclared.front() +
+                             " is not in the output schema (runner/output_schema.hpp)");
     h5.set_attribute("/", "complete", static_cast<std::int64_t>(1));
     h5.close();
   }

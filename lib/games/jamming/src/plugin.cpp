@@ -143,6 +143,22 @@ class JammingPlugin final : public GamePlugin {
     return j;
   }
 
+  std::vector<OutputDataset> outputs() const override {
+    const std::string g = std::string(kGroup) + "/";
+    return {{g + "t_s", "K", "s", "sample times; group attribute `p_bar` (the detection bound)"},
+            {g + "sinr", "K", "1", "SINR at the target (linear)"},
+            {g + "sinr_dB", "K", "dB", "the same in decibels"},
+            {g + "lambda_detection", "K", "1",
+             "the jammer's detection intensity, integrated by the truth (CVODE); the detection "
+             "budget's accounting reads it"},
+            {g + "p_det", "K", "1", "detection probability 1 - exp(-lambda_detection)"},
+            {g + "c_Tg", "K", "1", "cosine between the target's boresight and the station"},
+            {g + "c_JT", "K", "1", "cosine between the jammer's boresight and the target"},
+            {g + "c_TJ", "K", "1", "cosine between the target's boresight and the jammer"},
+            {g + "ground_pointing_departure_deg", "K", "deg", "arccos(c_Tg)"},
+            {g + "range_m", "K", "m", "target-jammer distance"}};
+  }
+
   std::vector<SummaryField> summary_fields() const override {
     return {{"sinr_min_dB"}, {"sinr_mean_dB"}, {"final_p_det"}};
   }

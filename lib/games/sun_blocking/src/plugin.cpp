@@ -136,6 +136,20 @@ class SunBlockingPlugin final : public GamePlugin {
     return sb;
   }
 
+  std::vector<OutputDataset> outputs() const override {
+    const std::string g = std::string(kGroup) + "/";
+    return {{g + "t_s", "K", "s",
+             "sample times; group attributes `safe_mode_time_s` (NaN when none) and "
+             "`safe_mode_soc`"},
+            {g + "kappa_plus", "K", "1", "occultation of the plus wing (area average)"},
+            {g + "kappa_minus", "K", "1", "occultation of the minus wing"},
+            {g + "panel_gain", "K", "1", "smooth positive part of the array's Sun cosine"},
+            {g + "p_gen_W", "K", "W", "generated power"},
+            {g + "p_net_W", "K", "W", "net power: generated minus bus and thrust power (|F|)"},
+            {g + "battery_energy_J", "K", "J", "the target's battery, integrated by the truth"},
+            {g + "state_of_charge", "K", "1", "battery energy over capacity"}};
+  }
+
   std::vector<SummaryField> summary_fields() const override {
     return {{"safe_mode_runs", SummaryField::Kind::kCount},
             {"safe_mode_time_s"},

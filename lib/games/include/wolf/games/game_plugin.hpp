@@ -24,6 +24,7 @@
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/game/game.hpp"
 #include "wolf/io/hdf5_file.hpp"
+#include "wolf/io/output_schema.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/sim/truth_simulator.hpp"
 
@@ -120,6 +121,9 @@ class GamePlugin {
   // Reads the section; every problem is a located diagnostic of `r`.
   virtual std::shared_ptr<const GameSection> read(MapReader r,
                                                   const SectionContext& context) const = 0;
+  // The datasets write_metrics writes under /metrics/<key> (the result
+  // file's format, docs/output-format.md).
+  virtual std::vector<OutputDataset> outputs() const = 0;
   virtual std::vector<SummaryField> summary_fields() const = 0;
   // A run's fields from its /metrics/<key> group (present); throws RunError
   // on a damaged file.

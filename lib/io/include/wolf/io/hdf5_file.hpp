@@ -29,10 +29,13 @@ class Hdf5Writer {
   void set_attribute(const std::string& object, const std::string& name,
                      const std::vector<std::string>& values);
   void close();
+  // The datasets written so far, in order.
+  const std::vector<std::string>& datasets() const { return datasets_; }
 
  private:
   std::int64_t file_ = -1;
   std::string path_;
+  std::vector<std::string> datasets_;
 };
 
 class Hdf5Reader {
