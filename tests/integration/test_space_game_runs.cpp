@@ -97,8 +97,11 @@ TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
   const Eigen::VectorXd rows = h5.read_matrix("/solver/private_multipliers").col(0);
   ASSERT_EQ(rows.size(), 1);
   EXPECT_GT(rows(0), 0.0);
-  const double p_bar =
-      dynamic_cast<const JammingSection&>(*scenario.game->sections.at(0)).params.detection_bound;
+  double p_bar = NAN;  // the jamming section's, after the keep-out's
+  for (const auto& section : scenario.game->sections)
+    if (const auto* jamming = dynamic_cast<const JammingSection*>(section.get()))
+      p_bar = jamming->params.detection_bound;
+  ASSERT_TRUE(std::isfinite(p_bar));
   const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
   EXPECT_NEAR(p_det, p_bar, 0.02) << report.summary;
   // The truth accounting reads the budget off the integrated intensity (not
