@@ -82,7 +82,7 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
     if (a.model == ModelKind::kSpacecraft) {
       p.control_norm_bounds = {{spacecraft::kThrust, 3, a.thrust_max_N},
                                {spacecraft::kTorque, 3, a.torque_max_N_m}};
-      p.state_norm_bounds = {{spacecraft::kAttitude, 3, kPlannedMrpBound}};
+      p.state_norm_bounds = {{spacecraft::kAttitude, 3, spacecraft::kPlannedMrpBound}};
       p.state_scale = spacecraft_state_scale();
     } else if (a.model == ModelKind::kDoubleIntegrator && a.accel_max_m_s2 > 0.0) {
       p.control_norm_bounds = {{0, a.dim, a.accel_max_m_s2}};

@@ -12,9 +12,10 @@ namespace wolf {
 PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config, TubeGame* tubes) {
   PreparedGame p;
   p.built = build_scenario(scenario);
-  p.game = build_game(
-      scenario, p.built,
-      tubes ? tube_augmentation(scenario, p.built, *config, *tubes) : PlayerAugmentation{});
+  const TubeInputs tracked = tubes ? tube_inputs(scenario, p.built, *config) : TubeInputs{};
+  p.game =
+      build_game(scenario, p.built,
+                 tubes ? tube_augmentation(tracked, config->wolf, *tubes) : PlayerAugmentation{});
   // A plan converged to eps_feas keeps every row as written.
   if (config) p.game.constraint_backoff = config->falcon.scvx.eps_feas;
   if (scenario.game && !scenario.game->sections.empty()) {
@@ -32,7 +33,7 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
     }
   }
   p.game.finalize();
-  if (tubes) make_robust(p.game, *config, *tubes);
+  if (tubes) make_robust(p.game, config->wolf, config->sources, *tubes);
   return p;
 }
 

@@ -32,6 +32,11 @@ inline constexpr int kStateDim = 12;
 inline constexpr int kThrust = 0;  // thrust_H_N
 inline constexpr int kTorque = 3;  // torque_B_N_m
 inline constexpr int kControlDim = 6;
+// |sigma_BN| <= kPlannedMrpBound while planning (rotations up to 253 deg from
+// N): planning does not switch MRP sets, and a plan held at |sigma| <= 1
+// cannot carry a spinning body through 180 deg (its steps turn infeasible)
+// while the truth switches there; the singularity is at 360 deg.
+inline constexpr double kPlannedMrpBound = 2.0;
 }  // namespace spacecraft
 
 std::unique_ptr<StackedModel> make_spacecraft_model(const ChiefOrbit& chief,

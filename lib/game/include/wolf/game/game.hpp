@@ -10,6 +10,7 @@
 // where w_k = [x_k; u_k] stacks every player's state and then every player's
 // control at knot k, in player order (the joint stage vector).
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -160,6 +161,11 @@ struct GameTrajectory {
   // Joint stage vector at knot k (controls are zero at k = K).
   void stage_vector(const JointLayout& layout, int k, VecOut w) const;
 };
+
+// Applied to the players before a game's joint layout is built: WOLF appends
+// the tube states and controls to every player (tube/robust_game.hpp); terms
+// keep reading each player's own states, which come first.
+using PlayerAugmentation = std::function<void(std::vector<Player>& players)>;
 
 // Rolls out every player from x0 under zero controls (a dynamically feasible start).
 GameTrajectory zero_control_rollout(const Game& game);
