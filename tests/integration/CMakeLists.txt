@@ -51,3 +51,5 @@ set_tests_properties(regression_golden_files montecarlo_slurm PROPERTIES LABELS 
 add_test(NAME generic_libraries_name_no_game
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_generic_libraries.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(generic_libraries_name_no_game PROPERTIES LABELS integration)
+# The sweep walks the shipped files' key paths itself.
+target_link_libraries(test_hostile_inputs PRIVATE yaml-cpp)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The method's libraries know no game: no game's name or vocabulary (its
 # folder under lib/games, its players' roles, its constraints and truth
-# states) in lib/runner, lib/scenario, lib/falcon, lib/tube or lib/io, and
-# lib/io (the file formats) links no domain library.
+# states) in lib/runner, lib/scenario, lib/falcon, lib/tube or lib/io;
+# lib/io (the file formats) links no domain library, and yaml-cpp is included
+# by lib/io's sources alone.
 #
 #   test_generic_libraries.sh PROJECT_DIR
 set -euo pipefail
@@ -37,5 +38,11 @@ if grep -rn '#include "wolf/' lib/io | grep -v '"wolf/\(io\|core\)/'; then
   failures=$((failures + 1))
 fi
 
-[[ $failures -eq 0 ]] && echo "ok: the generic libraries name no game; lib/io links no domain library"
+# yaml-cpp stays inside lib/io's sources.
+if grep -rln "#include <yaml-cpp" lib apps --include=*.hpp --include=*.cpp | grep -v "^lib/io/src/"; then
+  echo "FAIL: yaml-cpp included outside lib/io/src (above)"
+  failures=$((failures + 1))
+fi
+
+[[ $failures -eq 0 ]] && echo "ok: the generic libraries name no game; lib/io links no domain library; yaml-cpp stays in lib/io"
 exit $((failures > 0))

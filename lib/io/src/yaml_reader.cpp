@@ -1,6 +1,7 @@
 #include "wolf/io/yaml_reader.hpp"
 
 #include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -123,6 +124,16 @@ std::optional<YAML::Mark> second_document_start(const std::string& text) {
 
 }  // namespace
 
+YamlNode::YamlNode(const YAML::Node& node) : node_(std::make_shared<const YAML::Node>(node)) {}
+
+bool YamlNode::is_scalar() const {
+  return node_->IsScalar();
+}
+
+std::string YamlNode::scalar() const {
+  return node_->IsScalar() ? node_->Scalar() : std::string();
+}
+
 Override parse_override(const std::string& argument, int index) {
   const std::string origin = "--set[" + std::to_string(index) + "]";
   const auto eq = argument.find('=');
@@ -163,12 +174,12 @@ YamlDocument YamlDocument::load_string(const std::string& text, const std::strin
           {{name, second->line + 1, second->column + 1, "",
             second->pos == 0 ? "YAML syntax error: no document can start here"
                              : "a second YAML document: a file holds one scenario or config"}});
-    doc.root_ = YAML::Load(text);
+    doc.root_ = std::make_shared<YAML::Node>(YAML::Load(text));
   } catch (const YAML::ParserException& e) {
     throw InputError(
         {{name, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
   }
-  if (doc.root_.IsNull()) doc.root_ = YAML::Node(YAML::NodeType::Map);
+  if (doc.root_->IsNull()) doc.root_ = std::make_shared<YAML::Node>(YAML::NodeType::Map);
   for (const auto& o : overrides) doc.apply(o);
   doc.check_structure();
   return doc;
@@ -197,7 +208,7 @@ void YamlDocument::check_structure() const {
       }
     }
   };
-  visit(root_, "");
+  visit(*root_, "");
   if (!errors.empty()) throw InputError(std::move(errors));
 }
 
@@ -206,7 +217,7 @@ YamlDocument YamlDocument::defaults(const std::string& name,
   YamlDocument doc;
   doc.file_ = name;
   doc.built_in_ = true;
-  doc.root_ = YAML::Node(YAML::NodeType::Map);
+  doc.root_ = std::make_shared<YAML::Node>(YAML::NodeType::Map);
   for (const auto& o : overrides) doc.apply(o);
   doc.check_structure();
   return doc;
@@ -229,7 +240,7 @@ void YamlDocument::apply(const Override& o) {
                        "YAML syntax error in value: " + e.msg}});
   }
   YAML::Node current;
-  current.reset(root_);
+  current.reset(*root_);
   std::string canonical;
   for (std::size_t k = 0; k < tokens.size(); ++k) {
     const std::string& token = tokens[k];
@@ -270,6 +281,18 @@ void YamlDocument::apply(const Override& o) {
   overrides_.push_back({canonical, o});
 }
 
+Diagnostic YamlDocument::locate(const YamlNode& node, const std::string& key_path,
+                                const std::string& message) const {
+  return locate(node.node(), key_path, message);
+}
+
+void YamlDocument::ensure_mappings(const std::vector<std::string>& keys) {
+  YAML::Node& root = *root_;
+  if (!root.IsMap()) return;
+  for (const auto& key : keys)
+    if (!root[key] || root[key].IsNull()) root[key] = YAML::Node(YAML::NodeType::Map);
+}
+
 Diagnostic YamlDocument::locate(const YAML::Node& node, const std::string& key_path,
                                 const std::string& message) const {
   const YAML::Mark mark = node.IsDefined() ? node.Mark() : YAML::Mark::null_mark();
@@ -286,8 +309,13 @@ Diagnostic YamlDocument::locate(const YAML::Node& node, const std::string& key_p
 
 std::string YamlDocument::emit() const {
   YAML::Emitter out;
-  out << root_;
+  out << *root_;
   return std::string(out.c_str()) + "\n";
+}
+
+void Diagnostics::add(const YamlNode& node, const std::string& key_path,
+                      const std::string& message) {
+  add(node.node(), key_path, message);
 }
 
 void Diagnostics::add(const YAML::Node& node, const std::string& key_path,
@@ -297,6 +325,10 @@ void Diagnostics::add(const YAML::Node& node, const std::string& key_path,
 
 void Diagnostics::add_at(const std::string& key_path, const std::string& message) {
   list_.push_back(sources_.at(key_path, message));
+}
+
+void Diagnostics::record(const YamlNode& node, const std::string& key_path) {
+  record(node.node(), key_path);
 }
 
 void Diagnostics::record(const YAML::Node& node, const std::string& key_path) {
@@ -346,36 +378,34 @@ NumberCheck in_open(double lo, double hi) {
   };
 }
 
-std::optional<double> read_number(const YAML::Node& value, const std::string& path,
-                                  Diagnostics& diag) {
-  if (!value.IsScalar()) {
-    diag.add(value, path, "expected a number, got " + describe(value));
-    return std::nullopt;
-  }
-  double v = 0.0;
-  if (!YAML::convert<double>::decode(value, v)) {
-    diag.add(value, path, "expected a number, got " + describe(value));
-    return std::nullopt;
-  }
-  if (!std::isfinite(v)) {
-    diag.add(value, path, "must be finite, got " + describe(value));
-    return std::nullopt;
-  }
-  return v;
-}
+MapReader::MapReader(const YamlNode& node, std::string path, Diagnostics& diag, bool optional)
+    : MapReader(node.node(), std::move(path), diag, optional) {}
 
-MapReader::MapReader(YAML::Node node, std::string path, Diagnostics& diag, bool optional)
-    : path_(std::move(path)), diag_(diag) {
-  node_.reset(node);
-  if ((!node_.IsDefined() || node_.IsNull()) && optional) {
+MapReader::MapReader(const YAML::Node& node, std::string path, Diagnostics& diag, bool optional)
+    : node_(std::make_shared<YAML::Node>(node)), path_(std::move(path)), diag_(diag) {
+  if ((!(*node_).IsDefined() || (*node_).IsNull()) && optional) {
     valid_ = false;
     return;
   }
-  if (!node_.IsMap()) {
-    diag_.add(node_, path_, "expected a mapping, got " + describe(node_));
+  if (!(*node_).IsMap()) {
+    diag_.add((*node_), path_, "expected a mapping, got " + describe((*node_)));
     valid_ = false;
   }
-  if (path_.empty()) diag_.record(node_, path_);
+  if (path_.empty()) diag_.record((*node_), path_);
+}
+
+std::vector<std::string> MapReader::keys() const {
+  std::vector<std::string> out;
+  if (!valid_) return out;
+  for (const auto& kv : *node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
+bool MapReader::is_mapping(const std::string& key) const {
+  if (!valid_) return false;
+  const YAML::Node& n = *node_;
+  const YAML::Node value = n[key];
+  return value && value.IsMap();
 }
 
 std::string MapReader::child_path(const std::string& key) const {
@@ -384,38 +414,51 @@ std::string MapReader::child_path(const std::string& key) const {
 
 bool MapReader::has(const std::string& key) const {
   if (!valid_) return false;
-  const YAML::Node& n = node_;
+  const YAML::Node& n = *node_;
   return static_cast<bool>(n[key]);
 }
 
 YAML::Node MapReader::get(const std::string& key) {
   known_.insert(key);
   if (!valid_) return YAML::Node(YAML::NodeType::Undefined);
-  const YAML::Node& n = node_;
+  const YAML::Node& n = *node_;
   YAML::Node value = n[key];
   // A default written into the tree has no mark: it is located at its mapping.
-  diag_.record(value && !value.Mark().is_null() ? value : node_, child_path(key));
+  diag_.record(value && !value.Mark().is_null() ? value : (*node_), child_path(key));
   return value;
 }
 
 void MapReader::error(const std::string& key, const std::string& message) {
   const YAML::Node value = get(key);
-  diag_.add(value.IsDefined() ? value : node_, child_path(key), message);
+  diag_.add(value.IsDefined() ? value : (*node_), child_path(key), message);
 }
 
 void MapReader::error_here(const std::string& message) {
-  diag_.add(node_, path_, message);
+  diag_.add((*node_), path_, message);
 }
 
 std::optional<double> MapReader::to_number(const YAML::Node& value, const std::string& path) {
-  return read_number(value, path, diag_);
+  if (!value.IsScalar()) {
+    diag_.add(value, path, "expected a number, got " + describe(value));
+    return std::nullopt;
+  }
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(value, v)) {
+    diag_.add(value, path, "expected a number, got " + describe(value));
+    return std::nullopt;
+  }
+  if (!std::isfinite(v)) {
+    diag_.add(value, path, "must be finite, got " + describe(value));
+    return std::nullopt;
+  }
+  return v;
 }
 
 double MapReader::number(const std::string& key, const NumberCheck& check) {
   const YAML::Node value = get(key);
   if (!valid_) return 0.0;
   if (!value) {
-    diag_.add(node_, child_path(key), "missing required key");
+    diag_.add((*node_), child_path(key), "missing required key");
     return 0.0;
   }
   const auto v = to_number(value, child_path(key));
@@ -431,7 +474,7 @@ bool MapReader::take_default(const std::string& key, const YAML::Node& default_v
   known_.insert(key);
   if (!valid_) return true;
   if (has(key)) return false;
-  node_[key] = default_value;
+  (*node_)[key] = default_value;
   return true;
 }
 
@@ -444,7 +487,7 @@ long MapReader::integer(const std::string& key, long lo, long hi) {
   const YAML::Node value = get(key);
   if (!valid_) return lo;
   if (!value) {
-    diag_.add(node_, child_path(key), "missing required key");
+    diag_.add((*node_), child_path(key), "missing required key");
     return lo;
   }
   long v = 0;
@@ -471,7 +514,7 @@ std::string MapReader::string(const std::string& key) {
   const YAML::Node value = get(key);
   if (!valid_) return {};
   if (!value) {
-    diag_.add(node_, child_path(key), "missing required key");
+    diag_.add((*node_), child_path(key), "missing required key");
     return {};
   }
   if (!value.IsScalar()) {
@@ -486,10 +529,10 @@ std::string MapReader::choice(const std::string& key, const std::vector<std::str
   if (valid_ && !has(key)) {
     known_.insert(key);
     if (default_value.empty()) {
-      diag_.add(node_, child_path(key), "missing required key");
+      diag_.add((*node_), child_path(key), "missing required key");
       return {};
     }
-    node_[key] = default_value;
+    (*node_)[key] = default_value;
     return default_value;
   }
   const std::string v = string(key);
@@ -507,7 +550,7 @@ Eigen::VectorXd MapReader::vector(const std::string& key, int size, const Number
   const Eigen::VectorXd fallback = Eigen::VectorXd::Zero(std::max(size, 0));
   if (!valid_) return fallback;
   if (!value) {
-    diag_.add(node_, child_path(key), "missing required key");
+    diag_.add((*node_), child_path(key), "missing required key");
     return fallback;
   }
   if (!value.IsSequence()) {
@@ -546,7 +589,7 @@ Eigen::MatrixXd MapReader::matrix(const std::string& key, int rows, int cols) {
   const Eigen::MatrixXd fallback = Eigen::MatrixXd::Zero(std::max(rows, 0), std::max(cols, 0));
   if (!valid_) return fallback;
   if (!value) {
-    diag_.add(node_, child_path(key), "missing required key");
+    diag_.add((*node_), child_path(key), "missing required key");
     return fallback;
   }
   if (!value.IsSequence() || value.size() == 0) {
@@ -595,7 +638,7 @@ bool MapReader::boolean(const std::string& key, bool default_value) {
 
 MapReader MapReader::map(const std::string& key, bool optional) {
   const YAML::Node value = get(key);
-  if (valid_ && !value && !optional) diag_.add(node_, child_path(key), "missing required key");
+  if (valid_ && !value && !optional) diag_.add((*node_), child_path(key), "missing required key");
   // A key written with nothing after it is an empty mapping by mistake, not
   // a mapping of defaults ({} says that): its required keys would go unread.
   if (valid_ && value && value.IsNull())
@@ -606,13 +649,13 @@ MapReader MapReader::map(const std::string& key, bool optional) {
                    /*optional=*/true);
 }
 
-std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::string& key,
-                                                                    bool optional) {
+std::vector<std::pair<YamlNode, std::string>> MapReader::sequence(const std::string& key,
+                                                                  bool optional) {
   const YAML::Node value = get(key);
-  std::vector<std::pair<YAML::Node, std::string>> elements;
+  std::vector<std::pair<YamlNode, std::string>> elements;
   if (!valid_) return elements;
   if (!value || value.IsNull()) {
-    if (!optional) diag_.add(node_, child_path(key), "missing required key");
+    if (!optional) diag_.add((*node_), child_path(key), "missing required key");
     return elements;
   }
   if (!value.IsSequence()) {
@@ -620,7 +663,7 @@ std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::s
     return elements;
   }
   for (std::size_t i = 0; i < value.size(); ++i) {
-    elements.emplace_back(value[i], child_path(key) + "[" + std::to_string(i) + "]");
+    elements.emplace_back(YamlNode(value[i]), child_path(key) + "[" + std::to_string(i) + "]");
     diag_.record(value[i], elements.back().second);
   }
   return elements;
@@ -629,7 +672,7 @@ std::vector<std::pair<YAML::Node, std::string>> MapReader::sequence(const std::s
 void MapReader::finish() {
   if (!valid_) return;
   std::set<std::string> seen;
-  for (const auto& kv : node_) {
+  for (const auto& kv : (*node_)) {
     const std::string key = kv.first.Scalar();
     if (!seen.insert(key).second) {
       diag_.add(kv.first, child_path(key), "duplicate key");

@@ -452,11 +452,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   YamlDocument doc = path ? YamlDocument::load_file(*path, selected)
                           : YamlDocument::defaults("built-in config (no --config)", selected);
   // Absent sections are created so that their defaults appear in the effective file.
-  if (doc.root().IsMap()) {
-    for (const auto& section : config_sections())
-      if (!doc.root()[section] || doc.root()[section].IsNull())
-        doc.root()[section] = YAML::Node(YAML::NodeType::Map);
-  }
+  doc.ensure_mappings(config_sections());
   Diagnostics diag(doc);
   MapReader root(doc.root(), "", diag);
   ConfigSpec spec;
@@ -578,37 +574,34 @@ ConfigSpec load_config(const std::optional<std::string>& path,
           r.number("planned_disturbance_fraction", 0.0, in_half_open(0.0, 1.0));
     if (r.has("hessian_bounds")) {
       MapReader h = r.map("hessian_bounds");
-      if (h.node().IsMap())
-        for (const auto& entry : h.node()) {
-          const std::string name = entry.first.as<std::string>();
-          HessianBoundSpec& b = w.hessian_bounds[name];
-          b.path = h.child_path(name);
-          if (!entry.second.IsMap()) {
-            b.other = h.number(name, non_negative());
+      for (const std::string& name : h.keys()) {
+        HessianBoundSpec& b = w.hessian_bounds[name];
+        b.path = h.child_path(name);
+        if (!h.is_mapping(name)) {
+          b.other = h.number(name, non_negative());
+          continue;
+        }
+        MapReader blocks = h.map(name);
+        for (const std::string& key : blocks.keys()) {
+          if (key == "gradient_smoothing") {
+            b.gradient_smoothing = blocks.number(key, in_range(0.0, 1.0));
             continue;
           }
-          MapReader blocks = h.map(name);
-          for (const auto& block : entry.second) {
-            const std::string key = block.first.as<std::string>();
-            if (key == "gradient_smoothing") {
-              b.gradient_smoothing = blocks.number(key, in_range(0.0, 1.0));
-              continue;
-            }
-            const double value = blocks.number(key, non_negative());
-            if (key == "other") {
-              b.other = value;
-            } else if (key.find('.') == std::string::npos) {
-              blocks.error(key,
-                           "expected PLAYER.BLOCK (an agent and a block of its state or control, "
-                           "e.g. inspector.sigma_BN) or other");
-            } else {
-              b.blocks[key] = value;
-            }
+          const double value = blocks.number(key, non_negative());
+          if (key == "other") {
+            b.other = value;
+          } else if (key.find('.') == std::string::npos) {
+            blocks.error(key,
+                         "expected PLAYER.BLOCK (an agent and a block of its state or control, "
+                         "e.g. inspector.sigma_BN) or other");
+          } else {
+            b.blocks[key] = value;
           }
-          if (!entry.second["other"])
-            blocks.error_here("needs 'other': the bound on every block not listed");
-          blocks.finish();
         }
+        if (!blocks.has("other"))
+          blocks.error_here("needs 'other': the bound on every block not listed");
+        blocks.finish();
+      }
       h.finish();
     } else {
       r.allow("hessian_bounds");

@@ -63,7 +63,7 @@ class KeepOutPlugin final : public ConstraintPlugin {
     } else {
       int index[2] = {-1, -1};
       for (int j = 0; j < 2; ++j) {
-        const std::string name = players[j].first.IsScalar() ? players[j].first.Scalar() : "";
+        const std::string name = players[j].first.scalar();
         for (std::size_t i = 0; i < agents.size(); ++i)
           if (agents[i].name == name) index[j] = static_cast<int>(i);
         if (index[j] < 0) {
