@@ -90,27 +90,6 @@ void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const 
   whole_intervals(rh.horizon_s, prepared.game.dt_s, "receding_horizon.horizon_s", config.sources);
 }
 
-FalconSettings falcon_settings(const FalconConfig& c) {
-  FalconSettings s;
-  s.scvx = c.scvx;
-  s.ipopt.tol = c.ipopt_tol;
-  s.ipopt.max_iter = c.ipopt_max_iter;
-  s.ipopt.mehrotra = c.ipopt_mehrotra;
-  s.ipopt.linear_solver = c.ipopt_linear_solver;
-  s.proximal_weight = c.proximal_weight;
-  s.row_curvature = c.row_curvature;
-  s.dynamics_curvature = c.dynamics_curvature;
-  s.warm_start = c.warm_start;
-  return s;
-}
-
-IpoptOptions certificate_options(const FalconConfig& c) {
-  IpoptOptions o;
-  o.tol = c.certificate_tol;
-  o.max_iter = c.ipopt_max_iter;
-  return o;
-}
-
 PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U) {
   std::vector<PiecewiseConstantControl::Segment> segments;
   for (int k = 0; k < game.intervals; ++k)

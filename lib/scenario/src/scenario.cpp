@@ -457,17 +457,7 @@ ConfigSpec load_config(const std::optional<std::string>& path,
   MapReader root(doc.root(), "", diag);
   ConfigSpec spec;
   spec.file = path.value_or("");
-  {
-    MapReader r = root.map("integrator", /*optional=*/true);
-    const std::string method = r.choice("method", {"adams", "bdf"}, "adams");
-    spec.integrator.method =
-        method == "bdf" ? IntegratorSettings::Method::kBdf : IntegratorSettings::Method::kAdams;
-    spec.integrator.rtol = r.number("rtol", 1e-9, in_range(1e-14, 1e-2));
-    spec.integrator.atol = r.number("atol", 1e-9, positive());
-    spec.integrator.max_steps = r.integer("max_steps", 100000, 1, 1000000000);
-    spec.integrator.saturate_inputs = r.boolean("saturate_inputs", false);
-    r.finish();
-  }
+  spec.integrator = read_integrator_config(root.map("integrator", /*optional=*/true));
   {
     MapReader r = root.map("output", /*optional=*/true);
     spec.output_dt_s = r.number("dt_s", 1.0, positive());
@@ -483,131 +473,10 @@ ConfigSpec load_config(const std::optional<std::string>& path,
     l.max_disturbance_draws = r.integer("max_disturbance_draws", l.max_disturbance_draws, 1, kMax);
     r.finish();
   }
-  {
-    MapReader r = root.map("falcon", /*optional=*/true);
-    ScvxSettings& s = spec.falcon.scvx;
-    s.max_iterations = static_cast<int>(r.integer("max_iterations", s.max_iterations, 1, 100000));
-    s.eps_opt = r.number("eps_opt", s.eps_opt, positive());
-    s.eps_feas = r.number("eps_feas", s.eps_feas, positive());
-    s.rho0 = r.number("rho0", s.rho0, in_range(0.0, 1.0));
-    s.rho1 = r.number("rho1", s.rho1, in_range(0.0, 1.0));
-    s.rho2 = r.number("rho2", s.rho2, in_range(0.0, 1.0));
-    if (!(s.rho0 <= s.rho1 && s.rho1 <= s.rho2)) r.error("rho1", "need rho0 <= rho1 <= rho2");
-    s.alpha1 = r.number("alpha1", s.alpha1, in_range(1.0 + 1e-12, 1e6));
-    s.alpha2 = r.number("alpha2", s.alpha2, in_range(1.0 + 1e-12, 1e6));
-    s.beta = r.number("beta", s.beta, in_range(1.0, 1e6));
-    s.gamma = r.number("gamma", s.gamma, in_half_open(0.0, 1.0));
-    s.w_init = r.number("w_init", s.w_init, positive());
-    s.w_max = r.number("w_max", s.w_max, positive());
-    s.feasibility_progress =
-        r.number("feasibility_progress", s.feasibility_progress, in_range(0.0, 1.0));
-    s.r_init = r.number("r_init", s.r_init, positive());
-    s.r_min = r.number("r_min", s.r_min, positive());
-    s.r_max = r.number("r_max", s.r_max, positive());
-    if (!(s.r_min <= s.r_init && s.r_init <= s.r_max))
-      r.error("r_init", "need r_min <= r_init <= r_max");
-    spec.falcon.proximal_weight = r.number("proximal_weight", 0.0, non_negative());
-    spec.falcon.ipopt_tol = r.number("ipopt_tol", spec.falcon.ipopt_tol, positive());
-    spec.falcon.ipopt_max_iter =
-        static_cast<int>(r.integer("ipopt_max_iter", spec.falcon.ipopt_max_iter, 1, 1000000));
-    spec.falcon.ipopt_mehrotra = r.boolean("ipopt_mehrotra", spec.falcon.ipopt_mehrotra);
-    spec.falcon.ipopt_linear_solver =
-        r.choice("ipopt_linear_solver", {"ldl", "mumps"}, "ldl") == "ldl" ? LinearSolver::kLdl
-                                                                          : LinearSolver::kMumps;
-    spec.falcon.row_curvature = r.boolean("row_curvature", spec.falcon.row_curvature);
-    spec.falcon.dynamics_curvature =
-        r.boolean("dynamics_curvature", spec.falcon.dynamics_curvature);
-    spec.falcon.warm_start = r.boolean("warm_start", spec.falcon.warm_start);
-    spec.falcon.nash_certificate =
-        r.choice("nash_certificate", {"final", "off"}, "final") == "final";
-    spec.falcon.certificate_tol =
-        r.number("certificate_tol", spec.falcon.certificate_tol, positive());
-    r.finish();
-  }
-  {
-    MapReader r = root.map("receding_horizon", /*optional=*/true);
-    RecedingHorizonConfig& rh = spec.receding_horizon;
-    rh.horizon_s = r.number("horizon_s", rh.horizon_s, positive());
-    rh.replan_interval_s = r.number("replan_interval_s", rh.replan_interval_s, positive());
-    if (rh.replan_interval_s > rh.horizon_s)
-      r.error("replan_interval_s", "must not exceed horizon_s");
-    rh.step_certificate =
-        r.choice("nash_certificate", {"off", "every_step"}, "off") == "every_step";
-    if (r.has("w_init")) rh.w_init = r.number("w_init", 0.0, positive());
-    rh.iteration_log = r.boolean("iteration_log", rh.iteration_log);
-    r.finish();
-  }
-  {
-    MapReader r = root.map("wolf", /*optional=*/true);
-    WolfConfig& w = spec.wolf;
-    w.lambda_translation_1_s =
-        r.number("lambda_translation_1_s", w.lambda_translation_1_s, positive());
-    w.lambda_rotation_1_s = r.number("lambda_rotation_1_s", w.lambda_rotation_1_s, positive());
-    w.alpha_min_1_s = r.number("alpha_min_1_s", w.alpha_min_1_s, positive());
-    w.alpha_max_1_s = r.number("alpha_max_1_s", w.alpha_max_1_s, positive());
-    w.alpha_initial_1_s = r.number("alpha_initial_1_s", w.alpha_initial_1_s, positive());
-    if (!(w.alpha_min_1_s <= w.alpha_initial_1_s && w.alpha_initial_1_s <= w.alpha_max_1_s))
-      r.error("alpha_initial_1_s", "need alpha_min_1_s <= alpha_initial_1_s <= alpha_max_1_s");
-    // gamma = Phi / alpha bounds the position error only while alpha <= lambda.
-    if (w.alpha_max_1_s > std::min(w.lambda_translation_1_s, w.lambda_rotation_1_s))
-      r.error("alpha_max_1_s",
-              "must not exceed the sliding slopes lambda_*_1_s (gamma = Phi / alpha bounds the "
-              "position error only while alpha <= lambda)");
-    w.v_max_1_s2 = r.number("v_max_1_s2", w.v_max_1_s2, positive());
-    w.phi_initial_translation_m_s =
-        r.number("phi_initial_translation_m_s", w.phi_initial_translation_m_s, positive());
-    w.phi_initial_rotation_rad_s =
-        r.number("phi_initial_rotation_rad_s", w.phi_initial_rotation_rad_s, positive());
-    w.eta_translation_m_s2 = r.number("eta_translation_m_s2", w.eta_translation_m_s2, positive());
-    w.eta_rotation_rad_s2 = r.number("eta_rotation_rad_s2", w.eta_rotation_rad_s2, positive());
-    if (w.phi_initial_translation_m_s < w.eta_translation_m_s2 / w.alpha_max_1_s)
-      r.error("phi_initial_translation_m_s",
-              "must be at least eta_translation_m_s2 / alpha_max_1_s (the layer's floor)");
-    if (w.phi_initial_rotation_rad_s < w.eta_rotation_rad_s2 / w.alpha_max_1_s)
-      r.error("phi_initial_rotation_rad_s",
-              "must be at least eta_rotation_rad_s2 / alpha_max_1_s (the layer's floor)");
-    w.v_weight = r.number("v_weight", w.v_weight, positive());
-    w.coupling_margin = r.number("coupling_margin", w.coupling_margin, in_range(1.0, 100.0));
-    w.rate_bound_rad_s = r.number("rate_bound_rad_s", w.rate_bound_rad_s, positive());
-    if (r.has("planned_disturbance_fraction"))
-      w.planned_disturbance_fraction =
-          r.number("planned_disturbance_fraction", 0.0, in_half_open(0.0, 1.0));
-    if (r.has("hessian_bounds")) {
-      MapReader h = r.map("hessian_bounds");
-      for (const std::string& name : h.keys()) {
-        HessianBoundSpec& b = w.hessian_bounds[name];
-        b.path = h.child_path(name);
-        if (!h.is_mapping(name)) {
-          b.other = h.number(name, non_negative());
-          continue;
-        }
-        MapReader blocks = h.map(name);
-        for (const std::string& key : blocks.keys()) {
-          if (key == "gradient_smoothing") {
-            b.gradient_smoothing = blocks.number(key, in_range(0.0, 1.0));
-            continue;
-          }
-          const double value = blocks.number(key, non_negative());
-          if (key == "other") {
-            b.other = value;
-          } else if (key.find('.') == std::string::npos) {
-            blocks.error(key,
-                         "expected PLAYER.BLOCK (an agent and a block of its state or control, "
-                         "e.g. inspector.sigma_BN) or other");
-          } else {
-            b.blocks[key] = value;
-          }
-        }
-        if (!blocks.has("other"))
-          blocks.error_here("needs 'other': the bound on every block not listed");
-        blocks.finish();
-      }
-      h.finish();
-    } else {
-      r.allow("hessian_bounds");
-    }
-    r.finish();
-  }
+  spec.falcon = read_falcon_config(root.map("falcon", /*optional=*/true));
+  spec.receding_horizon =
+      read_receding_horizon_config(root.map("receding_horizon", /*optional=*/true));
+  spec.wolf = read_wolf_config(root.map("wolf", /*optional=*/true));
   root.finish();
   diag.throw_if_any();
   spec.effective_yaml = doc.emit();

@@ -38,11 +38,6 @@ int whole_intervals(double span_s, double dt_s, const std::string& key, const So
 // intervals. Throws InputError.
 void validate_run(const ScenarioSpec& scenario, const ConfigSpec& config, const std::string& mode);
 
-FalconSettings falcon_settings(const FalconConfig& config);
-// Ipopt options of the Nash certificate (falcon.certificate_tol, falcon.ipopt_max_iter;
-// MUMPS: the players' own problems are nonconvex).
-IpoptOptions certificate_options(const FalconConfig& config);
-
 // Zero-order hold of the plan's controls on [t_k, t_k+1).
 PiecewiseConstantControl plan_law(const Game& game, const Eigen::MatrixXd& U);
 

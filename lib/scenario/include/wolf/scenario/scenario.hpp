@@ -12,10 +12,13 @@
 
 #include "wolf/dynamics/chief_orbit.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/falcon/falcon_config.hpp"
 #include "wolf/falcon/scvx.hpp"
 #include "wolf/games/game_plugin.hpp"
 #include "wolf/io/yaml_reader.hpp"
+#include "wolf/mpc/receding_horizon_config.hpp"
 #include "wolf/nlp/ipopt_solver.hpp"
+#include "wolf/sim/integrator_config.hpp"
 #include "wolf/sim/model_error.hpp"
 #include "wolf/sim/sampled_disturbance.hpp"
 #include "wolf/sim/truth_simulator.hpp"
@@ -84,30 +87,6 @@ struct ScenarioSpec {
   std::optional<DisturbanceSettings> disturbance;  // none: d = 0
   std::optional<ModelErrorSettings> model_error;   // none: the truth plant is the planning model
   std::string effective_yaml;                      // after defaults and overrides
-};
-
-struct FalconConfig {
-  ScvxSettings scvx;
-  double ipopt_tol = 1e-8;
-  int ipopt_max_iter = 500;
-  bool ipopt_mehrotra = false;
-  LinearSolver ipopt_linear_solver = LinearSolver::kLdl;
-  bool row_curvature = true;
-  bool dynamics_curvature = false;
-  bool warm_start = false;  // FalconSettings::warm_start
-  double proximal_weight = 0.0;
-  bool nash_certificate = true;
-  double certificate_tol = 1e-8;
-};
-
-struct RecedingHorizonConfig {
-  double horizon_s = 30.0;          // look-ahead of each solve (capped at the end)
-  double replan_interval_s = 10.0;  // the plan is flown this long before the next solve
-  bool step_certificate = false;    // a Nash certificate of every step's plan
-  bool iteration_log = false;       // every step's SCP iterations in /solver/step_iterations
-  // Initial augmented-Lagrangian weight of the steps (warm-started near
-  // feasibility); none: falcon.w_init.
-  std::optional<double> w_init;
 };
 
 // The largest run accepted (config section `limits`): a run beyond one is an

@@ -1,0 +1,18 @@
+#include "wolf/mpc/receding_horizon_config.hpp"
+
+namespace wolf {
+
+RecedingHorizonConfig read_receding_horizon_config(MapReader r) {
+  RecedingHorizonConfig rh;
+  rh.horizon_s = r.number("horizon_s", rh.horizon_s, positive());
+  rh.replan_interval_s = r.number("replan_interval_s", rh.replan_interval_s, positive());
+  if (rh.replan_interval_s > rh.horizon_s)
+    r.error("replan_interval_s", "must not exceed horizon_s");
+  rh.step_certificate = r.choice("nash_certificate", {"off", "every_step"}, "off") == "every_step";
+  if (r.has("w_init")) rh.w_init = r.number("w_init", 0.0, positive());
+  rh.iteration_log = r.boolean("iteration_log", rh.iteration_log);
+  r.finish();
+  return rh;
+}
+
+}  // namespace wolf
