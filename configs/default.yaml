@@ -151,15 +151,16 @@ wolf:
   # error in the layer. The errors are bounded per pair: for positions whose
   # rate is the velocity (r with v) by a planning state integrated with the
   # tube, P' = -lambda P + Phi, P = 0 at the start of a plan (|r~| <= P,
-  # |v~| <= Phi + lambda P, exact); for the MRP by the paper's Phi / alpha
-  # (2 Phi the rates). Every constraint is tightened by
+  # |v~| <= Phi + lambda P, exact); for the MRP by a planning state
+  # Gamma >= |sigma - sigma*| from a comparison lemma (|omega~| <= Phi +
+  # lambda Gamma; docs/method.md). Every constraint is tightened by
   #   C + |grad C|' gamma + (1/2) sum_j h_j gamma_j^2 <= 0,
   # keep-outs also by what the nominal can dip between knots, and the
   # control bounds by the controller's worst correction.
   lambda_translation_1_s: 0.1   # sliding slopes [1/s]
   lambda_rotation_1_s: 0.1
   # Cutoff frequency bounds [1/s]: alpha_max must not exceed the lambdas
-  # (Phi / alpha then bounds the MRP error where the layer is steady) and
+  # (the layer may not shrink faster than the errors decay) and
   # alpha_max * game.dt_s must not exceed 1 (the tube's RK4 step stays
   # accurate).
   alpha_min_1_s: 0.01

@@ -14,11 +14,13 @@ WolfConfig read_wolf_config(MapReader r) {
   w.alpha_initial_1_s = r.number("alpha_initial_1_s", w.alpha_initial_1_s, positive());
   if (!(w.alpha_min_1_s <= w.alpha_initial_1_s && w.alpha_initial_1_s <= w.alpha_max_1_s))
     r.error("alpha_initial_1_s", "need alpha_min_1_s <= alpha_initial_1_s <= alpha_max_1_s");
-  // gamma = Phi / alpha bounds the position error only while alpha <= lambda.
+  // The layer may not shrink faster than the errors decay on the sliding
+  // manifold (rate lambda): the paper's parameter range (its gamma = Phi /
+  // alpha needs it; WOLF's error bounds P and Gamma do not).
   if (w.alpha_max_1_s > std::min(w.lambda_translation_1_s, w.lambda_rotation_1_s))
     r.error("alpha_max_1_s",
-            "must not exceed the sliding slopes lambda_*_1_s (gamma = Phi / alpha bounds the "
-            "position error only while alpha <= lambda)");
+            "must not exceed the sliding slopes lambda_*_1_s (the layer may not shrink faster "
+            "than the errors decay)");
   w.v_max_1_s2 = r.number("v_max_1_s2", w.v_max_1_s2, positive());
   w.phi_initial_translation_m_s =
       r.number("phi_initial_translation_m_s", w.phi_initial_translation_m_s, positive());
