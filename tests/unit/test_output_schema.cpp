@@ -39,5 +39,14 @@ TEST(OutputSchema, EveryGameDeclaresItsMetricsUnderItsKeyAndTheDocumentListsThem
       EXPECT_NE(document.find("`" + d.path + "`"), std::string::npos) << d.path;
 }
 
+// The paths the runner writes and `wolf summarize` reads are the table's.
+TEST(OutputSchema, TheNamedPathsAreDeclared) {
+  using namespace output_path;
+  const std::vector<std::string> named = {kConstraints, kSteps,           kStepIterations,
+                                          kIterations,  kUtilisation,     kWorstUtilisation,
+                                          kBoundRatios, kWorstBoundRatios};
+  EXPECT_TRUE(undeclared_datasets(output_schema(), named).empty());
+}
+
 }  // namespace
 }  // namespace wolf

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "wolf/runner/output_schema.hpp"
+
 namespace wolf {
 namespace {
 
@@ -122,11 +124,11 @@ std::string write_constraint_metrics(Hdf5Writer& h5,
     }
     summary += line;
   }
-  h5.write_matrix("/metrics/constraints", table);
+  h5.write_matrix(output_path::kConstraints, table);
   h5.set_attribute(
-      "/metrics/constraints", "columns",
+      output_path::kConstraints, "columns",
       std::vector<std::string>{"worst_margin", "violated", "first_violation_s", "tolerance"});
-  h5.set_attribute("/metrics/constraints", "constraints", names);
+  h5.set_attribute(output_path::kConstraints, "constraints", names);
   return summary;
 }
 

@@ -11,6 +11,7 @@
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/mpc/receding_horizon.hpp"
 #include "wolf/runner/game_run.hpp"
+#include "wolf/runner/output_schema.hpp"
 #include "wolf/runner/run_file.hpp"
 #include "wolf/runner/run_modes.hpp"
 #include "wolf/runner/tube_audit.hpp"
@@ -85,15 +86,16 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   const StepStatistics stats(steps);
   const std::vector<double>& times = stats.times;
   const std::vector<double>& iterations = stats.iterations;
-  h5.write_matrix("/solver/steps", m);
-  h5.set_attribute("/solver/steps", "columns", columns);
-  h5.set_attribute("/solver/steps", "status_names",
+  h5.write_matrix(output_path::kSteps, m);
+  h5.set_attribute(output_path::kSteps, "columns", columns);
+  h5.set_attribute(output_path::kSteps, "status_names",
                    std::vector<std::string>{"converged", "max_iterations", "failed", "infeasible"});
-  h5.create_group("/solver/summary");
-  h5.set_attribute("/solver/summary", "steps", static_cast<std::int64_t>(steps.size()));
-  h5.set_attribute("/solver/summary", "median_step_time_s", percentile(times, 0.5));
-  h5.set_attribute("/solver/summary", "p90_step_time_s", percentile(times, 0.9));
-  h5.set_attribute("/solver/summary", "median_scp_iterations", percentile(iterations, 0.5));
+  h5.create_group(output_path::kSolverSummary);
+  h5.set_attribute(output_path::kSolverSummary, "steps", static_cast<std::int64_t>(steps.size()));
+  h5.set_attribute(output_path::kSolverSummary, "median_step_time_s", percentile(times, 0.5));
+  h5.set_attribute(output_path::kSolverSummary, "p90_step_time_s", percentile(times, 0.9));
+  h5.set_attribute(output_path::kSolverSummary, "median_scp_iterations",
+                   percentile(iterations, 0.5));
 }
 
 // One replanning step's flown laws: the plan's zero-order hold (falcon-rh) or
@@ -240,7 +242,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
     if (rh.iteration_log)
-      write_iteration_log(h5, "/solver/step_iterations", step_iterations, step_of_iteration);
+      write_iteration_log(h5, output_path::kStepIterations, step_iterations, step_of_iteration);
     metrics_summary = write_run_metrics(h5, config, nominal, truth, checked, truth_states);
     if (tubes) metrics_summary += audit.write(h5, truth, config.wolf.rate_bound_rad_s);
   };

@@ -25,7 +25,7 @@ std::vector<OutputSection> output_schema() {
         {"/agents/<name>/plan/x", "(N+1) x n", "per column", "planned states; `columns`, `units`"},
         {"/agents/<name>/plan/u", "N x m", "per column",
          "planned controls (held over each interval); `columns`, `units`"},
-        {"/solver/iterations", "iterations x 13", "",
+        {output_path::kIterations, "iterations x 13", "",
          "per SCP iteration (attribute `columns`): iteration, merit, actual and predicted "
          "reduction, ratio, trust radius, trust-region usage (largest step over its trust bound; "
          "1 where the region binds), infeasibility of the candidate (NaN when rejected), accepted "
@@ -46,35 +46,35 @@ std::vector<OutputSection> output_schema() {
   s.push_back(
       {"In `--mode falcon-rh` and `--mode wolf` (S steps), instead of the plan and the iteration "
        "log",
-       {{"/solver/steps", "S x 8", "",
+       {{output_path::kSteps, "S x 8", "",
          "per step (attribute `columns`): replan time (s), SCP iterations, Ipopt iterations, "
          "wall time of the solve (s), FALCON status (0 converged, 1 max_iterations, 2 failed, 3 "
          "infeasible), infeasibility of the returned plan, fallback (0/1), largest relative Nash "
          "gap of the step's plan (with `receding_horizon.nash_certificate: every_step`; "
          "NaN otherwise)"},
-        {"/solver/step_iterations", "iterations x 14", "",
+        {output_path::kStepIterations, "iterations x 14", "",
          "with `receding_horizon.iteration_log: true`: every step's SCP iterations, the columns "
          "of `/solver/iterations` after a leading `step` (row of `/solver/steps`)"},
-        {"/metrics/tube/utilisation", "K x N", "",
+        {output_path::kUtilisation, "K x N", "",
          "`--mode wolf`: per agent (attribute `columns`) max over its sliding pairs of "
          "`|s_j| / Phi_j` at each sample (1 = on the tube boundary; NaN once a truth event "
          "switched the agent off)"},
-        {"/metrics/tube/worst_utilisation", "1 x N", "",
+        {output_path::kWorstUtilisation, "1 x N", "",
          "the worst per agent over every segment's samples (including each segment's last, "
          "which the junction replaces); group attributes `worst_utilisation`, "
          "`largest_body_rate_rad_s` and `rate_bound_rad_s` (the rates the correction bound "
          "covers; the summary warns when the truth exceeded it)"},
-        {"/metrics/tube/bound_ratios", "K x 5N", "",
+        {output_path::kBoundRatios, "K x 5N", "",
          "`--mode wolf`: the truth's audit of every bound the tightening assumed, per agent "
          "(columns `<agent>.sliding`, `.position`, `.attitude`, `.rate`, `.correction`): max "
          "`|s_j| / Phi_j`, max `|p~_j| / P_j` (translation), `|sigma - sigma*|_2 / Gamma` (NaN "
          "without an MRP), max `|v~_j| / (Phi_j + lambda bound_j)`, max `|u_k - u*_k| / du_k`; "
          "above 1 the truth left that bound (the summary flags it)"},
-        {"/metrics/tube/worst_bound_ratios", "1 x 5N", "",
+        {output_path::kWorstBoundRatios, "1 x 5N", "",
          "their worst over every segment's samples"}}});
   s.push_back(
       {"The constraint accounting on the truth, in the falcon modes",
-       {{"/metrics/constraints", "C x 4", "per row",
+       {{output_path::kConstraints, "C x 4", "per row",
          "per game constraint, then per actuator limit of each agent (`thrust_bound_<agent>`, "
          "`torque_bound_<agent>`, `accel_bound_<agent>`: limit minus `|u + d|`, what the plant "
          "was asked for, unclipped) (attribute `constraints` names them): worst margin over the "

@@ -85,16 +85,17 @@ void write_multipliers(Hdf5Writer& h5, const FalconRecord& f, bool shared,
 
 void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   const FalconResult& r = *f.result;
-  write_iteration_log(h5, "/solver/iterations", r.log);
+  write_iteration_log(h5, output_path::kIterations, r.log);
 
-  h5.create_group("/solver/summary");
-  h5.set_attribute("/solver/summary", "status", std::string(to_string(r.status)));
-  h5.set_attribute("/solver/summary", "message", r.message);
-  h5.set_attribute("/solver/summary", "iterations", static_cast<std::int64_t>(r.iterations));
-  h5.set_attribute("/solver/summary", "ipopt_iterations",
+  h5.create_group(output_path::kSolverSummary);
+  h5.set_attribute(output_path::kSolverSummary, "status", std::string(to_string(r.status)));
+  h5.set_attribute(output_path::kSolverSummary, "message", r.message);
+  h5.set_attribute(output_path::kSolverSummary, "iterations",
+                   static_cast<std::int64_t>(r.iterations));
+  h5.set_attribute(output_path::kSolverSummary, "ipopt_iterations",
                    static_cast<std::int64_t>(r.ipopt_iterations));
-  h5.set_attribute("/solver/summary", "total_time_s", r.total_time_s);
-  h5.set_attribute("/solver/summary", "final_infeasibility", r.final_infeasibility);
+  h5.set_attribute(output_path::kSolverSummary, "total_time_s", r.total_time_s);
+  h5.set_attribute(output_path::kSolverSummary, "final_infeasibility", r.final_infeasibility);
 
   if (!f.nash_gaps->empty()) {
     const std::vector<std::string> gap_columns = {

@@ -11,6 +11,7 @@
 #include "wolf/core/error.hpp"
 #include "wolf/games/registry.hpp"
 #include "wolf/io/hdf5_file.hpp"
+#include "wolf/runner/output_schema.hpp"
 
 namespace wolf {
 namespace {
@@ -67,24 +68,24 @@ ModeSummary read_run(const std::string& path) {
   ModeSummary s;
   s.mode = h5.string_attribute("/", "mode");
   s.runs = 1;
-  if (h5.exists("/metrics/constraints")) {
-    const Eigen::MatrixXd table = read_table(h5, "/metrics/constraints", 0, 2);
+  if (h5.exists(output_path::kConstraints)) {
+    const Eigen::MatrixXd table = read_table(h5, output_path::kConstraints, 0, 2);
     s.accounted = 1;
     if (table.rows() > 0 && table.col(1).maxCoeff() > 0.0) s.violations = 1;
   }
-  if (h5.exists("/metrics/tube/worst_utilisation"))
+  if (h5.exists(output_path::kWorstUtilisation))
     s.worst_tube_utilisation.push_back(
-        read_table(h5, "/metrics/tube/worst_utilisation", 1, 1).maxCoeff());
-  if (h5.exists("/solver/steps")) {
-    const Eigen::MatrixXd steps = read_table(h5, "/solver/steps", 1, 4);
+        read_table(h5, output_path::kWorstUtilisation, 1, 1).maxCoeff());
+  if (h5.exists(output_path::kSteps)) {
+    const Eigen::MatrixXd steps = read_table(h5, output_path::kSteps, 1, 4);
     for (Eigen::Index k = 0; k < steps.rows(); ++k) {
       s.scp_iterations.push_back(steps(k, 1));
       s.step_times_s.push_back(steps(k, 3));
     }
-  } else if (h5.exists("/solver/summary")) {
+  } else if (h5.exists(output_path::kSolverSummary)) {
     s.scp_iterations.push_back(
-        static_cast<double>(h5.int_attribute("/solver/summary", "iterations")));
-    s.step_times_s.push_back(h5.double_attribute("/solver/summary", "total_time_s"));
+        static_cast<double>(h5.int_attribute(output_path::kSolverSummary, "iterations")));
+    s.step_times_s.push_back(h5.double_attribute(output_path::kSolverSummary, "total_time_s"));
   }
   for (const auto& plugin : game_plugins()) {
     if (!h5.exists("/metrics/" + plugin->key())) continue;

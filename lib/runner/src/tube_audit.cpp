@@ -7,6 +7,7 @@
 
 #include "wolf/core/statistics.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/runner/output_schema.hpp"
 
 namespace wolf {
 namespace {
@@ -108,15 +109,15 @@ std::string TubeAudit::write(Hdf5Writer& h5, const TruthResult& truth,
     for (int b = 0; b < kBounds; ++b) columns.push_back(a.name + "." + bound_name(b));
   }
   const auto agents = static_cast<Eigen::Index>(names.size());
-  h5.create_group("/metrics/tube");
-  h5.write_matrix("/metrics/tube/bound_ratios", ratios_);
-  h5.set_attribute("/metrics/tube/bound_ratios", "columns", columns);
-  h5.set_attribute("/metrics/tube/bound_ratios", "description",
+  h5.create_group(output_path::kTube);
+  h5.write_matrix(output_path::kBoundRatios, ratios_);
+  h5.set_attribute(output_path::kBoundRatios, "columns", columns);
+  h5.set_attribute(output_path::kBoundRatios, "description",
                    std::string("per agent, the true error over each bound the tightening "
                                "assumed (> 1: the bound was left); NaN where an agent has no such "
                                "bound or is disabled"));
-  h5.write_matrix("/metrics/tube/worst_bound_ratios", worst_.transpose());
-  h5.set_attribute("/metrics/tube/worst_bound_ratios", "columns", columns);
+  h5.write_matrix(output_path::kWorstBoundRatios, worst_.transpose());
+  h5.set_attribute(output_path::kWorstBoundRatios, "columns", columns);
   // The boundary layer's column alone, as the tube utilisation.
   Eigen::MatrixXd utilisation(ratios_.rows(), agents);
   Eigen::VectorXd worst_utilisation(agents);
@@ -124,14 +125,14 @@ std::string TubeAudit::write(Hdf5Writer& h5, const TruthResult& truth,
     utilisation.col(i) = ratios_.col(i * kBounds);
     worst_utilisation(i) = worst_(i * kBounds);
   }
-  h5.write_matrix("/metrics/tube/utilisation", utilisation);
-  h5.set_attribute("/metrics/tube/utilisation", "columns", names);
-  h5.set_attribute("/metrics/tube/utilisation", "description",
+  h5.write_matrix(output_path::kUtilisation, utilisation);
+  h5.set_attribute(output_path::kUtilisation, "columns", names);
+  h5.set_attribute(output_path::kUtilisation, "description",
                    std::string("max over sliding pairs of |s_j| / Phi_j: the true error's "
                                "distance to the tube boundary (1 = on it); NaN once disabled"));
-  h5.write_matrix("/metrics/tube/worst_utilisation", worst_utilisation.transpose());
-  h5.set_attribute("/metrics/tube/worst_utilisation", "columns", names);
-  h5.set_attribute("/metrics/tube", "worst_utilisation",
+  h5.write_matrix(output_path::kWorstUtilisation, worst_utilisation.transpose());
+  h5.set_attribute(output_path::kWorstUtilisation, "columns", names);
+  h5.set_attribute(output_path::kTube, "worst_utilisation",
                    agents ? worst_utilisation.maxCoeff() : 0.0);
 
   std::string summary = "tube utilisation (worst, median over the samples):";
@@ -167,8 +168,8 @@ std::string TubeAudit::write(Hdf5Writer& h5, const TruthResult& truth,
     if (built_.agents[i].kind == ModelKind::kSpacecraft)
       rate = std::max(
           rate, truth.agents[i].x.middleCols(spacecraft::kBodyRate, 3).rowwise().norm().maxCoeff());
-  h5.set_attribute("/metrics/tube", "largest_body_rate_rad_s", rate);
-  h5.set_attribute("/metrics/tube", "rate_bound_rad_s", rate_bound_rad_s);
+  h5.set_attribute(output_path::kTube, "largest_body_rate_rad_s", rate);
+  h5.set_attribute(output_path::kTube, "rate_bound_rad_s", rate_bound_rad_s);
   if (rate > rate_bound_rad_s) {
     char line[200];
     std::snprintf(line, sizeof line,

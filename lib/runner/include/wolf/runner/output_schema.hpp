@@ -12,6 +12,20 @@
 
 namespace wolf {
 
+// The paths the runner writes and `wolf summarize` reads, named once.
+namespace output_path {
+inline constexpr char kConstraints[] = "/metrics/constraints";
+inline constexpr char kSteps[] = "/solver/steps";
+inline constexpr char kStepIterations[] = "/solver/step_iterations";
+inline constexpr char kIterations[] = "/solver/iterations";
+inline constexpr char kSolverSummary[] = "/solver/summary";  // a group with attributes
+inline constexpr char kTube[] = "/metrics/tube";             // a group with attributes
+inline constexpr char kUtilisation[] = "/metrics/tube/utilisation";
+inline constexpr char kWorstUtilisation[] = "/metrics/tube/worst_utilisation";
+inline constexpr char kBoundRatios[] = "/metrics/tube/bound_ratios";
+inline constexpr char kWorstBoundRatios[] = "/metrics/tube/worst_bound_ratios";
+}  // namespace output_path
+
 std::vector<OutputSection> output_schema();
 
 // docs/output-format.md: the root attributes, the sections' tables, the
