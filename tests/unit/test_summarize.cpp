@@ -35,6 +35,8 @@ class Summarize : public ::testing::Test {
     Eigen::MatrixXd table(2, 3);
     table << 5.0, 0.0, NAN, (violated ? -0.2 : 0.1), (violated ? 1.0 : 0.0), 12.0;
     h5.write_matrix("/metrics/constraints", table);
+    h5.set_attribute("/metrics/constraints", "constraints",
+                     std::vector<std::string>{"keep_out_a_b", "budget"});
     h5.create_group("/solver/summary");
     h5.set_attribute("/solver/summary", "iterations", static_cast<std::int64_t>(iterations));
     h5.set_attribute("/solver/summary", "total_time_s", time_s);
@@ -82,9 +84,15 @@ TEST_F(Summarize, DamagedFilesAreFailedRunsNotCrashes) {
              run(h5);
              h5.write_matrix("/solver/steps", Eigen::MatrixXd::Ones(200000, 1));
            }),
-      file("narrow_constraints.h5", [&](Hdf5Writer& h5) {
+      file("narrow_constraints.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 1));
+           }),
+      file("unnamed_constraints.h5", [&](Hdf5Writer& h5) {
         run(h5);
-        h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 1));
+        h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 4));
+        h5.set_attribute("/metrics/constraints", "constraints", std::vector<std::string>{"one"});
       })};
   for (const std::string& path : damaged) {
     const std::vector<ModeSummary> s = summarize_runs({path});
@@ -141,8 +149,16 @@ TEST_F(Summarize, StatisticsMatchHandComputedValues) {
   EXPECT_DOUBLE_EQ(percentile(s[0].games.at("jamming").at("sinr_mean_dB"), 0.5),
                    4.0);  // means 4, 1, 8
   EXPECT_DOUBLE_EQ(percentile(s[0].games.at("jamming").at("final_p_det"), 0.5), 0.2);
+  // The one violation, by constraint: run a's budget row, margin -0.2.
+  ASSERT_EQ(s[0].violated_margins.size(), 1u);
+  EXPECT_EQ(s[0].violated_margins.at("budget"), std::vector<double>{-0.2});
   const std::string json = format_summary_json(s);
   EXPECT_NE(json.find("\"violations\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"violations_by_constraint\": {\"budget\": {\"runs\": 1, "
+                      "\"worst_margin\": -0.2"),
+            std::string::npos)
+      << json;
+  EXPECT_NE(format_summary_text(s).find("budget: 1 runs, worst margin -0.2"), std::string::npos);
   EXPECT_NE(json.find("\"failures\": 1"), std::string::npos) << json;
   EXPECT_NE(format_summary_text(s).find("1 of 3 (33.3 %"), std::string::npos);
 }

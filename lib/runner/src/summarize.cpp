@@ -70,8 +70,18 @@ ModeSummary read_run(const std::string& path) {
   s.runs = 1;
   if (h5.exists(output_path::kConstraints)) {
     const Eigen::MatrixXd table = read_table(h5, output_path::kConstraints, 0, 2);
+    const std::vector<std::string> names =
+        h5.string_list_attribute(output_path::kConstraints, "constraints");
+    if (names.size() != static_cast<std::size_t>(table.rows()))
+      throw RunError(std::string(output_path::kConstraints) +
+                     " is damaged: " + std::to_string(names.size()) + " names for " +
+                     std::to_string(table.rows()) + " rows");
     s.accounted = 1;
-    if (table.rows() > 0 && table.col(1).maxCoeff() > 0.0) s.violations = 1;
+    for (Eigen::Index r = 0; r < table.rows(); ++r)
+      if (table(r, 1) > 0.0) {
+        s.violations = 1;
+        s.violated_margins[names[static_cast<std::size_t>(r)]].push_back(table(r, 0));
+      }
   }
   if (h5.exists(output_path::kWorstUtilisation))
     s.worst_tube_utilisation.push_back(
@@ -108,6 +118,8 @@ void add_run(std::map<std::string, ModeSummary>& by_mode, const RunEntry& entry)
     s.runs += r.runs;
     s.accounted += r.accounted;
     s.violations += r.violations;
+    for (const auto& [name, margins] : r.violated_margins)
+      append(s.violated_margins[name], margins);
     append(s.worst_tube_utilisation, r.worst_tube_utilisation);
     append(s.scp_iterations, r.scp_iterations);
     append(s.step_times_s, r.step_times_s);
@@ -148,6 +160,16 @@ std::string number(double v, const char* fmt = "%.4g") {
   return buffer;
 }
 
+// {"name": {"runs": k, "worst_margin": m}, ...} of the violated constraints.
+std::string violations_json(const ModeSummary& s) {
+  std::string json = "{";
+  for (const auto& [name, margins] : s.violated_margins)
+    json += std::string(json.size() > 1 ? ", " : "") + json_string(name) +
+            ": {\"runs\": " + std::to_string(margins.size()) + ", \"worst_margin\": " +
+            number(*std::min_element(margins.begin(), margins.end()), "%.17g") + "}";
+  return json + "}";
+}
+
 }  // namespace
 
 std::vector<ModeSummary> summarize_runs(const std::vector<std::string>& inputs) {
@@ -182,6 +204,9 @@ std::string format_summary_text(const std::vector<ModeSummary>& summaries) {
               number(100.0 * s.violations / s.accounted, "%.1f") + " %, 95 % CI " +
               number(100.0 * s.violation_ci.low, "%.1f") + " .. " +
               number(100.0 * s.violation_ci.high, "%.1f") + " %)\n";
+      for (const auto& [name, margins] : s.violated_margins)
+        text += "    " + name + ": " + std::to_string(margins.size()) + " runs, worst margin " +
+                number(*std::min_element(margins.begin(), margins.end())) + "\n";
     }
     if (s.worst_tube_utilisation.empty()) {
       text += "  tube utilisation: n/a (no tube states in these runs)\n";
@@ -220,7 +245,7 @@ std::string format_summary_json(const std::vector<ModeSummary>& summaries) {
         number(s.accounted ? double(s.violations) / s.accounted : NAN, "%.17g") +
         ", \"violation_ci95\": [" + number(s.accounted ? s.violation_ci.low : NAN, "%.17g") + ", " +
         number(s.accounted ? s.violation_ci.high : NAN, "%.17g") + "]" +
-        ", \"tube_utilisation\": " +
+        ", \"violations_by_constraint\": " + violations_json(s) + ", \"tube_utilisation\": " +
         (s.worst_tube_utilisation.empty()
              ? std::string("null")
              : "{\"worst\": " +

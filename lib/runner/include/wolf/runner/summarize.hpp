@@ -13,10 +13,13 @@ namespace wolf {
 
 struct ModeSummary {
   std::string mode;
-  int runs = 0;                                // including failures
-  int failures = 0;                            // failed, missing or incomplete runs
-  int accounted = 0;                           // completed runs with constraint accounting
-  int violations = 0;                          // of those, runs that violated any constraint
+  int runs = 0;        // including failures
+  int failures = 0;    // failed, missing or incomplete runs
+  int accounted = 0;   // completed runs with constraint accounting
+  int violations = 0;  // of those, runs that violated any constraint
+  // Per violated constraint (by name): the worst margin of each run that
+  // violated it (< 0; /metrics/constraints).
+  std::map<std::string, std::vector<double>> violated_margins;
   Interval violation_ci{0.0, 0.0};             // 95 % Wilson interval of the violation rate
   std::vector<double> scp_iterations;          // per solve (per step in falcon-rh)
   std::vector<double> step_times_s;            // per solve (per step in falcon-rh)
