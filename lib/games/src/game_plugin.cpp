@@ -19,6 +19,15 @@ int spacecraft_index(MapReader& r, const std::string& key, const std::vector<Age
   return -1;
 }
 
+std::pair<int, int> distinct_spacecraft(MapReader& r, const std::string& first,
+                                        const std::string& second,
+                                        const std::vector<AgentInfo>& agents) {
+  const int a = spacecraft_index(r, first, agents);
+  const int b = spacecraft_index(r, second, agents);
+  if (a >= 0 && a == b) r.error(second, "must differ from the " + first);
+  return {a, b};
+}
+
 Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& fallback) {
   const Eigen::VectorXd v = r.optional_vector(key, 3).value_or(fallback);
   if (!(v.norm() > 0.0)) {

@@ -1,6 +1,5 @@
 #include "wolf/runner/build_game.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 

@@ -1,10 +1,8 @@
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 
 #include "wolf/core/error.hpp"
 #include "wolf/core/statistics.hpp"

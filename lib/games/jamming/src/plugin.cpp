@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
-#include "wolf/core/error.hpp"
 #include "wolf/games/truth_states.hpp"
 
 namespace wolf {
@@ -105,9 +105,7 @@ class JammingPlugin final : public GamePlugin {
     constexpr double deg = std::numbers::pi / 180.0;
     auto j = std::make_shared<JammingSection>();
     JammingParameters& p = j->params;
-    p.target = spacecraft_index(r, "target", agents);
-    p.jammer = spacecraft_index(r, "jammer", agents);
-    if (p.target >= 0 && p.target == p.jammer) r.error("jammer", "must differ from the target");
+    std::tie(p.target, p.jammer) = distinct_spacecraft(r, "target", "jammer", agents);
     {
       MapReader g = r.map("ground_station");
       j->station.latitude_rad = g.number("latitude_deg", in_range(-90.0, 90.0)) * deg;

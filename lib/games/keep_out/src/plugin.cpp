@@ -1,7 +1,6 @@
 #include "wolf/games/keep_out/plugin.hpp"
 
 #include <algorithm>
-#include <limits>
 
 namespace wolf {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <tuple>
 
-#include "wolf/core/error.hpp"
 #include "wolf/games/truth_states.hpp"
 
 namespace wolf {
@@ -97,9 +97,7 @@ class SunBlockingPlugin final : public GamePlugin {
     constexpr double deg = std::numbers::pi / 180.0;
     auto sb = std::make_shared<SunBlockingSection>();
     SunBlockingParameters& p = sb->params;
-    p.blocker = spacecraft_index(r, "blocker", agents);
-    p.target = spacecraft_index(r, "target", agents);
-    if (p.blocker >= 0 && p.blocker == p.target) r.error("target", "must differ from the blocker");
+    std::tie(p.blocker, p.target) = distinct_spacecraft(r, "blocker", "target", agents);
     {
       MapReader s = r.map("sun");
       p.sun_N = unit_from_ra_dec(s.number("right_ascension_deg", in_range(-360.0, 360.0)) * deg,

@@ -9,8 +9,9 @@
 // docs/adding-a-game.md shows a game added this way.
 //
 // Three stages, one class each:
-//   GamePlugin,   the kind: reads its section (a game) or entry (a
-//   ConstraintPlugin  constraint type); a game also summarises its metrics;
+//   GamePlugin or ConstraintPlugin: the kind; reads its section (a game) or
+//                 entry (a constraint type); a game also summarises its
+//                 metrics;
 //   GameSection   a section as read (parameters, agents resolved to indices),
 //                 shared by every build of a run's game;
 //   GameInstance  the section built for one joint layout: terms, truth
@@ -19,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wolf/dynamics/chief_orbit.hpp"
@@ -148,6 +150,11 @@ class ConstraintPlugin {
 // The index of the spacecraft named by `key`; -1 (with a located error) when
 // no agent has that name or it is not a spacecraft.
 int spacecraft_index(MapReader& r, const std::string& key, const std::vector<AgentInfo>& agents);
+// The indices of the two spacecraft named by `first` and `second`, read in
+// that order; a located error at `second` when both name the same one.
+std::pair<int, int> distinct_spacecraft(MapReader& r, const std::string& first,
+                                        const std::string& second,
+                                        const std::vector<AgentInfo>& agents);
 // A non-zero 3-vector `key` (default `fallback`), normalised.
 Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& fallback);
 
