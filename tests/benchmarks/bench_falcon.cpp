@@ -9,6 +9,8 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
 #include <numbers>
 
 #include "wolf/dynamics/spacecraft_model.hpp"
@@ -95,6 +97,8 @@ LinearSolver linear_solver(const benchmark::State& state) {
   return state.range(1) == 1 ? LinearSolver::kMumps : LinearSolver::kLdl;
 }
 
+double kkt_factorisation_s();
+
 void BM_Subproblem(benchmark::State& state) {
   const Game game = spacecraft_game();
   GameEvaluator ev(game);
@@ -108,13 +112,21 @@ void BM_Subproblem(benchmark::State& state) {
   options.linear_solver = linear_solver(state);
   IpoptSolver ipopt(options);
   int iterations = 0;
+  double solve_s = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const NlpResult r = ipopt.solve(sub);
+    solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!succeeded(r.status)) state.SkipWithError(to_string(r.status));
     iterations = r.iterations;
   }
   state.counters["variables"] = sub.variable_count();
   state.counters["ipopt_iterations"] = iterations;
+  // The subproblem against its linear-algebra floor, measured in the same
+  // run: (time per solve) / (Ipopt iterations x one factorisation of its KKT
+  // matrix with WOLF's LDL', the median of 51).
+  state.counters["floor_ratio"] =
+      solve_s / static_cast<double>(state.iterations()) / (iterations * kkt_factorisation_s());
 }
 BENCHMARK(BM_Subproblem)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
@@ -188,6 +200,22 @@ void BM_KktFactorisation(benchmark::State& state) {
 }
 BENCHMARK(BM_KktFactorisation)->Unit(benchmark::kMillisecond);
 
+// One factorisation of the subproblem's KKT matrix with WOLF's LDL' (the
+// median of 51 timed ones), for the floor of BM_Subproblem.
+double kkt_factorisation_s() {
+  const Kkt k = subproblem_kkt(0.0);
+  ldl::SparseLdl ldl(k.n, k.rows, k.cols);
+  std::vector<double> times;
+  for (int i = 0; i < 51; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(ldl.factorize(k.values));
+    times.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::nth_element(times.begin(), times.begin() + 25, times.end());
+  return times[25];
+}
+
 // WOLF's KKT order (sparse_ldl.hpp) on the unregularised matrix.
 void BM_KktFactorisationLdl(benchmark::State& state) {
   const Kkt k = subproblem_kkt(0.0);
@@ -208,14 +236,19 @@ void BM_FullSolve(benchmark::State& state) {
   settings.ipopt.linear_solver = state.range(0) == 1 ? LinearSolver::kMumps : LinearSolver::kLdl;
   FalconSolver solver(game, settings);
   int iterations = 0, ipopt_iterations = 0;
+  double solve_s = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const FalconResult r = solver.solve(zero_control_rollout(game));
+    solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (r.status != FalconStatus::kConverged) state.SkipWithError(r.message.c_str());
     iterations = r.iterations;
     ipopt_iterations = r.ipopt_iterations;
   }
   state.counters["scp_iterations"] = iterations;
   state.counters["ipopt_iterations"] = ipopt_iterations;
+  state.counters["ms_per_scp_iteration"] =
+      1e3 * solve_s / static_cast<double>(state.iterations()) / iterations;
 }
 BENCHMARK(BM_FullSolve)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
