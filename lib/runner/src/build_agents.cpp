@@ -27,8 +27,8 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
     switch (a.model) {
       case ModelKind::kSpacecraft:
         agent.model = make_spacecraft_model(*built.chief, a.spacecraft);
-        agent.actuator_limits = {{"thrust", 0, 3, a.thrust_max_N},
-                                 {"torque", 3, 3, a.torque_max_N_m}};
+        agent.actuator_limits = {{"thrust", spacecraft::kThrust, 3, a.thrust_max_N},
+                                 {"torque", spacecraft::kTorque, 3, a.torque_max_N_m}};
         break;
       case ModelKind::kDoubleIntegrator:
         agent.model = std::make_unique<LinearModel>(make_double_integrator(a.dim));
@@ -45,6 +45,13 @@ BuiltScenario build_scenario(const ScenarioSpec& spec) {
     agent.x0 = a.x0;
     built.agents.push_back(std::move(agent));
   }
+  std::vector<Player> players;
+  for (const BuiltAgent& a : built.agents) {
+    Player p;
+    p.model = std::shared_ptr<const DynamicsModel>(a.model.get(), [](auto*) {});
+    players.push_back(std::move(p));
+  }
+  built.layout = JointLayout(players);
   return built;
 }
 

@@ -90,10 +90,9 @@ Game build_game(const ScenarioSpec& spec, const BuiltScenario& built,
   }
   if (!errors.empty()) throw InputError(errors);
 
-  const JointLayout scenario_layout(game.players);
   if (augment) augment(game.players);
   const JointLayout layout(game.players);
-  const std::vector<int> index = joint_state_index(scenario_layout, layout);
+  const std::vector<int> index = joint_state_index(built.layout, layout);
   for (std::size_t i = 0; i < spec.agents.size(); ++i) {
     const int m = layout.m(static_cast<int>(i));
     for (const auto& q : spec.agents[i].costs) {

@@ -18,20 +18,12 @@ PreparedGame prepare_game(const ScenarioSpec& scenario, const ConfigSpec* config
                  tubes ? tube_augmentation(tracked, config->wolf, *tubes) : PlayerAugmentation{});
   // A plan converged to eps_feas keeps every row as written.
   if (config) p.game.constraint_backoff = config->falcon.scvx.eps_feas;
-  if (scenario.game && !scenario.game->sections.empty()) {
-    std::vector<Player> players;  // the scenario's players alone: the truth's layout
-    for (const auto& a : p.built.agents) {
-      Player q;
-      q.model = std::shared_ptr<const DynamicsModel>(a.model.get(), [](auto*) {});
-      players.push_back(std::move(q));
-    }
-    const JointLayout truth_layout(players);
-    // A game section names spacecraft, which need the chief orbit.
+  // A game section names spacecraft, which need the chief orbit.
+  if (scenario.game)
     for (const auto& section : scenario.game->sections) {
-      p.games.push_back(section->build({*p.built.chief, p.game.layout, truth_layout}));
+      p.games.push_back(section->build({*p.built.chief, p.game.layout, p.built.layout}));
       p.games.back()->add_terms(p.game);
     }
-  }
   p.game.finalize();
   if (tubes) make_robust(p.game, config->wolf, config->sources, *tubes);
   return p;

@@ -306,7 +306,10 @@ GameSpec read_game(MapReader r, const std::vector<AgentSpec>& agents, double dur
   if (r.has("continuous_time_depth_m")) {
     if (eps_given)
       r.error("continuous_time_depth_m", "give continuous_time_eps or continuous_time_depth_m");
-    g.continuous_time_depth_m = r.number("continuous_time_depth_m", 0.0, positive());
+    // An invalid depth has its located error and gives no value to the
+    // constraint types that derive their accumulator bounds from it.
+    const double depth = r.number("continuous_time_depth_m", 0.0, positive());
+    if (depth > 0.0) g.continuous_time_depth_m = depth;
   }
   g.continuous_time_substeps = static_cast<int>(r.integer("continuous_time_substeps", 4, 1, 64));
   SectionContext context;

@@ -17,26 +17,24 @@ class JammingInstance final : public GameInstance {
  public:
   JammingInstance(const JammingSection& section, const GameContext& context)
       : section_(section),
-        model_(std::make_shared<JammingModel>(context.layout, context.chief, section.station,
-                                              section.params)),
-        truth_model_(std::make_shared<JammingModel>(context.truth_layout, context.chief,
-                                                    section.station, section.params)),
+        models_(layout_models<JammingModel>(context, section.station, section.params)),
         truth_layout_(context.truth_layout),
-        intensity_(std::make_shared<DetectionIntensity>(truth_model_, truth_layout_)) {}
+        intensity_(std::make_shared<DetectionIntensity>(models_.truth, truth_layout_)) {}
 
   void add_terms(Game& game) const override {
     const JammingParameters& p = section_.params;
     // The target maximises SINR, the jammer minimises it.
-    game.players[p.target].costs.push_back(
-        std::make_shared<AutoDiffStageCost<SinrStage>>(SinrStage{model_}, -section_.sinr_weight));
-    game.players[p.jammer].costs.push_back(
-        std::make_shared<AutoDiffStageCost<SinrStage>>(SinrStage{model_}, section_.sinr_weight));
+    game.players[p.target].costs.push_back(std::make_shared<AutoDiffStageCost<SinrStage>>(
+        SinrStage{models_.planning}, -section_.sinr_weight));
+    game.players[p.jammer].costs.push_back(std::make_shared<AutoDiffStageCost<SinrStage>>(
+        SinrStage{models_.planning}, section_.sinr_weight));
     Constraint detection;
     detection.name = "detection_budget";
-    detection.function = std::make_shared<AutoDiffConstraint<DetectionRate>>(DetectionRate{model_});
+    detection.function =
+        std::make_shared<AutoDiffConstraint<DetectionRate>>(DetectionRate{models_.planning});
     detection.owner = p.jammer;
     detection.timing = Constraint::Timing::kIntegral;
-    detection.integral_bound = model_->intensity_bound();
+    detection.integral_bound = models_.planning->intensity_bound();
     detection.truth_integral = section_.detection;
     game.constraints.push_back(std::move(detection));
   }
@@ -53,7 +51,7 @@ class JammingInstance final : public GameInstance {
         p_det(K);
     for (Eigen::Index k = 0; k < K; ++k) {
       const auto q =
-          truth_model_->evaluate<double>(truth.t_s(k), truth_stage(truth_layout_, truth, k));
+          models_.truth->evaluate<double>(truth.t_s(k), truth_stage(truth_layout_, truth, k));
       sinr(k) = q.sinr;
       sinr_db(k) = 10.0 * std::log10(q.sinr);
       c_Tg(k) = q.c_Tg;
@@ -88,9 +86,8 @@ class JammingInstance final : public GameInstance {
   }
 
  private:
-  JammingSection section_;                     // a copy: the instance may outlive the scenario
-  std::shared_ptr<const JammingModel> model_;  // on the planning layout
-  std::shared_ptr<const JammingModel> truth_model_;  // on the truth's
+  JammingSection section_;  // a copy: the instance may outlive the scenario
+  LayoutModels<JammingModel> models_;
   JointLayout truth_layout_;
   std::shared_ptr<const DetectionIntensity> intensity_;
 };

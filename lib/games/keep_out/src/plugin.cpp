@@ -86,9 +86,7 @@ class KeepOutPlugin final : public ConstraintPlugin {
     k->position_dim = a.position_dim;
     if (a.position_dim != b.position_dim)
       c.error_here("keep-out players have positions of different dimension");
-    // An invalid depth has its own located error (read as 0).
-    if (context.continuous_time_depth_m && *context.continuous_time_depth_m > 0.0 &&
-        k->continuous_time) {
+    if (context.continuous_time_depth_m && k->continuous_time) {
       const double accel = a.acceleration_max_m_s2 + b.acceleration_max_m_s2;
       if (a.acceleration_max_m_s2 > 0.0 && b.acceleration_max_m_s2 > 0.0)
         k->accumulator_eps = keep_out_accumulator_eps(*context.continuous_time_depth_m, accel);

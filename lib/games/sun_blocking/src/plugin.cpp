@@ -16,21 +16,19 @@ class SunBlockingInstance final : public GameInstance {
  public:
   SunBlockingInstance(const SunBlockingSection& section, const GameContext& context)
       : section_(section),
-        model_(std::make_shared<SunBlockingModel>(context.layout, context.chief, section.params)),
-        truth_model_(std::make_shared<SunBlockingModel>(context.truth_layout, context.chief,
-                                                        section.params)),
+        models_(layout_models<SunBlockingModel>(context, section.params)),
         truth_layout_(context.truth_layout),
         shutdown_{section.params.target},
-        battery_(std::make_shared<BatteryEnergy>(truth_model_, truth_layout_, section.battery,
+        battery_(std::make_shared<BatteryEnergy>(models_.truth, truth_layout_, section.battery,
                                                  shutdown_.t_s)) {}
 
   void add_terms(Game& game) const override {
     const SunBlockingParameters& p = section_.params;
     // The target maximises its net power, the blocker minimises it.
     game.players[p.target].costs.push_back(std::make_shared<AutoDiffStageCost<NetPowerStage>>(
-        NetPowerStage{model_}, -section_.power_weight));
+        NetPowerStage{models_.planning}, -section_.power_weight));
     game.players[p.blocker].costs.push_back(std::make_shared<AutoDiffStageCost<NetPowerStage>>(
-        NetPowerStage{model_}, section_.power_weight));
+        NetPowerStage{models_.planning}, section_.power_weight));
   }
 
   std::vector<GameTruthState> truth_states() const override { return {{battery_, nullptr}}; }
@@ -43,7 +41,7 @@ class SunBlockingInstance final : public GameInstance {
     const Eigen::VectorXd energy = states.history(*battery_, truth).col(0);
     Eigen::VectorXd kp(K), km(K), gain(K), p_gen(K), p_net(K);
     for (Eigen::Index k = 0; k < K; ++k) {
-      const auto q = truth_model_->evaluate<double>(
+      const auto q = models_.truth->evaluate<double>(
           truth.t_s(k), truth_stage(truth_layout_, truth, k), SunBlockingModel::ThrustNorm::kExact);
       kp(k) = q.kappa_plus;
       km(k) = q.kappa_minus;
@@ -79,9 +77,8 @@ class SunBlockingInstance final : public GameInstance {
   }
 
  private:
-  SunBlockingSection section_;                     // a copy: the instance may outlive the scenario
-  std::shared_ptr<const SunBlockingModel> model_;  // on the planning layout
-  std::shared_ptr<const SunBlockingModel> truth_model_;  // on the truth's
+  SunBlockingSection section_;  // a copy: the instance may outlive the scenario
+  LayoutModels<SunBlockingModel> models_;
   JointLayout truth_layout_;
   AgentShutdown shutdown_;  // the target's safe mode
   std::shared_ptr<const BatteryEnergy> battery_;

@@ -124,6 +124,7 @@ class JointLayout {
   int w_u_offset(int i) const { return nx_ + u_offset_[i]; }  // in w
   int n(int i) const { return n_[i]; }
   int m(int i) const { return m_[i]; }
+  bool operator==(const JointLayout&) const = default;
 
  private:
   std::vector<int> x_offset_, u_offset_, n_, m_;

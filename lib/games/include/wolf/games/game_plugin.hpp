@@ -66,6 +66,19 @@ struct GameContext {
   const JointLayout& truth_layout;
 };
 
+// A game's model on the planning layout and on the truth's: one object when
+// the two layouts agree (no tube states), two otherwise.
+template <class Model>
+struct LayoutModels {
+  std::shared_ptr<const Model> planning, truth;
+};
+template <class Model, class... Args>
+LayoutModels<Model> layout_models(const GameContext& context, const Args&... args) {
+  auto planning = std::make_shared<const Model>(context.layout, context.chief, args...);
+  if (context.layout == context.truth_layout) return {planning, planning};
+  return {planning, std::make_shared<const Model>(context.truth_layout, context.chief, args...)};
+}
+
 // When a truth event switched an agent off (its control law outputs zero from
 // then on, and the planners hold its controls at zero): e.g. a safe mode.
 struct AgentShutdown {

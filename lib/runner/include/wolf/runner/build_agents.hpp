@@ -27,6 +27,9 @@ struct BuiltAgent {
 struct BuiltScenario {
   std::optional<ChiefOrbit> chief;
   std::vector<BuiltAgent> agents;
+  // The agents' joint layout: what the truth flies, and a game's players
+  // before any planning states are appended.
+  JointLayout layout;
 };
 
 BuiltScenario build_scenario(const ScenarioSpec& spec);
