@@ -119,10 +119,11 @@ receding_horizon:
   # is measured and the game is solved over the next horizon_s (capped at the
   # scenario's end), warm-started from the previous plan's controls shifted
   # in time and rolled out from the measured state; the plan is flown until
-  # the next replan. Both must be whole numbers of game.dt_s. A step whose
-  # solve fails flies the previous plan, shifted (a fallback in
-  # /solver/steps); one that stops at falcon.max_iterations flies its last
-  # iterate (status max_iterations, with its infeasibility).
+  # the next replan. Both must be whole numbers of game.dt_s. A step flies
+  # its plan when FALCON converged, or stopped at falcon.max_iterations on an
+  # iterate within falcon.eps_feas of the dynamics and every constraint;
+  # otherwise it flies the previous plan, shifted (a fallback in
+  # /solver/steps).
   # Whole-game budgets (integral constraints such as the jammer's detection
   # budget) are paced: a look-ahead may spend the share of what the truth has
   # left that its length is of the game still to play, so a plan that spends
@@ -139,6 +140,18 @@ receding_horizon:
   iteration_log: false
   # w_init: the steps' initial augmented-Lagrangian weight (> 0); unset, the
   # steps start at falcon.w_init like an open-loop solve.
+  # true: each step starts its augmented Lagrangian from the previous step's
+  # multipliers when that step converged, moved back by the replan interval
+  # (a budget binding at every step is then not relearnt from zero), at
+  # carried_weight_fraction of its final weight (not below the steps' w_init).
+  warm_multipliers: true
+  carried_weight_fraction: 0.01
+  # A step that FALCON finds locally infeasible while a paced budget applies
+  # is solved once more with that budget's share times borrow_factor (at most
+  # what is left): the pace is a planning device, the budget is the game's.
+  # In the jamming game a jammer caught mid-slew cannot stop inside its share
+  # once the tube's reserve is counted (docs/results.md). 1: never borrow.
+  borrow_factor: 2.0
 
 wolf:
   # --mode wolf (the default for scenarios with a game): the receding-horizon

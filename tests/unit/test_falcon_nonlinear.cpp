@@ -471,6 +471,41 @@ TEST(FalconNonlinear, AnImpossibleBudgetIsReportedInfeasible) {
   EXPECT_NE(r.message.find("delta_v_budget over the horizon"), std::string::npos) << r.message;
 }
 
+TEST(FalconNonlinear, ABudgetMissedByTensOfEpsFeasIsReportedInfeasible) {
+  // Infeasible by 5e-4 = 50 eps_feas: once the weight is at w_max the
+  // multiplier updates leave chi where it is.
+  const Game game = crossing_game_with_budget(-5e-4);
+  FalconSettings settings;
+  settings.scvx.max_iterations = 300;
+  const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+  EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
+  EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+  EXPECT_NEAR(r.final_infeasibility, 5e-4, 5e-5);
+}
+
+TEST(FalconNonlinear, StartsFromAGivenPenaltyStateOfTheRightShapeOnly) {
+  const Game game = crossing_game();
+  FalconSettings settings;
+  FalconSolver solver(game, settings);
+  const FalconResult cold = solver.solve(zero_control_rollout(game));
+  ASSERT_EQ(cold.status, FalconStatus::kConverged) << cold.message;
+  ASSERT_TRUE(solver.fits(cold.penalty));
+  ASSERT_GT(cold.penalty.mu.maxCoeff(), 0.0);  // the keep-out binds
+  // From the equilibrium with its multipliers: the first iteration already
+  // finds it stationary.
+  const FalconResult warm = solver.solve(cold.trajectory, &cold.penalty);
+  EXPECT_EQ(warm.status, FalconStatus::kConverged) << warm.message;
+  EXPECT_LE(warm.iterations, 2);
+  EXPECT_EQ(warm.log.front().penalty_weight, std::min(cold.penalty.weight, settings.scvx.w_max));
+  PenaltyState wrong = cold.penalty;
+  wrong.mu.conservativeResize(wrong.mu.size() + 1);
+  EXPECT_FALSE(solver.fits(wrong));
+  EXPECT_THROW(solver.solve(cold.trajectory, &wrong), std::invalid_argument);
+  wrong = cold.penalty;
+  wrong.mu(0) = -1.0;
+  EXPECT_THROW(solver.solve(cold.trajectory, &wrong), std::invalid_argument);
+}
+
 TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
   const Game game = crossing_game();
   FalconSettings settings;

@@ -15,19 +15,32 @@ namespace {
 
 // A double integrator per player (1-D: state [p, v], control a) pulled to
 // p = 1, K knots of 0.5 s, with an integral budget on the first player's
-// integral of a^2 dt.
+// integral of (a^2 + floor) dt: any plan spends at least `floor` per second.
 struct AccelerationSquared {
   static constexpr int kDim = 1;
   int u;
+  double floor = 0.0;
   template <class T>
   void operator()(double, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
                   Eigen::Matrix<T, Eigen::Dynamic, 1>& c) const {
-    c(0) = w(u) * w(u);
+    c(0) = w(u) * w(u) + floor;
   }
   std::vector<int> inputs() const { return {u}; }
 };
 
-Game budget_game(int K, double budget) {
+// The first player's position p_0 <= 2 at every knot.
+struct PositionCap {
+  static constexpr int kDim = 1;
+  int p;
+  template <class T>
+  void operator()(double, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
+                  Eigen::Matrix<T, Eigen::Dynamic, 1>& c) const {
+    c(0) = w(p) - 2.0;
+  }
+  std::vector<int> inputs() const { return {p}; }
+};
+
+Game budget_game(int K, double budget, double floor_per_s = 0.0) {
   Eigen::MatrixXd A(2, 2), B(2, 1);
   A << 0, 1, 0, 0;
   B << 0, 1;
@@ -48,7 +61,7 @@ Game budget_game(int K, double budget) {
   Constraint c;
   c.name = "effort";
   c.function = std::make_shared<AutoDiffConstraint<AccelerationSquared>>(
-      AccelerationSquared{game.layout.w_u_offset(0)});
+      AccelerationSquared{game.layout.w_u_offset(0), floor_per_s});
   c.owner = 0;
   c.timing = Constraint::Timing::kIntegral;
   c.integral_bound = budget;
@@ -154,6 +167,89 @@ TEST(RecedingHorizonPlanner, FliesTheFallbackWhenTheSolveGivesNoPlan) {
   EXPECT_FALSE(planned.fallback);
   EXPECT_EQ(planned.flown.U[0], planned.result.trajectory.U[0]);
   EXPECT_GT(planned.flown.U[0].cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(ShiftedPenalty, MovesEachMultiplierBackByTheShiftAndKeepsTheIntegralRow) {
+  Game game = budget_game(4, 2.0);
+  Constraint cap;
+  cap.name = "position_cap";
+  cap.function =
+      std::make_shared<AutoDiffConstraint<PositionCap>>(PositionCap{game.layout.x_offset(0)});
+  game.constraints.push_back(cap);
+  game.finalize();
+  const GameEvaluator evaluator(game);
+  PenaltyState previous;
+  previous.weight = 3e6;
+  for (int i = 0; i < 2; ++i) {
+    Eigen::MatrixXd lambda(2, 4);
+    for (int k = 0; k < 4; ++k) lambda.col(k).setConstant(10.0 * i + k + 1.0);
+    previous.lambda.push_back(lambda);
+  }
+  previous.mu = Eigen::VectorXd::Zero(evaluator.inequality_rows());
+  for (const InequalityBlock& b : evaluator.blocks())
+    previous.mu(b.first_row) = b.kind == InequalityBlock::Kind::kIntegral ? 7.0 : 100.0 + b.knot;
+
+  const PenaltyState shifted = shifted_penalty(previous, evaluator.blocks(), evaluator, 1);
+  EXPECT_EQ(shifted.weight, 3e6);
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 3; ++k)  // the step's interval k is the previous step's k + 1
+      EXPECT_EQ(shifted.lambda[i].col(k), previous.lambda[i].col(k + 1)) << i << " " << k;
+    EXPECT_TRUE(shifted.lambda[i].col(3).isZero());  // new: no previous multiplier
+  }
+  int checked = 0;
+  for (const InequalityBlock& b : evaluator.blocks()) {
+    const double mu = shifted.mu(b.first_row);
+    if (b.kind == InequalityBlock::Kind::kIntegral) {
+      EXPECT_EQ(mu, 7.0);
+    } else {
+      EXPECT_EQ(mu, b.knot < 4 ? 100.0 + b.knot + 1 : 0.0) << "knot " << b.knot;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);  // the integral row and the cap at knots 1..4
+}
+
+TEST(RecedingHorizonPlanner, CarriesTheMultipliersAndBorrowsAShareBelowWhatAnyPlanSpends) {
+  // a^2 + 1 per second: any 2 s look-ahead spends at least 2, while 3 left
+  // over the 4 s game pace the first one at 1.5.
+  const Game base = budget_game(8, 3.0, 1.0);
+  RecedingHorizonSettings settings{2, 4, FalconSettings{}};
+  settings.falcon.scvx.max_iterations = 200;
+  settings.borrow_factor = 1.0;
+  RecedingHorizonPlanner strict(base, settings);
+  const PlannedStep paced = strict.plan(0, at_rest(base, 0.0));
+  EXPECT_EQ(paced.result.status, FalconStatus::kInfeasible) << paced.result.message;
+  EXPECT_LT(paced.scp_iterations, settings.falcon.scvx.max_iterations);
+  EXPECT_TRUE(paced.fallback);
+  EXPECT_FALSE(paced.borrowed);
+
+  settings.borrow_factor = 2.0;
+  RecedingHorizonPlanner borrowing(base, settings);
+  const PlannedStep first = borrowing.plan(0, at_rest(base, 0.0));
+  ASSERT_EQ(first.result.status, FalconStatus::kConverged) << first.result.message;
+  EXPECT_TRUE(first.borrowed);
+  EXPECT_FALSE(first.fallback);
+  EXPECT_DOUBLE_EQ(first.game.constraints[0].integral_bound, 3.0);  // min(3 left, 2 x 1.5)
+  // Both solves are counted and logged.
+  EXPECT_GT(first.scp_iterations, first.result.iterations);
+  EXPECT_EQ(static_cast<int>(first.log.size()), first.scp_iterations);
+
+  // The next step starts from the first one's multipliers: its budget row's
+  // is already positive at its first iteration, where a cold start has none.
+  Measurement next = at_rest(base, 1.0);
+  next.x0 = {first.flown.X[0].col(2), first.flown.X[1].col(2)};
+  const PlannedStep warm = borrowing.plan(2, next);
+  settings.warm_multipliers = false;
+  RecedingHorizonPlanner cold_planner(base, settings);
+  cold_planner.plan(0, at_rest(base, 0.0));
+  const PlannedStep cold = cold_planner.plan(2, next);
+  ASSERT_EQ(warm.result.status, FalconStatus::kConverged) << warm.result.message;
+  ASSERT_EQ(cold.result.status, FalconStatus::kConverged) << cold.result.message;
+  EXPECT_GT(warm.log.front().merit, cold.log.front().merit);  // the carried mu' h+ term
+  EXPECT_DOUBLE_EQ(warm.log.front().penalty_weight,
+                   std::max(settings.falcon.scvx.w_init,
+                            settings.carried_weight_fraction * first.result.penalty.weight));
+  EXPECT_DOUBLE_EQ(cold.log.front().penalty_weight, settings.falcon.scvx.w_init);
 }
 
 }  // namespace

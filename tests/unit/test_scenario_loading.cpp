@@ -346,5 +346,32 @@ TEST(ConfigLoading, RecedingHorizonPenaltyWeight) {
   }
 }
 
+// The steps' carried multipliers and budget borrowing: on by default, read
+// from their keys, out-of-range values refused with their location.
+TEST(ConfigLoading, RecedingHorizonWarmMultipliersAndBorrowing) {
+  const RecedingHorizonConfig defaults = load_config(std::nullopt, {}).receding_horizon;
+  EXPECT_TRUE(defaults.warm_multipliers);
+  EXPECT_EQ(defaults.carried_weight_fraction, 0.01);
+  EXPECT_EQ(defaults.borrow_factor, 2.0);
+  const RecedingHorizonConfig set =
+      load_config(std::nullopt, {parse_override("receding_horizon.warm_multipliers=false", 1),
+                                 parse_override("receding_horizon.carried_weight_fraction=0.5", 2),
+                                 parse_override("receding_horizon.borrow_factor=1", 3)})
+          .receding_horizon;
+  EXPECT_FALSE(set.warm_multipliers);
+  EXPECT_EQ(set.carried_weight_fraction, 0.5);
+  EXPECT_EQ(set.borrow_factor, 1.0);
+  for (const char* bad :
+       {"receding_horizon.carried_weight_fraction=2", "receding_horizon.borrow_factor=0.5"}) {
+    try {
+      load_config(std::nullopt, {parse_override(bad, 1)});
+      FAIL() << bad;
+    } catch (const InputError& e) {
+      const std::string key = std::string(bad).substr(0, std::string(bad).find('='));
+      EXPECT_NE(std::string(e.what()).find(key + ": must be"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace wolf

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 
 namespace wolf {
 
@@ -32,14 +33,17 @@ double seconds_since(Clock::time_point start) {
 // A subproblem step at this fraction of the trust radius or beyond is
 // limited by the trust region (an interior-point solution stays just inside).
 constexpr double kTrustRegionBinds = 0.99;
-// A game whose penalised model stays stationary at w_max this many times
-// without the infeasibility falling is reported locally infeasible.
+// A game whose multipliers are updated this many times in a row at w_max
+// with the infeasibility staying within 1 % (the penalised model stationary,
+// or accepted steps that leave chi where it is while the multipliers grow)
+// is reported locally infeasible: more weight or multiplier does not move it.
+// A chi that still rises or falls is an iteration still under way.
 constexpr int kStallsToInfeasible = 3;
 constexpr double kStall = 0.99;  // chi not falling by 1 %
 constexpr int kStagnation = 10;
 // ... while chi is this many times eps_feas: closer, a stall is the
 // subproblem's accuracy, not an infeasible game.
-constexpr double kInfeasibleAbove = 100.0;
+constexpr double kInfeasibleAbove = 10.0;
 // An interior-point solution's objective is accurate to about this many times
 // its tolerance, relative to the objective's size.
 constexpr double kSubproblemAccuracy = 10.0;
@@ -81,15 +85,36 @@ FalconSolver::Merit FalconSolver::merit(const GameTrajectory& candidate,
   return {J + penalty_value(penalty.lambda, penalty.mu, penalty.weight, defects, h), chi};
 }
 
-FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
+bool FalconSolver::fits(const PenaltyState& penalty) const {
+  if (penalty.lambda.size() != static_cast<std::size_t>(game_.layout.players()) ||
+      penalty.mu.size() != evaluator_.inequality_rows() || !(penalty.weight > 0.0) ||
+      !penalty.mu.allFinite() || (penalty.mu.array() < 0.0).any())
+    return false;
+  for (int i = 0; i < game_.layout.players(); ++i) {
+    const Eigen::MatrixXd& l = penalty.lambda[static_cast<std::size_t>(i)];
+    if (l.rows() != game_.layout.n(i) || l.cols() != game_.intervals || !l.allFinite())
+      return false;
+  }
+  return true;
+}
+
+FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
+                                 const PenaltyState* initial_penalty) {
   const auto start = Clock::now();
   const ScvxSettings& s = settings_.scvx;
   FalconResult result;
   PenaltyState& penalty = result.penalty;
-  for (int i = 0; i < game_.layout.players(); ++i)
-    penalty.lambda.push_back(Eigen::MatrixXd::Zero(game_.layout.n(i), game_.intervals));
-  penalty.mu = Eigen::VectorXd::Zero(evaluator_.inequality_rows());
-  penalty.weight = s.w_init;
+  if (initial_penalty) {
+    if (!fits(*initial_penalty))
+      throw std::invalid_argument("an initial penalty state of another game's shape");
+    penalty = *initial_penalty;
+    penalty.weight = std::min(penalty.weight, s.w_max);
+  } else {
+    for (int i = 0; i < game_.layout.players(); ++i)
+      penalty.lambda.push_back(Eigen::MatrixXd::Zero(game_.layout.n(i), game_.intervals));
+    penalty.mu = Eigen::VectorXd::Zero(evaluator_.inequality_rows());
+    penalty.weight = s.w_init;
+  }
   subproblem_.set_penalty(penalty);
   result.inequality_multipliers = Eigen::VectorXd::Zero(evaluator_.inequality_rows());
 
@@ -109,7 +134,9 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
   double radius = s.r_init;
   DualUpdateSchedule duals;
   double chi_at_update = std::numeric_limits<double>::infinity();
-  int stalls_at_w_max = 0;  // stationary, infeasible iterations at w_max without progress
+  // Multiplier updates at w_max since chi last moved by 1 % (from chi_mark).
+  int stalls_at_w_max = 0;
+  double chi_mark = std::numeric_limits<double>::infinity();
   int accepted_since_update = 0;
   result.status = FalconStatus::kMaxIterations;
   NlpResult warm_point;  // the last accepted subproblem solution, when it may seed the next
@@ -205,11 +232,13 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     if (update_duals) {
       const double chi = chi_now;
       const bool progress = chi <= s.feasibility_progress * chi_at_update;
-      if ((stationary || stagnant) && penalty.weight >= s.w_max && chi > kStall * chi_at_update &&
-          chi > kInfeasibleAbove * s.eps_feas)
-        ++stalls_at_w_max;
-      else
+      if (penalty.weight < s.w_max || chi <= kInfeasibleAbove * s.eps_feas ||
+          std::abs(chi - chi_mark) > (1.0 - kStall) * chi_mark) {
         stalls_at_w_max = 0;
+        chi_mark = chi;
+      } else {
+        ++stalls_at_w_max;
+      }
       accepted_since_update = 0;
       update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
                          subproblem_.reference_defects(), subproblem_.reference_inequalities(), s,
@@ -249,10 +278,9 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess) {
     char chi[32];
     std::snprintf(chi, sizeof chi, "%.3g", result.final_infeasibility);
     const std::string worst = evaluator_.largest_residual(reference);
-    result.message = std::string(
-                         "locally infeasible: the penalised model is stationary at w_max with "
-                         "infeasibility ") +
-                     chi + (worst.empty() ? "" : "; largest: " + worst);
+    result.message =
+        std::string("locally infeasible: the infeasibility stopped falling at w_max, at ") + chi +
+        (worst.empty() ? "" : "; largest: " + worst);
   } else if (result.status == FalconStatus::kMaxIterations) {
     char chi[32];
     std::snprintf(chi, sizeof chi, "%.3g", result.final_infeasibility);

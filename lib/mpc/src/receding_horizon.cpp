@@ -31,6 +31,41 @@ GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Gam
   return z;
 }
 
+PenaltyState shifted_penalty(const PenaltyState& previous,
+                             const std::vector<InequalityBlock>& previous_blocks,
+                             const GameEvaluator& step, int shift) {
+  const Game& game = step.game();
+  PenaltyState out;
+  out.weight = previous.weight;
+  for (int i = 0; i < game.layout.players(); ++i) {
+    const int n = game.layout.n(i), K = game.intervals;
+    Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(n, K);
+    if (static_cast<std::size_t>(i) < previous.lambda.size()) {
+      const Eigen::MatrixXd& old = previous.lambda[static_cast<std::size_t>(i)];
+      if (old.rows() == n)
+        for (int k = 0; k < K && k + shift < old.cols(); ++k) lambda.col(k) = old.col(k + shift);
+    }
+    out.lambda.push_back(std::move(lambda));
+  }
+  int previous_end = 0;  // the previous step's last knot, where its terminal rows sit
+  for (const InequalityBlock& b : previous_blocks) previous_end = std::max(previous_end, b.knot);
+  out.mu = Eigen::VectorXd::Zero(step.inequality_rows());
+  for (const InequalityBlock& b : step.blocks()) {
+    const Constraint::Timing timing =
+        game.constraints[static_cast<std::size_t>(b.constraint)].timing;
+    const int knot = timing == Constraint::Timing::kIntegral   ? b.knot
+                     : timing == Constraint::Timing::kTerminal ? previous_end
+                                                               : b.knot + shift;
+    for (const InequalityBlock& o : previous_blocks)
+      if (o.constraint == b.constraint && o.kind == b.kind && o.knot == knot && o.dim == b.dim &&
+          o.first_row + o.dim <= previous.mu.size()) {
+        out.mu.segment(b.first_row, b.dim) = previous.mu.segment(o.first_row, o.dim);
+        break;
+      }
+  }
+  return out;
+}
+
 bool plan_is_flyable(const FalconResult& result, double eps_feas) {
   return result.status == FalconStatus::kConverged ||
          (result.status == FalconStatus::kMaxIterations && result.final_infeasibility <= eps_feas);
@@ -48,7 +83,7 @@ std::vector<int> RecedingHorizonPlanner::step_starts() const {
   return starts;
 }
 
-Game RecedingHorizonPlanner::step_game(int k0, const Measurement& m) const {
+Game RecedingHorizonPlanner::step_game(int k0, const Measurement& m, double borrow) const {
   if (m.x0.size() != base_.players.size() || m.spent.size() != base_.constraints.size() ||
       m.controls_off.size() != base_.players.size())
     throw std::invalid_argument("a measurement of another game's size");
@@ -66,11 +101,31 @@ Game RecedingHorizonPlanner::step_game(int k0, const Measurement& m) const {
     if (c.timing != Constraint::Timing::kIntegral) continue;
     if (!m.spent[j])
       throw std::logic_error("integral constraint " + c.name + " has no truth state");
-    c.integral_bound = paced_budget(c.integral_bound - *m.spent[j], game.t0_s,
-                                    game.time(game.intervals), base_.time(base_.intervals));
+    const double left = c.integral_bound - *m.spent[j];
+    c.integral_bound =
+        std::min(left, borrow * paced_budget(left, game.t0_s, game.time(game.intervals),
+                                             base_.time(base_.intervals)));
   }
   game.finalize();
   return game;
+}
+
+RecedingHorizonPlanner::Attempt RecedingHorizonPlanner::solve(const Game& game,
+                                                              const GameTrajectory& guess,
+                                                              PlannedStep& step) const {
+  FalconSolver solver(game, settings_.falcon);
+  std::optional<PenaltyState> penalty;
+  if (settings_.warm_multipliers && previous_penalty_) {
+    penalty = shifted_penalty(*previous_penalty_, previous_blocks_, solver.evaluator(),
+                              settings_.replan_intervals);
+    penalty->weight =
+        std::max(settings_.falcon.scvx.w_init, settings_.carried_weight_fraction * penalty->weight);
+  }
+  Attempt a{solver.solve(guess, penalty ? &*penalty : nullptr), solver.evaluator().blocks()};
+  step.scp_iterations += a.result.iterations;
+  step.ipopt_iterations += a.result.ipopt_iterations;
+  step.log.insert(step.log.end(), a.result.log.begin(), a.result.log.end());
+  return a;
 }
 
 PlannedStep RecedingHorizonPlanner::plan(int k0, const Measurement& m) {
@@ -80,9 +135,32 @@ PlannedStep RecedingHorizonPlanner::plan(int k0, const Measurement& m) {
   const GameTrajectory guess = previous_.X.empty()
                                    ? zero_control_rollout(step.game)
                                    : shifted_plan(previous_, settings_.replan_intervals, step.game);
-  FalconSolver solver(step.game, settings_.falcon);
-  step.result = solver.solve(guess);
-  step.fallback = !plan_is_flyable(step.result, settings_.falcon.scvx.eps_feas);
+  Attempt attempt = solve(step.game, guess, step);
+  const double eps_feas = settings_.falcon.scvx.eps_feas;
+  if (attempt.result.status == FalconStatus::kInfeasible && settings_.borrow_factor > 1.0) {
+    Game wider = step_game(k0, m, settings_.borrow_factor);
+    bool widened = false;
+    for (std::size_t j = 0; j < wider.constraints.size(); ++j)
+      widened |= wider.constraints[j].integral_bound > step.game.constraints[j].integral_bound;
+    if (widened) {
+      Attempt again = solve(wider, guess, step);
+      if (plan_is_flyable(again.result, eps_feas)) {
+        step.game = std::move(wider);
+        attempt = std::move(again);
+        step.borrowed = true;
+      }
+    }
+  }
+  step.result = std::move(attempt.result);
+  step.fallback = !plan_is_flyable(step.result, eps_feas);
+  // Only a converged step's multipliers estimate the next step's; an
+  // iterate stopped at the limit carries a penalty still being learnt.
+  if (step.result.status == FalconStatus::kConverged) {
+    previous_penalty_ = step.result.penalty;
+    previous_blocks_ = std::move(attempt.blocks);
+  } else {
+    previous_penalty_.reset();
+  }
   step.flown = step.fallback ? guess : step.result.trajectory;
   step.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -53,6 +53,7 @@ struct StepRecord {
   FalconStatus status;
   double infeasibility;  // of the plan the solver returned
   bool fallback;
+  bool borrowed;        // planned on a widened budget share
   double nash_gap;      // largest relative Nash gap of the players; NaN when not certified
   std::string message;  // FALCON's, when the step did not converge
 };
@@ -60,26 +61,27 @@ struct StepRecord {
 // Wall times and SCP iteration counts of the steps, for their statistics.
 struct StepStatistics {
   std::vector<double> times, iterations;
-  int fallbacks = 0;
+  int fallbacks = 0, borrowed = 0;
   explicit StepStatistics(const std::vector<StepRecord>& steps) {
     for (const auto& s : steps) {
       times.push_back(s.wall_time_s);
       iterations.push_back(s.scp_iterations);
       fallbacks += s.fallback ? 1 : 0;
+      borrowed += s.borrowed ? 1 : 0;
     }
   }
 };
 
 void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
-  const std::vector<std::string> columns = {"t_s",         "scp_iterations",   "ipopt_iterations",
-                                            "wall_time_s", "status",           "infeasibility",
-                                            "fallback",    "nash_gap_relative"};
+  const std::vector<std::string> columns = {
+      "t_s",           "scp_iterations", "ipopt_iterations",  "wall_time_s", "status",
+      "infeasibility", "fallback",       "nash_gap_relative", "borrowed"};
   Eigen::MatrixXd m(static_cast<Eigen::Index>(steps.size()), columns.size());
   for (std::size_t j = 0; j < steps.size(); ++j) {
     const StepRecord& s = steps[j];
     m.row(static_cast<Eigen::Index>(j)) << s.t_s, s.scp_iterations, s.ipopt_iterations,
         s.wall_time_s, static_cast<double>(s.status), s.infeasibility, s.fallback ? 1.0 : 0.0,
-        s.nash_gap;
+        s.nash_gap, s.borrowed ? 1.0 : 0.0;
   }
   const StepStatistics stats(steps);
   const std::vector<double>& times = stats.times;
@@ -94,6 +96,7 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.set_attribute(output_path::kSolverSummary, "p90_step_time_s", percentile(times, 0.9));
   h5.set_attribute(output_path::kSolverSummary, "median_scp_iterations",
                    percentile(iterations, 0.5));
+  h5.set_attribute(output_path::kSolverSummary, "p90_scp_iterations", percentile(iterations, 0.9));
 }
 
 // One replanning step's flown laws: the plan's zero-order hold (falcon-rh) or
@@ -146,6 +149,9 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const GameTruthStates truth_states(nominal.games);
   RecedingHorizonSettings settings{replan, horizon, falcon_settings(config.falcon)};
   if (rh.w_init) settings.falcon.scvx.w_init = *rh.w_init;
+  settings.warm_multipliers = rh.warm_multipliers;
+  settings.carried_weight_fraction = rh.carried_weight_fraction;
+  settings.borrow_factor = rh.borrow_factor;
   RecedingHorizonPlanner planner(base, settings);
 
   std::vector<Eigen::VectorXd> x_measured, coupled_values;
@@ -190,13 +196,13 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
         nash_gap = std::max(nash_gap, g.relative_gap);
     }
     if (rh.iteration_log)
-      for (const IterationRecord& it : result.log) {
+      for (const IterationRecord& it : step.log) {
         step_iterations.push_back(it);
         step_of_iteration.push_back(static_cast<int>(steps.size()));
       }
-    steps.push_back({game.t0_s, result.iterations, result.ipopt_iterations, step.solve_time_s,
-                     result.status, result.final_infeasibility, step.fallback, nash_gap,
-                     result.message});
+    steps.push_back({game.t0_s, step.scp_iterations, step.ipopt_iterations, step.solve_time_s,
+                     result.status, result.final_infeasibility, step.fallback, step.borrowed,
+                     nash_gap, result.message});
 
     const int fly_intervals = step.flown_intervals;
     const StepLaws laws = step_laws(game, plan, built, tubes);
@@ -248,17 +254,23 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const StepStatistics stats(steps);
   char line[512];
   std::snprintf(line, sizeof line,
-                "%s: %zu steps (look-ahead %.1f s, replan every %.1f s), median %.0f SCP "
-                "iterations, step time median %.3f s, p90 %.3f s, %d fallbacks\n",
+                "%s: %zu steps (look-ahead %.1f s, replan every %.1f s), SCP iterations median "
+                "%.0f, p90 %.0f, step time median %.3f s, p90 %.3f s, %d fallbacks, %d on a "
+                "borrowed budget share\n",
                 mode, steps.size(), rh.horizon_s, rh.replan_interval_s,
-                percentile(stats.iterations, 0.5), percentile(stats.times, 0.5),
-                percentile(stats.times, 0.9), stats.fallbacks);
+                percentile(stats.iterations, 0.5), percentile(stats.iterations, 0.9),
+                percentile(stats.times, 0.5), percentile(stats.times, 0.9), stats.fallbacks,
+                stats.borrowed);
   std::string unconverged;
   for (const StepRecord& s : steps) {
-    if (s.status == FalconStatus::kConverged) continue;
     char head[80];
-    std::snprintf(head, sizeof head, "  step at t = %.0f s: %s: ", s.t_s, to_string(s.status));
-    unconverged += head + s.message + (s.fallback ? " (fallback flown)" : "") + "\n";
+    std::snprintf(head, sizeof head, "  step at t = %.0f s: %s", s.t_s, to_string(s.status));
+    if (s.borrowed)
+      unconverged += head + std::string(" on a budget share widened by ") +
+                     format_number(rh.borrow_factor) +
+                     " (the paced share was locally infeasible)\n";
+    if (s.status == FalconStatus::kConverged) continue;
+    unconverged += head + (": " + s.message) + (s.fallback ? " (fallback flown)" : "") + "\n";
   }
   const std::string summary = "scenario " + scenario.name + " (mode " + mode + ")\n" + line +
                               unconverged + truth_summary(built, truth) + metrics_summary +

@@ -46,12 +46,13 @@ std::vector<OutputSection> output_schema() {
   s.push_back(
       {"In `--mode falcon-rh` and `--mode wolf` (S steps), instead of the plan and the iteration "
        "log",
-       {{output_path::kSteps, "S x 8", "",
+       {{output_path::kSteps, "S x 9", "",
          "per step (attribute `columns`): replan time (s), SCP iterations, Ipopt iterations, "
          "wall time of the solve (s), FALCON status (0 converged, 1 max_iterations, 2 failed, 3 "
          "infeasible), infeasibility of the returned plan, fallback (0/1), largest relative Nash "
          "gap of the step's plan (with `receding_horizon.nash_certificate: every_step`; "
-         "NaN otherwise)"},
+         "NaN otherwise), planned on a budget share widened by `receding_horizon.borrow_factor` "
+         "(0/1)"},
         {output_path::kStepIterations, "iterations x 14", "",
          "with `receding_horizon.iteration_log: true`: every step's SCP iterations, the columns "
          "of `/solver/iterations` after a leading `step` (row of `/solver/steps`)"},

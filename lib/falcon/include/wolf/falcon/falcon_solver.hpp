@@ -84,7 +84,15 @@ class FalconSolver {
   // Throws std::invalid_argument on invalid Ipopt options.
   FalconSolver(const Game& game, const FalconSettings& settings);
 
-  FalconResult solve(const GameTrajectory& initial_guess);
+  // `initial_penalty`: the augmented Lagrangian's multipliers and weight to
+  // start from (e.g. a previous receding-horizon step's, shifted), instead of
+  // zero multipliers at w_init; throws std::invalid_argument when it does not
+  // fit the game (see fits).
+  FalconResult solve(const GameTrajectory& initial_guess,
+                     const PenaltyState* initial_penalty = nullptr);
+  // The shapes of this game's multipliers (n_i x K per player, one per
+  // inequality row, >= 0 and finite) and a positive weight.
+  bool fits(const PenaltyState& penalty) const;
   const GameEvaluator& evaluator() const { return evaluator_; }
 
  private:

@@ -17,6 +17,16 @@ struct RecedingHorizonSettings {
   int replan_intervals = 1;   // the plan is flown this many knots before the next solve
   int horizon_intervals = 1;  // look-ahead of each solve
   FalconSettings falcon;
+  // Start each step's augmented Lagrangian from the previous step's
+  // multipliers (shifted_penalty) at this fraction of its final weight (not
+  // below falcon.scvx.w_init), when that step converged; false: zero
+  // multipliers at w_init.
+  bool warm_multipliers = true;
+  double carried_weight_fraction = 0.01;
+  // A step found locally infeasible under a paced whole-game budget is solved
+  // once more with that budget's share times this factor (at most what is
+  // left): the pace is a planning device, the budget is the game's. 1: never.
+  double borrow_factor = 2.0;
 };
 
 // What the truth tells a step.
@@ -46,6 +56,16 @@ double paced_budget(double left, double t0_s, double t1_s, double t_end_s);
 // feasible.
 GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Game& game);
 
+// The augmented Lagrangian a step starts from, carried over from the
+// previous step's: each dynamics multiplier and each inequality row's moved
+// back by `shift` knots (the step's row at knot k is the previous step's at
+// k + shift; an integral or terminal row is its own), zero where the
+// previous step had none, and the previous step's weight. A budget binding
+// at every step is then not relearnt from zero multipliers each time.
+PenaltyState shifted_penalty(const PenaltyState& previous,
+                             const std::vector<InequalityBlock>& previous_blocks,
+                             const GameEvaluator& step, int shift);
+
 // The fallback policy: a step flies its plan when FALCON converged, or
 // stopped at the iteration limit on an iterate that meets the dynamics and
 // every (tightened) constraint to eps_feas. Otherwise (failed, infeasible, or
@@ -59,6 +79,13 @@ struct PlannedStep {
   FalconResult result;
   GameTrajectory flown;  // the plan, or the fallback
   bool fallback = false;
+  // The plan was found with a budget share widened by borrow_factor after
+  // the paced one proved locally infeasible.
+  bool borrowed = false;
+  // SCP and Ipopt iterations of every solve of the step (two when it
+  // borrowed or tried to), and their iteration logs in order.
+  int scp_iterations = 0, ipopt_iterations = 0;
+  std::vector<IterationRecord> log;
   double solve_time_s = 0.0;  // building the step's game, solving, deciding
   int flown_intervals = 0;    // knots flown before the next step
 };
@@ -70,9 +97,10 @@ class RecedingHorizonPlanner {
 
   // The first knot of every step: 0, replan, 2 replan, ... before the end.
   std::vector<int> step_starts() const;
-  // The step's game at knot k0 for the measurement; throws std::logic_error
-  // for an integral constraint without its spent amount.
-  Game step_game(int k0, const Measurement& measurement) const;
+  // The step's game at knot k0 for the measurement, each paced budget share
+  // times `borrow` (at most what is left); throws std::logic_error for an
+  // integral constraint without its spent amount.
+  Game step_game(int k0, const Measurement& measurement, double borrow = 1.0) const;
   // Solves the step at knot k0, warm-started from the last step's flown plan,
   // and keeps its flown plan for the next step.
   PlannedStep plan(int k0, const Measurement& measurement);
@@ -83,7 +111,19 @@ class RecedingHorizonPlanner {
  private:
   Game base_;
   RecedingHorizonSettings settings_;
+  struct Attempt {
+    FalconResult result;
+    std::vector<InequalityBlock> blocks;  // of its inequality rows
+  };
+  // One solve of a step's game from `guess`, with the carried multipliers
+  // when there are any; counts its iterations in `step`.
+  Attempt solve(const Game& game, const GameTrajectory& guess, PlannedStep& step) const;
+
   GameTrajectory previous_;  // the last flown plan; empty before the first step
+  // The last step's augmented Lagrangian and its rows when it converged;
+  // none before the first step and after one that did not.
+  std::optional<PenaltyState> previous_penalty_;
+  std::vector<InequalityBlock> previous_blocks_;
 };
 
 }  // namespace wolf

@@ -15,6 +15,10 @@ struct RecedingHorizonConfig {
   // Initial augmented-Lagrangian weight of the steps (warm-started near
   // feasibility); none: falcon.w_init.
   std::optional<double> w_init;
+  // RecedingHorizonSettings' warm multipliers and budget borrowing.
+  bool warm_multipliers = true;
+  double carried_weight_fraction = 0.01;
+  double borrow_factor = 2.0;
 };
 
 RecedingHorizonConfig read_receding_horizon_config(MapReader r);
