@@ -26,6 +26,53 @@ struct ShortRun {
 
 class SpaceGameRun : public ::testing::TestWithParam<ShortRun> {};
 
+// The stories' attributes recomputed from the written series (left-point
+// sums over the sample intervals).
+void expect_jamming_story(const Hdf5Reader& h5) {
+  const std::string g = "/metrics/jamming";
+  const Eigen::VectorXd t = h5.read_matrix(g + "/t_s").col(0);
+  const Eigen::VectorXd db = h5.read_matrix(g + "/sinr_dB").col(0);
+  const Eigen::VectorXd dep = h5.read_matrix(g + "/ground_pointing_departure_deg").col(0);
+  double below = 0.0, first = NAN, before = 0.0, before_t = 0.0, after = 0.0, after_t = 0.0;
+  for (Eigen::Index k = 0; k + 1 < t.size(); ++k) {
+    const double dt = t(k + 1) - t(k);
+    if (db(k) < 5.0) below += dt;
+    if (db(k) < 5.0 && std::isnan(first)) first = t(k);
+    (std::isnan(first) ? before : after) += dep(k) * dt;
+    (std::isnan(first) ? before_t : after_t) += dt;
+  }
+  if (db(t.size() - 1) < 5.0 && std::isnan(first)) first = t(t.size() - 1);
+  EXPECT_NEAR(h5.double_attribute(g, "time_below_5dB_s"), below, 1e-9);
+  const double first_written = h5.double_attribute(g, "first_below_5dB_s");
+  EXPECT_EQ(std::isnan(first_written), std::isnan(first));
+  if (!std::isnan(first)) {
+    EXPECT_EQ(first_written, first);
+  }
+  EXPECT_NEAR(h5.double_attribute(g, "departure_mean_before_deg"), before / before_t, 1e-9);
+  if (after_t > 0.0) {
+    EXPECT_NEAR(h5.double_attribute(g, "departure_mean_after_deg"), after / after_t, 1e-9);
+  }
+}
+
+void expect_sun_blocking_story(const Hdf5Reader& h5) {
+  const std::string g = "/metrics/sun_blocking";
+  const Eigen::VectorXd t = h5.read_matrix(g + "/t_s").col(0);
+  const Eigen::VectorXd kp = h5.read_matrix(g + "/kappa_plus").col(0);
+  const Eigen::VectorXd km = h5.read_matrix(g + "/kappa_minus").col(0);
+  const Eigen::VectorXd flag = h5.read_matrix(g + "/shadowed").col(0);
+  double shadowed = 0.0;
+  int escapes = 0;
+  for (Eigen::Index k = 0; k < t.size(); ++k) {
+    const bool in = (kp(k) + km(k)) / 2.0 > 0.5;
+    EXPECT_EQ(flag(k), in ? 1.0 : 0.0) << k;
+    if (in && k + 1 < t.size()) shadowed += t(k + 1) - t(k);
+    if (k > 0 && !in && (kp(k - 1) + km(k - 1)) / 2.0 > 0.5) ++escapes;
+  }
+  EXPECT_NEAR(h5.double_attribute(g, "shadowed_fraction"), shadowed / (t(t.size() - 1) - t(0)),
+              1e-12);
+  EXPECT_EQ(h5.int_attribute(g, "escapes"), escapes);
+}
+
 TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
   const ShortRun& run = GetParam();
   const std::string source = WOLF_SOURCE_DIR;
@@ -50,6 +97,10 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
     EXPECT_EQ(v.rows(), h5.read_matrix("/agents/target/truth/t_s").rows()) << m;
     EXPECT_TRUE(v.allFinite()) << m;
   }
+  if (run.scenario == "jamming")
+    expect_jamming_story(h5);
+  else
+    expect_sun_blocking_story(h5);
   std::filesystem::remove_all(dir);
 }
 
@@ -66,8 +117,9 @@ INSTANTIATE_TEST_SUITE_P(
                  "space_games.yaml",
                  "60",
                  {"/metrics/sun_blocking/kappa_plus", "/metrics/sun_blocking/kappa_minus",
-                  "/metrics/sun_blocking/panel_gain", "/metrics/sun_blocking/p_gen_W",
-                  "/metrics/sun_blocking/p_net_W", "/metrics/sun_blocking/state_of_charge"}}),
+                  "/metrics/sun_blocking/shadowed", "/metrics/sun_blocking/panel_gain",
+                  "/metrics/sun_blocking/p_gen_W", "/metrics/sun_blocking/p_net_W",
+                  "/metrics/sun_blocking/state_of_charge"}}),
     [](const auto& info) { return info.param.scenario; });
 
 }  // namespace

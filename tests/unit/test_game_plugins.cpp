@@ -233,5 +233,19 @@ TEST(GamePlugin, TheShippedRegistryHasUniqueKeysAndSummaryFields) {
   EXPECT_EQ(keys, (std::set<std::string>{"jamming", "sun_blocking", "keep_out"}));
 }
 
+TEST(StoryHelpers, TimesSwitchesAndMeansOverTheSampleIntervals) {
+  Eigen::VectorXd t(5), v(5);
+  t << 0.0, 1.0, 3.0, 4.0, 7.0;
+  v << 10.0, 20.0, 30.0, 40.0, 50.0;
+  const std::vector<bool> on = {true, false, true, true, false};
+  EXPECT_DOUBLE_EQ(time_where(t, on), 1.0 + 1.0 + 3.0);  // [0,1), [3,4), [4,7)
+  EXPECT_EQ(switch_times(t, on, false), (std::vector<double>{1.0, 7.0}));
+  EXPECT_EQ(switch_times(t, on, true), (std::vector<double>{3.0}));
+  EXPECT_DOUBLE_EQ(mean_where(t, v, on), (10.0 * 1 + 30.0 * 1 + 40.0 * 3) / 5.0);
+  EXPECT_TRUE(std::isnan(mean_where(t, v, std::vector<bool>(5, false))));
+  EXPECT_EQ(times_text({}), "none");
+  EXPECT_EQ(times_text({240.4, 1020.0}), "240, 1020 s");
+}
+
 }  // namespace
 }  // namespace wolf

@@ -45,6 +45,43 @@ Eigen::VectorXd read_series(const Hdf5Reader& h5, const std::string& path) {
   return m.col(0);
 }
 
+double time_where(const Eigen::VectorXd& t_s, const std::vector<bool>& on) {
+  double total = 0.0;
+  for (Eigen::Index k = 0; k + 1 < t_s.size(); ++k)
+    if (on[static_cast<std::size_t>(k)]) total += t_s(k + 1) - t_s(k);
+  return total;
+}
+
+std::vector<double> switch_times(const Eigen::VectorXd& t_s, const std::vector<bool>& on, bool to) {
+  std::vector<double> times;
+  for (Eigen::Index k = 1; k < t_s.size(); ++k)
+    if (on[static_cast<std::size_t>(k)] == to && on[static_cast<std::size_t>(k - 1)] != to)
+      times.push_back(t_s(k));
+  return times;
+}
+
+double mean_where(const Eigen::VectorXd& t_s, const Eigen::VectorXd& value,
+                  const std::vector<bool>& on) {
+  double sum = 0.0, time = 0.0;
+  for (Eigen::Index k = 0; k + 1 < t_s.size(); ++k)
+    if (on[static_cast<std::size_t>(k)]) {
+      sum += value(k) * (t_s(k + 1) - t_s(k));
+      time += t_s(k + 1) - t_s(k);
+    }
+  return time > 0.0 ? sum / time : NAN;
+}
+
+std::string times_text(const std::vector<double>& times_s) {
+  if (times_s.empty()) return "none";
+  std::string text;
+  for (const double t : times_s) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%s%.0f", text.empty() ? "" : ", ", t);
+    text += buffer;
+  }
+  return text + " s";
+}
+
 std::string median_text(const CampaignFields& fields, const std::string& name) {
   const auto it = fields.find(name);
   const double v = it == fields.end() ? NAN : percentile(it->second, 0.5);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 #include <tuple>
+#include <vector>
 
 #include "wolf/games/truth_states.hpp"
 
@@ -12,6 +13,8 @@ namespace wolf {
 namespace {
 
 constexpr const char* kGroup = "/metrics/jamming";
+// The paper's threshold of a jammed link.
+constexpr double kJammedBelow_dB = 5.0;
 
 class JammingInstance final : public GameInstance {
  public:
@@ -82,6 +85,32 @@ class JammingInstance final : public GameInstance {
     std::snprintf(line, sizeof line,
                   "  ground-pointing departure mean %.2f deg, range %.1f .. %.1f m\n",
                   departure.mean(), range.minCoeff(), range.maxCoeff());
+    summary += line;
+    // The paper's story: the target re-points once the SINR first drops
+    // below 5 dB; its departure from the station before and after.
+    std::vector<bool> jammed(static_cast<std::size_t>(K)), before(static_cast<std::size_t>(K));
+    for (Eigen::Index k = 0; k < K; ++k)
+      jammed[static_cast<std::size_t>(k)] = sinr_db(k) < kJammedBelow_dB;
+    const auto first = std::find(jammed.begin(), jammed.end(), true);
+    const double first_s = first == jammed.end() ? NAN : truth.t_s(first - jammed.begin());
+    for (Eigen::Index k = 0; k < K; ++k)
+      before[static_cast<std::size_t>(k)] = !(truth.t_s(k) >= first_s);
+    std::vector<bool> after(before.size());
+    for (std::size_t k = 0; k < before.size(); ++k) after[k] = !before[k];
+    const double below_s = time_where(truth.t_s, jammed);
+    const double mean_before = mean_where(truth.t_s, departure, before);
+    const double mean_after = mean_where(truth.t_s, departure, after);
+    h5.set_attribute(kGroup, "time_below_5dB_s", below_s);
+    h5.set_attribute(kGroup, "first_below_5dB_s", first_s);
+    h5.set_attribute(kGroup, "departure_mean_before_deg", mean_before);
+    h5.set_attribute(kGroup, "departure_mean_after_deg", mean_after);
+    if (std::isnan(first_s))
+      std::snprintf(line, sizeof line, "  story: the SINR never drops below 5 dB\n");
+    else
+      std::snprintf(line, sizeof line,
+                    "  story: SINR below 5 dB for %.0f s, first at %.0f s; ground-pointing "
+                    "departure mean %.2f deg before, %.2f deg from then on\n",
+                    below_s, first_s, mean_before, mean_after);
     return summary + line;
   }
 
@@ -140,7 +169,11 @@ class JammingPlugin final : public GamePlugin {
 
   std::vector<OutputDataset> outputs() const override {
     const std::string g = std::string(kGroup) + "/";
-    return {{g + "t_s", "K", "s", "sample times; group attribute `p_bar` (the detection bound)"},
+    return {{g + "t_s", "K", "s",
+             "sample times; group attributes `p_bar` (the detection bound) and the story: "
+             "`time_below_5dB_s`, `first_below_5dB_s` (NaN when never), "
+             "`departure_mean_before_deg` and `departure_mean_after_deg` (before and from "
+             "that time on)"},
             {g + "sinr", "K", "1", "SINR at the target (linear)"},
             {g + "sinr_dB", "K", "dB", "the same in decibels"},
             {g + "lambda_detection", "K", "1",

@@ -1,9 +1,11 @@
 #include "wolf/games/sun_blocking/plugin.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numbers>
 #include <tuple>
+#include <vector>
 
 #include "wolf/games/truth_states.hpp"
 
@@ -11,6 +13,8 @@ namespace wolf {
 namespace {
 
 constexpr const char* kGroup = "/metrics/sun_blocking";
+// The target counts as shadowed above this mean occultation of its wings.
+constexpr double kShadowedAbove = 0.5;
 
 class SunBlockingInstance final : public GameInstance {
  public:
@@ -73,7 +77,28 @@ class SunBlockingInstance final : public GameInstance {
     else
       std::snprintf(line, sizeof line, "  state of charge %.3f -> %.3f, no safe mode\n", soc(0),
                     soc(K - 1));
-    return summary + line;
+    summary += line;
+    // The paper's story: the target shadowed (its wings more than half
+    // occulted on average), escaping and blocked again, until safe mode.
+    std::vector<bool> shadowed(static_cast<std::size_t>(K));
+    Eigen::VectorXd shadowed_flag(K);
+    for (Eigen::Index k = 0; k < K; ++k) {
+      shadowed[static_cast<std::size_t>(k)] = 0.5 * (kp(k) + km(k)) > kShadowedAbove;
+      shadowed_flag(k) = shadowed[static_cast<std::size_t>(k)] ? 1.0 : 0.0;
+    }
+    h5.write_vector(g + "shadowed", shadowed_flag);
+    const double duration = truth.t_s(K - 1) - truth.t_s(0);
+    const double fraction = duration > 0.0 ? time_where(truth.t_s, shadowed) / duration : NAN;
+    const std::vector<double> escapes = switch_times(truth.t_s, shadowed, false);
+    const std::vector<double> blocks = switch_times(truth.t_s, shadowed, true);
+    h5.set_attribute(kGroup, "shadowed_fraction", fraction);
+    h5.set_attribute(kGroup, "escapes", static_cast<std::int64_t>(escapes.size()));
+    h5.set_attribute(kGroup, "first_escape_s", escapes.empty() ? NAN : escapes.front());
+    std::snprintf(line, sizeof line,
+                  "  story: shadowed %.1f %% of the time (mean wing occultation > %.1f); ",
+                  100.0 * fraction, kShadowedAbove);
+    return summary + line + "escapes at " + times_text(escapes) + "; blocked again at " +
+           times_text(blocks) + "\n";
   }
 
  private:
@@ -142,7 +167,11 @@ class SunBlockingPlugin final : public GamePlugin {
             {g + "p_gen_W", "K", "W", "generated power"},
             {g + "p_net_W", "K", "W", "net power: generated minus bus and thrust power (|F|)"},
             {g + "battery_energy_J", "K", "J", "the target's battery, integrated by the truth"},
-            {g + "state_of_charge", "K", "1", "battery energy over capacity"}};
+            {g + "state_of_charge", "K", "1", "battery energy over capacity"},
+            {g + "shadowed", "K", "0/1",
+             "the wings' mean occultation (kappa_plus + kappa_minus) / 2 above 0.5; group "
+             "attributes `shadowed_fraction` (of the game's time), `escapes` (switches to "
+             "unshadowed) and `first_escape_s` (NaN when none)"}};
   }
 
   std::vector<SummaryField> summary_fields() const override {

@@ -171,6 +171,20 @@ std::pair<int, int> distinct_spacecraft(MapReader& r, const std::string& first,
 // A non-zero 3-vector `key` (default `fallback`), normalised.
 Eigen::Vector3d unit_vector(MapReader& r, const std::string& key, const Eigen::Vector3d& fallback);
 
+// Story helpers over truth samples: sample k stands for [t_k, t_k+1) (the
+// last one for no time).
+
+// The time during which `on` holds.
+double time_where(const Eigen::VectorXd& t_s, const std::vector<bool>& on);
+// The times at which `on` switches to `to` (from the other value).
+std::vector<double> switch_times(const Eigen::VectorXd& t_s, const std::vector<bool>& on, bool to);
+// The mean of `value` over the samples where `on` holds, weighted by their
+// time; NaN when there is none.
+double mean_where(const Eigen::VectorXd& t_s, const Eigen::VectorXd& value,
+                  const std::vector<bool>& on);
+// "none", or the times as "t1, t2, ... s" ("%.0f").
+std::string times_text(const std::vector<double>& times_s);
+
 // Summary helpers.
 
 // The first column of dataset `path`, which must hold a value; else RunError
