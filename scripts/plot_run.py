@@ -10,7 +10,10 @@ Writes into DIR:
   jamming.<fmt>       SINR with the 5 dB line, detection probability overlaid
                       (jamming runs);
   sun_blocking.<fmt>  occlusion fractions and battery percentage, with the
-                      panel-gain background shading (sun-blocking runs).
+                      panel-gain background shading (sun-blocking runs);
+  tube.<fmt>          per agent, the tube utilisation of the truth (1: on the
+                      tube's boundary) and the flown nominal's boundary-layer
+                      widths Phi (wolf runs).
 Exits with status 2 and a message naming the missing dataset when the file
 lacks one it needs.
 """
@@ -143,6 +146,39 @@ def plot_sun_blocking(f, out):
     plt.close(fig)
 
 
+def columns(f, path):
+    return [c.decode() if isinstance(c, bytes) else c for c in f[path].attrs["columns"]]
+
+
+def plot_tube(f, agents, out):
+    utilisation = need(f, "metrics/tube/utilisation")
+    owners = columns(f, "metrics/tube/utilisation")
+    fig, axes = plt.subplots(len(agents), 2, figsize=(11, 3.2 * len(agents)), squeeze=False)
+    for row, name in enumerate(agents):
+        base = f"agents/{name}/"
+        t_truth = need(f, base + "truth/t_s")
+        t = need(f, base + "nominal/t_s")
+        tube = need(f, base + "tube/x")
+        ax, bx = axes[row]
+        ax.plot(t_truth, utilisation[:, owners.index(name)], label="max_j |s_j| / Phi_j")
+        ax.axhline(1.0, color="k", linestyle="--", label="tube boundary")
+        ax.set_ylim(0, 1.1)
+        ax.set_title(f"{name}: the truth inside its tube")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("utilisation")
+        ax.legend(fontsize=7)
+        for j, c in enumerate(columns(f, base + "tube/x")):
+            if c.startswith("phi_"):
+                bx.plot(t, tube[:, j], marker=".", label=c)
+        bx.set_title(f"{name}: boundary-layer widths Phi at the flown knots")
+        bx.set_xlabel("t [s]")
+        bx.set_yscale("log")
+        bx.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("run")
@@ -167,6 +203,8 @@ def main():
             plot_jamming(f, os.path.join(args.output, f"jamming.{ext}"))
         if "metrics/sun_blocking" in f:
             plot_sun_blocking(f, os.path.join(args.output, f"sun_blocking.{ext}"))
+        if all(f"agents/{a}/tube" in f for a in agents):
+            plot_tube(f, agents, os.path.join(args.output, f"tube.{ext}"))
     print(f"plot_run.py: figures written to {args.output}")
 
 

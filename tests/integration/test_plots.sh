@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # scripts/plot_run.py on shipped short-run files (the regression golden files):
-# non-empty figures for both games; a clear error (exit 2) for a file that
-# lacks a dataset it needs.
+# non-empty figures for both games and the tube figure of a WOLF run; a clear
+# error (exit 2) for a file that lacks a dataset it needs.
 # Usage: test_plots.sh PROJECT_DIR
 set -uo pipefail
 project=$1
@@ -14,14 +14,16 @@ check_png() {
     failures=$((failures + 1))
   fi
 }
-for run in jamming sun_blocking; do
+for run in jamming sun_blocking jamming_wolf; do
   if ! /usr/bin/python3 "$project/scripts/plot_run.py" "$project/tests/regression/$run.h5" -o "$work/$run"; then
     echo "FAIL: plot_run.py on $run"
     failures=$((failures + 1))
     continue
   fi
-  for fig in trajectories thrust "$run"; do check_png "$work/$run/$fig.png"; done
+  for fig in trajectories thrust "${run%_wolf}"; do check_png "$work/$run/$fig.png"; done
 done
+check_png "$work/jamming_wolf/tube.png"  # a WOLF run: the truth in its tube
+[[ ! -e "$work/jamming/tube.png" ]] || { echo "FAIL: a tube figure without tubes"; failures=$((failures + 1)); }
 /usr/bin/python3 "$project/scripts/plot_run.py" "$project/tests/regression/jamming.h5" -o "$work/pdf" --format pdf \
   && [[ -s "$work/pdf/jamming.pdf" ]] || { echo "FAIL: PDF output"; failures=$((failures + 1)); }
 # A copy without the SINR dataset.

@@ -6,6 +6,7 @@
 // complete and write their metrics. Bad WOLF settings are located errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -126,6 +127,43 @@ TEST_F(WolfRun, TheBaselineViolatesWhereWolfDoesNot) {
   EXPECT_EQ(wolf.read_matrix("/metrics/constraints")(0, 1), 0.0);
   EXPECT_EQ(rh.read_matrix("/metrics/constraints")(0, 1), 1.0);
   EXPECT_LT(rh.read_matrix("/metrics/constraints")(0, 0), 0.0);
+
+  // The flown nominal and its tube: every knot of the 10 s game (0.5 s), each
+  // replan (1 s) starting at the measured truth with a fresh layer, and the
+  // truth's position error inside the tube's bound P at every knot.
+  for (const std::string agent : {"a", "b"}) {
+    const std::string base = "/agents/" + agent;
+    const Eigen::VectorXd t = wolf.read_matrix(base + "/nominal/t_s").col(0);
+    const Eigen::MatrixXd x = wolf.read_matrix(base + "/nominal/x");
+    const Eigen::MatrixXd tube = wolf.read_matrix(base + "/tube/x");
+    const Eigen::MatrixXd truth = wolf.read_matrix(base + "/truth/x");
+    const std::vector<std::string> columns =
+        wolf.string_list_attribute(base + "/tube/x", "columns");
+    ASSERT_EQ(t.size(), 21);
+    ASSERT_EQ(tube.rows(), 21);
+    EXPECT_EQ(wolf.read_matrix(base + "/nominal/u").rows(), 20);
+    const auto column = [&](const std::string& name) {
+      const auto it = std::find(columns.begin(), columns.end(), name);
+      EXPECT_NE(it, columns.end()) << name;
+      return static_cast<Eigen::Index>(it - columns.begin());
+    };
+    const int dim = static_cast<int>(x.cols()) / 2;  // positions, then velocities
+    for (Eigen::Index r = 0; r < t.size(); ++r) {
+      EXPECT_NEAR(t(r), 0.5 * static_cast<double>(r), 1e-12);
+      const auto sample = static_cast<Eigen::Index>(std::lround(t(r) / 0.05));
+      for (int j = 0; j < dim; ++j) {
+        const double error = std::abs(truth(sample, j) - x(r, j));
+        const double P = tube(r, column("position_bound_m[" + std::to_string(j) + "]"));
+        EXPECT_LE(error, P + 1e-12) << agent << " knot " << r << " axis " << j;
+        if (r % 2 == 0 && r < 20) {  // a replan: the measured state, a fresh layer
+          EXPECT_NEAR(error, 0.0, 1e-12) << agent << " knot " << r;
+          EXPECT_EQ(P, 0.0) << agent << " knot " << r;
+          EXPECT_EQ(tube(r, column("phi_m_s[" + std::to_string(j) + "]")),
+                    c.config.wolf.phi_initial_translation_m_s);
+        }
+      }
+    }
+  }
 }
 
 // Tubes sized for a tenth of the flown disturbance (0.3 % planned, 3 % worst

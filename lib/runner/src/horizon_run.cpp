@@ -99,6 +99,48 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.set_attribute(output_path::kSolverSummary, "p90_scp_iterations", percentile(iterations, 0.9));
 }
 
+// What the steps flew as their nominal, per agent: the knots of each step's
+// plan (or fallback) up to the next replan, then the last step's end.
+struct FlownNominal {
+  std::vector<double> t_s;
+  std::vector<Eigen::VectorXd> x, u;  // the plan's whole state; its controls per interval
+
+  void add(const Game& game, const GameTrajectory& plan, int agent, int intervals) {
+    for (int k = 0; k < intervals; ++k) {
+      t_s.push_back(game.time(k));
+      x.push_back(plan.X[static_cast<std::size_t>(agent)].col(k));
+      u.push_back(plan.U[static_cast<std::size_t>(agent)].col(k));
+    }
+    end_t_s = game.time(intervals);
+    end_x = plan.X[static_cast<std::size_t>(agent)].col(intervals);
+  }
+  // /agents/<name>/nominal (the agent's own states and controls) and, with a
+  // tube model, /agents/<name>/tube (the planning states beyond them).
+  void write(Hdf5Writer& h5, const BuiltAgent& agent, const TubeModel* tube) const {
+    const int n = agent.model->state_dim(), m = agent.model->control_dim();
+    const auto rows = static_cast<Eigen::Index>(x.size());
+    Eigen::VectorXd t(rows + 1);
+    Eigen::MatrixXd X(rows + 1, x.empty() ? end_x.size() : x.front().size()), U(rows, m);
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      t(r) = t_s[static_cast<std::size_t>(r)];
+      X.row(r) = x[static_cast<std::size_t>(r)].transpose();
+      U.row(r) = u[static_cast<std::size_t>(r)].head(m).transpose();
+    }
+    t(rows) = end_t_s;
+    X.row(rows) = end_x.transpose();
+    const std::string base = "/agents/" + agent.name;
+    h5.write_vector(base + "/nominal/t_s", t);
+    write_with_columns(h5, base + "/nominal/x", X.leftCols(n), agent.model->state_layout());
+    write_with_columns(h5, base + "/nominal/u", U, agent.model->control_layout());
+    if (tube)
+      write_with_columns(h5, base + "/tube/x", X.rightCols(X.cols() - n), tube->state_layout(), n);
+  }
+
+ private:
+  double end_t_s = 0.0;
+  Eigen::VectorXd end_x;
+};
+
 // One replanning step's flown laws: the plan's zero-order hold (falcon-rh) or
 // each agent's sliding controller tracking it (wolf).
 struct StepLaws {
@@ -162,6 +204,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const int check = check_subdivision(config);
   TubeAudit audit(built);
   std::vector<StepRecord> steps;
+  std::vector<FlownNominal> flown(built.agents.size());
   std::vector<IterationRecord> step_iterations;  // with receding_horizon.iteration_log
   std::vector<int> step_of_iteration;
   for (const int k0 : planner.step_starts()) {
@@ -205,6 +248,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                      nash_gap, result.message});
 
     const int fly_intervals = step.flown_intervals;
+    for (std::size_t i = 0; i < flown.size(); ++i)
+      flown[i].add(game, plan, static_cast<int>(i), fly_intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
     std::vector<std::unique_ptr<ShutdownGate>> gates;
     const TruthResult checked_segment =
@@ -245,6 +290,8 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
     write_steps(h5, steps);
+    for (std::size_t i = 0; i < flown.size(); ++i)
+      flown[i].write(h5, built.agents[i], tubes ? tubes->models[i].get() : nullptr);
     if (rh.iteration_log)
       write_iteration_log(h5, output_path::kStepIterations, step_iterations, step_of_iteration);
     metrics_summary = write_run_metrics(h5, config, nominal, truth, checked, truth_states);

@@ -46,7 +46,17 @@ std::vector<OutputSection> output_schema() {
   s.push_back(
       {"In `--mode falcon-rh` and `--mode wolf` (S steps), instead of the plan and the iteration "
        "log",
-       {{output_path::kSteps, "S x 9", "",
+       {{"/agents/<name>/nominal/t_s", "F+1", "s",
+         "the flown nominal's knots: each step's plan (or fallback) up to the next replan, then "
+         "the last step's end"},
+        {"/agents/<name>/nominal/x", "(F+1) x n", "per column",
+         "the flown nominal's states at those knots; `columns`, `units`"},
+        {"/agents/<name>/nominal/u", "F x m", "per column",
+         "its controls, held over each interval; `columns`, `units`"},
+        {"/agents/<name>/tube/x", "(F+1) x z", "per column",
+         "`--mode wolf`: the flown nominal's tube states at the same knots (Phi per sliding "
+         "pair, P per kinematic pair, the attitude bound Gamma, alpha); `columns`, `units`"},
+        {output_path::kSteps, "S x 9", "",
          "per step (attribute `columns`): replan time (s), SCP iterations, Ipopt iterations, "
          "wall time of the solve (s), FALCON status (0 converged, 1 max_iterations, 2 failed, 3 "
          "infeasible), infeasibility of the returned plan, fallback (0/1), largest relative Nash "

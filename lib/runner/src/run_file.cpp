@@ -32,13 +32,6 @@ void write_chief(Hdf5Writer& h5, const ChiefOrbit& chief, const Eigen::VectorXd&
   h5.set_attribute("/chief", "period_s", chief.period_s());
 }
 
-void write_with_columns(Hdf5Writer& h5, const std::string& path, const Eigen::MatrixXd& data,
-                        const VectorLayout& layout) {
-  h5.write_matrix(path, data);
-  h5.set_attribute(path, "columns", layout.column_names());
-  h5.set_attribute(path, "units", layout.column_units());
-}
-
 void write_plan(Hdf5Writer& h5, const FalconRecord& f, const BuiltScenario& built) {
   const Game& game = *f.game;
   Eigen::VectorXd t(game.intervals + 1);
@@ -148,6 +141,18 @@ void write_iteration_log(Hdf5Writer& h5, const std::string& path,
   for (int s = 0; s <= static_cast<int>(NlpStatus::kInternalError); ++s)
     status_names.push_back(to_string(static_cast<NlpStatus>(s)));
   h5.set_attribute(path, "ipopt_status_names", status_names);
+}
+
+void write_with_columns(Hdf5Writer& h5, const std::string& path, const Eigen::MatrixXd& data,
+                        const VectorLayout& layout, int first_column) {
+  const std::vector<std::string> names = layout.column_names(), units = layout.column_units();
+  if (first_column < 0 || first_column + data.cols() != static_cast<Eigen::Index>(names.size()))
+    throw std::logic_error("columns of " + path + " do not match their layout");
+  h5.write_matrix(path, data);
+  h5.set_attribute(path, "columns",
+                   std::vector<std::string>(names.begin() + first_column, names.end()));
+  h5.set_attribute(path, "units",
+                   std::vector<std::string>(units.begin() + first_column, units.end()));
 }
 
 void write_run_file(const std::string& path, const RunRecord& rec) {

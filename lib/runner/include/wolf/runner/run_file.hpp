@@ -38,6 +38,11 @@ struct RunRecord {
 
 void write_run_file(const std::string& path, const RunRecord& record);
 
+// `data` (one row per sample) at `path`, with the attributes `columns` and
+// `units` of `layout`'s columns from `first_column` on (one per data column).
+void write_with_columns(Hdf5Writer& h5, const std::string& path, const Eigen::MatrixXd& data,
+                        const VectorLayout& layout, int first_column = 0);
+
 // FALCON's iteration log at `path` (one row per SCP iteration; attribute
 // `columns`); with `steps` (one per record) a leading column naming the
 // receding-horizon step of each iteration.
