@@ -68,8 +68,8 @@ falcon:
   # on every update (SCvx*), 0.75 is FALCON's schedule (configs/
   # space_games.yaml has the measurements). When the model is stationary but
   # chi > eps_feas (the penalty too weak for the point), the multipliers are
-  # updated at once; a game whose model stays stationary at w_max three
-  # times without chi falling by 1 % is reported infeasible.
+  # updated at once; a game whose chi stays within 1 % over three multiplier
+  # updates in a row at w_max (and above 10 eps_feas) is reported infeasible.
   feasibility_progress: 0.0
   # Proximal term (proximal_weight / 2) |z - zbar|^2 added to each player's
   # convexified cost (states in trust-region scale units, controls raw). It
