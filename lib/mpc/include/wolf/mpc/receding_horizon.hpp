@@ -3,8 +3,10 @@
 // `replan_intervals` knots the game is solved over the next
 // `horizon_intervals` knots (capped at the game's end) from the measured
 // state, its whole-game budgets paced, warm-started from the previous step's
-// flown plan; when the solve gives no plan to fly, the fallback flies.
-// Planning only: measuring and flying are the caller's.
+// flown plan and multipliers; a step locally infeasible under its paced
+// budgets is solved once more on a wider share; when no solve gives a plan
+// to fly, the fallback flies. Planning only: measuring and flying are the
+// caller's.
 #include <optional>
 #include <vector>
 
