@@ -299,15 +299,16 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   };
   write_run_file(options.output_path, record);
   const StepStatistics stats(steps);
-  char line[512];
+  char line[512], borrowed[64] = "";
+  if (stats.borrowed > 0)
+    std::snprintf(borrowed, sizeof borrowed, ", %d on a borrowed budget share", stats.borrowed);
   std::snprintf(line, sizeof line,
                 "%s: %zu steps (look-ahead %.1f s, replan every %.1f s), SCP iterations median "
-                "%.0f, p90 %.0f, step time median %.3f s, p90 %.3f s, %d fallbacks, %d on a "
-                "borrowed budget share\n",
+                "%.0f, p90 %.0f, step time median %.3f s, p90 %.3f s, %d fallbacks%s\n",
                 mode, steps.size(), rh.horizon_s, rh.replan_interval_s,
                 percentile(stats.iterations, 0.5), percentile(stats.iterations, 0.9),
                 percentile(stats.times, 0.5), percentile(stats.times, 0.9), stats.fallbacks,
-                stats.borrowed);
+                borrowed);
   std::string unconverged;
   for (const StepRecord& s : steps) {
     char head[80];
