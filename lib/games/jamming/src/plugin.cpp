@@ -88,15 +88,15 @@ class JammingInstance final : public GameInstance {
     summary += line;
     // The paper's story: the target re-points once the SINR first drops
     // below 5 dB; its departure from the station before and after.
-    std::vector<bool> jammed(static_cast<std::size_t>(K)), before(static_cast<std::size_t>(K));
+    std::vector<bool> jammed(static_cast<std::size_t>(K));
     for (Eigen::Index k = 0; k < K; ++k)
       jammed[static_cast<std::size_t>(k)] = sinr_db(k) < kJammedBelow_dB;
     const auto first = std::find(jammed.begin(), jammed.end(), true);
     const double first_s = first == jammed.end() ? NAN : truth.t_s(first - jammed.begin());
-    for (Eigen::Index k = 0; k < K; ++k)
-      before[static_cast<std::size_t>(k)] = !(truth.t_s(k) >= first_s);
-    std::vector<bool> after(before.size());
-    for (std::size_t k = 0; k < before.size(); ++k) after[k] = !before[k];
+    std::vector<bool> after(jammed.size(), false);
+    std::fill(after.begin() + (first - jammed.begin()), after.end(), true);
+    std::vector<bool> before = after;
+    before.flip();
     const double below_s = time_where(truth.t_s, jammed);
     const double mean_before = mean_where(truth.t_s, departure, before);
     const double mean_after = mean_where(truth.t_s, departure, after);
