@@ -30,19 +30,19 @@ Eigen::MatrixXd psd_part(const Eigen::MatrixXd& H) {
          eig.eigenvectors().transpose();
 }
 
-// Hessian of nu' c(t, w) in w by central differences of the exact Jacobian.
+// Hessian of nu' c(t, w) in the stage variables `columns` (a principal
+// block: columns x columns) by central differences of the exact Jacobian.
 Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
-                                     const Eigen::VectorXd& w, const Eigen::VectorXd& nu) {
-  const Eigen::Index nw = w.size();
-  Eigen::MatrixXd J(f.dim(), nw);
-  std::vector<int> all(static_cast<std::size_t>(nw));
-  for (Eigen::Index j = 0; j < nw; ++j) all[static_cast<std::size_t>(j)] = static_cast<int>(j);
-  const Eigen::MatrixXd H = central_difference_columns(
+                                     const Eigen::VectorXd& w, const Eigen::VectorXd& nu,
+                                     const std::vector<int>& columns) {
+  Eigen::MatrixXd J(f.dim(), w.size());
+  const Eigen::MatrixXd D = central_difference_columns(
       [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
         f.jacobian(t, x, J);
         return J.transpose() * nu;
       },
-      w, all);
+      w, columns);
+  const Eigen::MatrixXd H = D(columns, Eigen::all);
   return 0.5 * (H + H.transpose());
 }
 
@@ -209,12 +209,21 @@ void ConvexSubproblem::add_row_curvature() {
     const double weight = b.kind == InequalityBlock::Kind::kIntegral ? game_.dt_s : 1.0;
     const ConstraintFunction& f = *game_.constraints[b.constraint].function;
     for (int k : evaluator_.block_knots(b)) {
-      reference_.stage_vector(layout_, k, w_stage);
-      const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu);
+      // Only the own blocks of the players the row is linearised in enter
+      // the model: the Hessian is taken in their variables alone.
+      std::vector<int> columns;
+      std::vector<std::pair<int, Eigen::Index>> own_blocks;  // (player, first position)
       for (int i = 0; i < layout_.players(); ++i) {
         if (!linearised_in(bi, i)) continue;
         const std::vector<int>& own = k < K_ ? own_xu[i] : own_x[i];
-        const Eigen::MatrixXd own_block = weight * H(own, own);
+        own_blocks.emplace_back(i, static_cast<Eigen::Index>(columns.size()));
+        columns.insert(columns.end(), own.begin(), own.end());
+      }
+      reference_.stage_vector(layout_, k, w_stage);
+      const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu, columns);
+      for (const auto& [i, first] : own_blocks) {
+        const auto size = static_cast<Eigen::Index>((k < K_ ? own_xu[i] : own_x[i]).size());
+        const Eigen::MatrixXd own_block = weight * H.block(first, first, size, size);
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }
     }
