@@ -126,8 +126,18 @@ TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
     Eigen::VectorXd x_next(n), x_next_plain(n);
     Eigen::MatrixXd Ad(n, n), Bd(n, nu);
     rk4.step_with_jacobians(c.t, h, c.x, c.u, x_next, Ad, Bd);
+    std::vector<Eigen::VectorXd> stages(4, Eigen::VectorXd(n));
+    Eigen::MatrixXd dX_dx(n, n), dX_du(n, nu);
+    for (int s = 0; s < 4; ++s) rk4.stage(s, stages[s], dX_dx, dX_du);
     rk4.step(c.t, h, c.x, c.u, x_next_plain);
     EXPECT_EQ(x_next, x_next_plain);
+    // The value-only step leaves the same stage states (a quadrature's value
+    // without derivatives reads them).
+    Eigen::VectorXd X_s(n);
+    for (int s = 0; s < 4; ++s) {
+      rk4.stage_state(s, X_s);
+      EXPECT_EQ(X_s, stages[s]) << "stage " << s;
+    }
     auto F_of_x = [&](const Eigen::VectorXd& x) {
       Eigen::VectorXd y(n);
       rk4.step(c.t, h, x, c.u, y);

@@ -21,6 +21,8 @@ Rk4Discretization::Rk4Discretization(const DynamicsModel& model) : model_(model)
 }
 
 void Rk4Discretization::step(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next) {
+  x_ = x;
+  h_ = h;
   for (int s = 0; s < 4; ++s) {
     stage_x_ = x;
     if (s > 0) stage_x_.noalias() += kStageTime[s] * h * k_[s - 1];
@@ -62,6 +64,8 @@ void Rk4Discretization::step_with_jacobians(double t, double h, const VecRef& x,
 // grad_u = sum_s B_s' a_s.
 void Rk4Discretization::weighted_gradient(double t, double h, const VecRef& x, const VecRef& u,
                                           const VecRef& nu, VecOut grad_x, VecOut grad_u) {
+  x_ = x;
+  h_ = h;
   for (int s = 0; s < 4; ++s) {
     const double c = kStageTime[s];
     stage_x_ = x;
@@ -93,6 +97,11 @@ void Rk4Discretization::stage(int s, VecOut X_s, MatOut dX_dx, MatOut dX_du) con
   dX_dx.setIdentity();
   dX_dx += ch * kx_[s - 1];
   dX_du = ch * ku_[s - 1];
+}
+
+void Rk4Discretization::stage_state(int s, VecOut X_s) const {
+  X_s = x_;
+  if (s > 0) X_s.noalias() += kStageTime[s] * h_ * k_[s - 1];
 }
 
 }  // namespace wolf

@@ -227,10 +227,19 @@ void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
   z.stage_vector(L, k, w_);  // controls are held over the interval
   for (int j = 0; j < S; ++j) {
     const double t_sub = game_.time(k) + j * h;
-    for (int p = 0; p < np; ++p)
-      rk4_[p].step_with_jacobians(t_sub, h, sub_x_[p], z.U[p].col(k), sub_next_[p], A_[p], B_[p]);
+    for (int p = 0; p < np; ++p) {
+      if (J)
+        rk4_[p].step_with_jacobians(t_sub, h, sub_x_[p], z.U[p].col(k), sub_next_[p], A_[p], B_[p]);
+      else
+        rk4_[p].step(t_sub, h, sub_x_[p], z.U[p].col(k), sub_next_[p]);
+    }
     for (int s = 0; s < 4; ++s) {
       for (int p = 0; p < np; ++p) {
+        if (!J) {
+          rk4_[p].stage_state(s, stage_x_[p]);
+          w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
+          continue;
+        }
         rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
         w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
         // Chain to the interval's start: d stage / d(x_k, u_k).
@@ -256,6 +265,7 @@ void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
     }
     for (int p = 0; p < np; ++p) {
       sub_x_[p] = sub_next_[p];
+      if (!J) continue;
       sub_du_[p] = A_[p] * sub_du_[p] + B_[p];
       sub_dx_[p] = A_[p] * sub_dx_[p];
     }

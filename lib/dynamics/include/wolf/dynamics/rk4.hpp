@@ -20,8 +20,8 @@ class Rk4Discretization {
   void step_with_jacobians(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next,
                            MatOut A_d, MatOut B_d);
   // Gradient of nu' F(t, h, x, u): A_d' nu and B_d' nu by the adjoint of the
-  // four stages (matrix-vector products only, no sensitivity matrices). A
-  // step like the others: stage() refers to it afterwards.
+  // four stages (matrix-vector products only, no sensitivity matrices).
+  // stage_state() refers to it afterwards; stage() does not (no sensitivities).
   void weighted_gradient(double t, double h, const VecRef& x, const VecRef& u, const VecRef& nu,
                          VecOut grad_x, VecOut grad_u);
 
@@ -31,6 +31,9 @@ class Rk4Discretization {
   static constexpr double kStageTime[4] = {0.0, 0.5, 0.5, 1.0};
   static constexpr double kStageWeight[4] = {1.0 / 6.0, 2.0 / 6.0, 2.0 / 6.0, 1.0 / 6.0};
   void stage(int s, VecOut X_s, MatOut dX_dx, MatOut dX_du) const;
+  // Stage s's state alone, after any of the three steps (a quadrature's value
+  // without its derivatives).
+  void stage_state(int s, VecOut X_s) const;
 
  private:
   const DynamicsModel& model_;
