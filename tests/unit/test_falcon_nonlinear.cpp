@@ -527,6 +527,31 @@ TEST(FalconNonlinear, SubproblemFailuresAreRejectedStepsNotAborts) {
       << r.message;
 }
 
+// A rejected step is not solved again while the shrunk trust region still
+// holds it (the same convex program on a smaller set containing its
+// solution): the next subproblem's region cuts the rejected step, unless
+// the multipliers moved in between (a new merit) or the radius is at r_min.
+TEST(FalconNonlinear, ARejectedStepIsNotSolvedAgainInsideARegionThatStillHoldsIt) {
+  int rejections_followed = 0;
+  for (const FalconResult& r :
+       {solve_with(crossing_game(), &FalconSettings::row_curvature, false, 100),
+        solve_with(crossing_game_with_budget(2.5), &FalconSettings::row_curvature, true, 150)}) {
+    for (std::size_t j = 0; j + 1 < r.log.size(); ++j) {
+      const IterationRecord &rejected = r.log[j], &next = r.log[j + 1];
+      if (rejected.accepted || !succeeded(rejected.ipopt_status) || next.merit != rejected.merit ||
+          next.trust_radius <= FalconSettings{}.scvx.r_min)
+        continue;
+      ++rejections_followed;
+      const double step = rejected.trust_region_usage * rejected.trust_radius;
+      EXPECT_GE(step, 0.99 * next.trust_radius)
+          << "iteration " << rejected.iteration << ": step " << step << ", next radius "
+          << next.trust_radius;
+      EXPECT_NE(next.predicted_reduction, rejected.predicted_reduction);
+    }
+  }
+  EXPECT_GT(rejections_followed, 0);
+}
+
 TEST(Scvx, AcceptanceRatioAndTrustRegion) {
   ScvxSettings s;
   EXPECT_DOUBLE_EQ(acceptance_ratio(0.5, 1.0, 1e-9), 0.5);

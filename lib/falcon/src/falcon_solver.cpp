@@ -252,6 +252,17 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
     } else if (!stationary) {
       // A rejected step (by the ratio or by a failure) shrinks the trust region.
       radius = std::max(radius / s.alpha1, s.r_min);
+      // A rejected solution that the shrunk region still holds inside would
+      // come back unchanged from the same program (same reference and
+      // multipliers, a convex problem on a smaller set containing its
+      // solution): shrink on until the region cuts it, with no solve between.
+      if (succeeded(sol.status) && !update_duals) {
+        while (radius > s.r_min) {
+          subproblem_.set_trust_radius(radius);
+          if (subproblem_.trust_region_usage(sol.x) >= kTrustRegionBinds) break;
+          radius = std::max(radius / s.alpha1, s.r_min);
+        }
+      }
     }
     // After an accepted step the next subproblem is the same program
     // relinearised at that point (with the multipliers perhaps moved): its
