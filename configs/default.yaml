@@ -95,14 +95,20 @@ falcon:
   dynamics_curvature: false
   # Start each convex subproblem after an accepted SCP step from the previous
   # subproblem's primal-dual solution (Ipopt's warm start, barrier parameter
-  # 1e-4, bound pushes 1e-6); cold after a rejected step or a failed
-  # subproblem. Same equilibria to the subproblem tolerance, fewer Ipopt
-  # iterations (docs/results.md, "Performance").
+  # ipopt_warm_start_mu_init, bound pushes 1e-6); cold after a rejected step
+  # or a failed subproblem (measured: warm there saves 5 % of Ipopt
+  # iterations and no time). Same equilibria to the subproblem tolerance,
+  # fewer Ipopt iterations (docs/results.md, "Performance").
   warm_start: false
   # Ipopt on each convex subproblem.
   ipopt_tol: 1.0e-8
   ipopt_max_iter: 500
   ipopt_mehrotra: false      # Mehrotra predictor-corrector
+  # Barrier parameter a cold subproblem starts from (Ipopt's mu_init), and a
+  # warm-started one: the previous solution is near the end of a nearby
+  # problem's central path, so about ipopt_tol / 10 (> 0 each).
+  ipopt_mu_init: 0.1
+  ipopt_warm_start_mu_init: 1.0e-9
   # Factorisation of the convex subproblems' KKT systems in Ipopt: ldl
   # (WOLF's fixed-pattern sparse LDL' without pivoting, analysed once per
   # subproblem, through Ipopt's MA27 interface; about three times faster, the

@@ -16,6 +16,11 @@ falcon:
   # Each subproblem after an accepted step starts from the previous one's
   # primal-dual solution (falcon.warm_start in configs/default.yaml).
   warm_start: true
+  # A cold subproblem (the first of a solve, or after a rejected step)
+  # starts at the reference, which satisfies the trust region and the
+  # linearised rows' slacks: a smaller initial barrier parameter than
+  # Ipopt's 0.1 skips the centring it does not need.
+  ipopt_mu_init: 1.0e-3
   # The multiplier-weighted curvature of the dynamics in the model
   # (falcon.dynamics_curvature in configs/default.yaml): the jamming game's
   # WOLF steps stall on the tube layer's dynamics without it.

@@ -543,9 +543,8 @@ TEST(FalconNonlinear, ARejectedStepIsNotSolvedAgainInsideARegionThatStillHoldsIt
         continue;
       ++rejections_followed;
       const double step = rejected.trust_region_usage * rejected.trust_radius;
-      EXPECT_GE(step, 0.99 * next.trust_radius)
-          << "iteration " << rejected.iteration << ": step " << step << ", next radius "
-          << next.trust_radius;
+      EXPECT_GE(step, 0.99 * next.trust_radius) << "iteration " << rejected.iteration << ": step "
+                                                << step << ", next radius " << next.trust_radius;
       EXPECT_NE(next.predicted_reduction, rejected.predicted_reduction);
     }
   }

@@ -280,6 +280,32 @@ TEST(IpoptSolver, UnknownOptionIsAClearError) {
   IpoptOptions bad_value;
   bad_value.string_options.push_back({"mu_strategy", "sideways"});
   EXPECT_THROW(IpoptSolver{bad_value}, std::invalid_argument);
+  // The initial barrier parameters have their own fields, positive.
+  IpoptOptions twice;
+  twice.numeric_options.push_back({"mu_init", 1e-3});
+  EXPECT_THROW(IpoptSolver{twice}, std::invalid_argument);
+  IpoptOptions zero_mu;
+  zero_mu.warm_start_mu_init = 0.0;
+  EXPECT_THROW(IpoptSolver{zero_mu}, std::invalid_argument);
+}
+
+// The barrier parameter a solve starts from is the options' (cold and warm
+// alike): a warm start near the end of the central path (mu ~ tol / 10)
+// takes fewer iterations than one that re-centres from 1e-4.
+TEST(IpoptSolver, StartsFromTheConfiguredBarrierParameters) {
+  BoundedQp nearby(Eigen::Vector2d(2.001, 0.0), 0.5), qp(Eigen::Vector2d(2.0, 0.0), 0.5);
+  auto iterations = [&](double mu_init, double warm_mu_init, bool warm) {
+    IpoptOptions o;
+    o.mu_init = mu_init;
+    o.warm_start_mu_init = warm_mu_init;
+    IpoptSolver solver(o);
+    const NlpResult previous = solver.solve(nearby);
+    const NlpResult r = solver.solve(qp, warm ? &previous : nullptr);
+    EXPECT_EQ(r.status, NlpStatus::kSolved);
+    return r.iterations;
+  };
+  EXPECT_LT(iterations(0.1, 1e-9, true), iterations(0.1, 1e-4, true));
+  EXPECT_NE(iterations(1e-3, 1e-9, false), iterations(0.1, 1e-9, false));
 }
 
 class ThrowingQp final : public SmallQp {

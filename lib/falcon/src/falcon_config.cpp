@@ -29,6 +29,9 @@ FalconConfig read_falcon_config(MapReader r) {
   c.ipopt_tol = r.number("ipopt_tol", c.ipopt_tol, positive());
   c.ipopt_max_iter = static_cast<int>(r.integer("ipopt_max_iter", c.ipopt_max_iter, 1, 1000000));
   c.ipopt_mehrotra = r.boolean("ipopt_mehrotra", c.ipopt_mehrotra);
+  c.ipopt_mu_init = r.number("ipopt_mu_init", c.ipopt_mu_init, positive());
+  c.ipopt_warm_start_mu_init =
+      r.number("ipopt_warm_start_mu_init", c.ipopt_warm_start_mu_init, positive());
   c.ipopt_linear_solver = r.choice("ipopt_linear_solver", {"ldl", "mumps"}, "ldl") == "ldl"
                               ? LinearSolver::kLdl
                               : LinearSolver::kMumps;
@@ -47,6 +50,8 @@ FalconSettings falcon_settings(const FalconConfig& c) {
   s.ipopt.tol = c.ipopt_tol;
   s.ipopt.max_iter = c.ipopt_max_iter;
   s.ipopt.mehrotra = c.ipopt_mehrotra;
+  s.ipopt.mu_init = c.ipopt_mu_init;
+  s.ipopt.warm_start_mu_init = c.ipopt_warm_start_mu_init;
   s.ipopt.linear_solver = c.ipopt_linear_solver;
   s.proximal_weight = c.proximal_weight;
   s.row_curvature = c.row_curvature;

@@ -228,7 +228,6 @@ class Adapter final : public Ipopt::TNLP {
 struct IpoptSolver::Impl {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   IpoptOptions options;
-  double cold_mu_init = 0.1;  // Ipopt's default, or the options' mu_init
 };
 
 IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -256,9 +255,12 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
   }
   for (const auto& [name, value] : options.string_options)
     require(opts.SetStringValue(name, value), name);
+  if (!(options.mu_init > 0.0) || !(options.warm_start_mu_init > 0.0))
+    throw std::invalid_argument("Ipopt's initial barrier parameters must be > 0");
   for (const auto& [name, value] : options.numeric_options) {
+    if (name == "mu_init")
+      throw std::invalid_argument("Ipopt's mu_init is IpoptOptions::mu_init, not a further option");
     require(opts.SetNumericValue(name, value), name);
-    if (name == "mu_init") impl_->cold_mu_init = value;
   }
   for (const auto& [name, value] : options.integer_options)
     require(opts.SetIntegerValue(name, value), name);
@@ -280,7 +282,8 @@ NlpResult IpoptSolver::solve(SparseNlp& nlp, const NlpResult* warm) {
   // previous point with small bound pushes and barrier parameter, a cold one
   // with Ipopt's defaults.
   opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
-  opts.SetNumericValue("mu_init", warm ? impl_->options.warm_start_mu_init : impl_->cold_mu_init);
+  opts.SetNumericValue("mu_init",
+                       warm ? impl_->options.warm_start_mu_init : impl_->options.mu_init);
   if (warm) {
     for (const char* push :
          {"warm_start_bound_push", "warm_start_bound_frac", "warm_start_slack_bound_push",

@@ -13,6 +13,8 @@ struct FalconConfig {
   double ipopt_tol = 1e-8;
   int ipopt_max_iter = 500;
   bool ipopt_mehrotra = false;
+  double ipopt_mu_init = 0.1;
+  double ipopt_warm_start_mu_init = 1e-9;
   LinearSolver ipopt_linear_solver = LinearSolver::kLdl;
   bool row_curvature = true;
   bool dynamics_curvature = false;

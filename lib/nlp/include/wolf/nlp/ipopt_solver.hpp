@@ -64,10 +64,12 @@ struct IpoptOptions {
   bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
   bool linear_constraints_constant = false;
   int print_level = 0;
-  // Barrier parameter a warm-started solve begins with (a cold one uses
-  // Ipopt's mu_init, 0.1): the previous solution is already near the central
-  // path of a nearby problem.
-  double warm_start_mu_init = 1e-4;
+  // Barrier parameter a cold solve begins with (Ipopt's mu_init; its
+  // default 0.1), and the one a warm-started solve begins with: the previous
+  // solution lies on the central path of a nearby problem near its end, so
+  // about a tenth of `tol` takes the fewest iterations (docs/results.md).
+  double mu_init = 0.1;
+  double warm_start_mu_init = 1e-9;
   // Further options as (name, value) pairs, given in Ipopt's own syntax.
   std::vector<std::pair<std::string, std::string>> string_options;
   std::vector<std::pair<std::string, double>> numeric_options;
