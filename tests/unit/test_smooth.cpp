@@ -114,10 +114,27 @@ TEST(Smooth, AntennaGainIsFiniteForAnyCosineInput) {
                                   "antenna_gain");
     const double g = antenna_gain(c, g_min, beta);
     EXPECT_GE(g, g_min);
-    EXPECT_LE(g, 1.0);
+    if (c <= 1.0) {
+      EXPECT_LE(g, 1.0) << c;
+    } else {  // not a cosine: above 1 by at most what c's excess implies, and bounded
+      EXPECT_LE(g - 1.0, (1.0 - g_min) * beta * (c - 1.0)) << c;
+      EXPECT_LT(g, 2.0) << c;
+    }
   }
   EXPECT_DOUBLE_EQ(antenna_gain(1.0, g_min, beta), 1.0);
   EXPECT_NEAR(antenna_gain(0.9, g_min, beta), g_min + (1 - g_min) * std::exp(-beta * 0.1), 1e-15);
+}
+
+// A cosine rounded above 1 keeps the gain's slope (1 - g_min) beta: a
+// boresight pointed exactly along its line of sight sits there, and a zero
+// slope above 1 would hide the gain's curvature from a difference of
+// gradients.
+TEST(Smooth, AntennaGainKeepsItsSlopeThroughExactPointing) {
+  const double g_min = 0.01, beta = 20.6;
+  for (double c : {1.0 - 1e-15, 1.0, 1.0 + 1e-15, 1.0 + 1e-9}) {
+    const Ad1 g = antenna_gain(Ad1(c, Eigen::VectorXd::Ones(1)), g_min, beta);
+    EXPECT_NEAR(g.derivatives()(0), (1.0 - g_min) * beta, 1e-6) << c - 1.0;
+  }
 }
 
 }  // namespace

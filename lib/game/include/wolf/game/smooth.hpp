@@ -71,12 +71,23 @@ T smooth_magnitude(const Eigen::Matrix<T, N, 1>& v, double eps) {
   return smooth_norm(v, eps) + eps;
 }
 
+// g_min + (1 - g_min) exp(-beta (1 - c)) for a cosine c <= 1. A cosine
+// rounded above 1 (a boresight pointed exactly along its line of sight)
+// continues as 1 + x / (1 + x), x = beta (c - 1): the same value and slope at
+// c = 1, bounded (< 2) for any input. (Cutting it to 1 zeroed the slope there,
+// and with it the curvature a difference of gradients sees within ~1e-5 m
+// of exact pointing.)
 template <class T>
 T antenna_gain(const T& c, double g_min, double beta) {
   using std::exp;
-  // c is a cosine (<= 1): the exponent is <= 0; rounding above 1 is cut.
-  const T exponent = -beta * (1.0 - c);
-  const T e = value_of(exponent) <= 0.0 ? T(exp(exponent)) : T(0.0 * c + 1.0);
+  const T x = beta * (c - 1.0);
+  T e;
+  if (value_of(x) <= 0.0)
+    e = exp(x);
+  else if (value_of(x) < 1.0)
+    e = 1.0 + x / (1.0 + x);
+  else
+    e = 1.0 + 1.0 / (1.0 + 1.0 / x);  // the same, finite where x overflows
   return g_min + (1.0 - g_min) * e;
 }
 
