@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <numeric>
 
 #include "../support/finite_difference.hpp"
 #include "wolf/dynamics/linear_model.hpp"
@@ -50,8 +51,10 @@ void expect_finite_term(const CostTerm& term, double t, const Eigen::VectorXd& w
                         const std::string& where) {
   Eigen::VectorXd g(w.size());
   Eigen::MatrixXd H(w.size(), w.size());
+  std::vector<int> all(static_cast<std::size_t>(w.size()));
+  std::iota(all.begin(), all.end(), 0);
   term.stage_gradient(t, w, g);
-  term.stage_hessian(t, w, H);
+  term.stage_hessian(t, w, all, H);
   EXPECT_TRUE(std::isfinite(term.stage_value(t, w))) << where;
   EXPECT_TRUE(g.allFinite()) << where;
   EXPECT_TRUE(H.allFinite()) << where;
@@ -221,6 +224,43 @@ TEST_F(JammingFixture, DerivativesMatchFiniteDifferences) {
     return c;
   };
   EXPECT_LE(test::worst_excess(J, test::central_difference(fr, w), 1e-10, 1e-6), 0.0);
+}
+
+// A term's Hessian block in requested stage indices (any order, inputs or
+// not) is the derivative of its exact gradient there: central differences
+// of stage_gradient, and zero in a row or column the term does not read. At
+// this stage the jammer points exactly at the target (c_JT rounds to 1 and
+// above within 3e-6 m), where a gain cut to 1 above c = 1 lost 37 % of the
+// curvature in the target's position.
+TEST_F(JammingFixture, TheHessianBlockIsTheGradientsDerivativeInTheRequestedIndices) {
+  auto model = std::make_shared<JammingModel>(layout_, chief_, station_, params_);
+  const AutoDiffStageCost<SinrStage> sinr(SinrStage{model}, 1.0);
+  const double t = 50.0;
+  Eigen::VectorXd w = stage(t, Eigen::Vector3d(-80.0, 120.0, 30.0));
+  w.segment<3>(12 + 12) << 0.3, -0.2, 0.1;
+  w.segment<3>(6) += Eigen::Vector3d(0.05, -0.03, 0.02);
+  const std::vector<int> inputs = model->inputs();
+  // Three inputs in reverse order and an index the SINR does not read.
+  int unread = 0;
+  while (std::find(inputs.begin(), inputs.end(), unread) != inputs.end()) ++unread;
+  const std::vector<int> indices = {inputs[5], unread, inputs[2], inputs[0]};
+  Eigen::MatrixXd H(indices.size(), indices.size());
+  sinr.stage_hessian(t, w, indices, H);
+  auto gradient = [&](const Eigen::VectorXd& v) {
+    Eigen::VectorXd g(v.size());
+    sinr.stage_gradient(t, v, g);
+    return g;
+  };
+  const Eigen::MatrixXd full = test::central_difference4(gradient, w, 1e-3);
+  for (std::size_t a = 0; a < indices.size(); ++a)
+    for (std::size_t b = 0; b < indices.size(); ++b) {
+      const double expected = 0.5 * (full(indices[a], indices[b]) + full(indices[b], indices[a]));
+      EXPECT_NEAR(H(a, b), expected, 1e-6 * std::max(1.0, std::abs(expected))) << a << "," << b;
+      if (indices[a] == unread || indices[b] == unread) {
+        EXPECT_EQ(H(a, b), 0.0);
+      }
+    }
+  EXPECT_GT(H.cwiseAbs().maxCoeff(), 0.0);
 }
 
 TEST_F(JammingFixture, DetectionIntensityIntegratesTheRate) {

@@ -41,7 +41,8 @@ std::vector<InequalityBlock> inequality_blocks(const Game& game) {
 GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality_blocks(game)) {
   for (const auto& b : blocks_) rows_ += b.dim;
   const JointLayout& L = game.layout;
-  for (const auto& p : game.players) {
+  for (int i = 0; i < L.players(); ++i) {
+    const Player& p = game.players[static_cast<std::size_t>(i)];
     rk4_.emplace_back(*p.model);
     const int n = p.model->state_dim(), m = p.model->control_dim();
     stage_x_.emplace_back(n);
@@ -53,6 +54,9 @@ GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality
     sub_next_.emplace_back(n);
     sub_dx_.emplace_back(n, n);
     sub_du_.emplace_back(n, m);
+    std::vector<int>& own = own_stage_.emplace_back();
+    for (int j = 0; j < n; ++j) own.push_back(L.x_offset(i) + j);
+    for (int j = 0; j < m; ++j) own.push_back(L.w_u_offset(i) + j);
   }
   w_.resize(L.nw());
   g_.resize(L.nw());
@@ -102,15 +106,13 @@ void GameEvaluator::player_cost_derivatives(int i, const GameTrajectory& z, int 
     return;
   }
   const double t = game_.time(k), dt = game_.dt_s;
+  auto H_own = H_.topLeftCorner(n + m, n + m);
   for (const auto& term : p.costs) {
     term->stage_gradient(t, w_, g_);
-    term->stage_hessian(t, w_, H_);
+    term->stage_hessian(t, w_, own_stage_[static_cast<std::size_t>(i)], H_own);
     g.head(n) += dt * g_.segment(xo, n);
     g.tail(m) += dt * g_.segment(uo, m);
-    H.topLeftCorner(n, n) += dt * H_.block(xo, xo, n, n);
-    H.topRightCorner(n, m) += dt * H_.block(xo, uo, n, m);
-    H.bottomLeftCorner(m, n) += dt * H_.block(uo, xo, m, n);
-    H.bottomRightCorner(m, m) += dt * H_.block(uo, uo, m, m);
+    H += dt * H_own;
   }
 }
 

@@ -30,10 +30,18 @@ void QuadraticCost::stage_gradient(double, const VecRef& w, VecOut g) const {
   g.segment(u_offset_, m_) = R_ * w.segment(u_offset_, m_);
 }
 
-void QuadraticCost::stage_hessian(double, const VecRef&, MatOut H) const {
-  H.setZero();
-  H.topLeftCorner(nx_, nx_) = Q_;
-  H.block(u_offset_, u_offset_, m_, m_) = R_;
+void QuadraticCost::stage_hessian(double, const VecRef&, const std::vector<int>& indices,
+                                  MatOut H) const {
+  // The full Hessian is Q on the joint state and R on the player's control.
+  const auto entry = [&](int a, int b) {
+    if (a < nx_ && b < nx_) return Q_(a, b);
+    const int ua = a - u_offset_, ub = b - u_offset_;
+    if (ua >= 0 && ua < m_ && ub >= 0 && ub < m_) return R_(ua, ub);
+    return 0.0;
+  };
+  for (std::size_t a = 0; a < indices.size(); ++a)
+    for (std::size_t b = 0; b < indices.size(); ++b)
+      H(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = entry(indices[a], indices[b]);
 }
 
 double QuadraticCost::terminal_value(const VecRef& x) const {

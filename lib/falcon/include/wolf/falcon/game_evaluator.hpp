@@ -92,6 +92,7 @@ class GameEvaluator {
   std::vector<InequalityBlock> blocks_;
   int rows_ = 0;
   std::vector<Rk4Discretization> rk4_;
+  std::vector<std::vector<int>> own_stage_;  // each player's stage indices: states, then controls
   // scratch
   Eigen::VectorXd w_, g_, c_;
   Eigen::MatrixXd H_, Jc_;

@@ -76,17 +76,30 @@ class AutoDiffStageCost final : public CostTerm {
     for (std::size_t j = 0; j < inputs_.size(); ++j)
       g(inputs_[j]) = d(static_cast<Eigen::Index>(j));
   }
-  // Central differences of the exact gradient in the inputs; zero elsewhere.
-  void stage_hessian(double t, const VecRef& w, MatOut H) const override {
-    const Eigen::MatrixXd H_in =
-        central_difference_columns([&](const Eigen::VectorXd& x) { return input_gradient(t, x); },
-                                   Eigen::VectorXd(w), inputs_);
+  // Central differences of the exact gradient in the requested inputs (the
+  // block's columns); zero where an index is not an input.
+  void stage_hessian(double t, const VecRef& w, const std::vector<int>& indices,
+                     MatOut H) const override {
+    // Each requested index's position among the inputs (-1: not an input)
+    // and among the differenced columns.
+    std::vector<int> input_of(indices.size(), -1), column_of(indices.size(), -1), columns;
+    for (std::size_t a = 0; a < indices.size(); ++a) {
+      const auto it = std::find(inputs_.begin(), inputs_.end(), indices[a]);
+      if (it == inputs_.end()) continue;
+      input_of[a] = static_cast<int>(it - inputs_.begin());
+      column_of[a] = static_cast<int>(columns.size());
+      columns.push_back(indices[a]);
+    }
     H.setZero();
-    const auto k = static_cast<Eigen::Index>(inputs_.size());
-    for (Eigen::Index a = 0; a < k; ++a)
-      for (Eigen::Index b = 0; b < k; ++b)
-        H(inputs_[static_cast<std::size_t>(a)], inputs_[static_cast<std::size_t>(b)]) =
-            0.5 * (H_in(a, b) + H_in(b, a));
+    if (columns.empty()) return;
+    const Eigen::MatrixXd D =
+        central_difference_columns([&](const Eigen::VectorXd& x) { return input_gradient(t, x); },
+                                   Eigen::VectorXd(w), columns);
+    for (std::size_t a = 0; a < indices.size(); ++a)
+      for (std::size_t b = 0; b < indices.size(); ++b)
+        if (column_of[a] >= 0 && column_of[b] >= 0)
+          H(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) =
+              0.5 * (D(input_of[a], column_of[b]) + D(input_of[b], column_of[a]));
   }
   double terminal_value(const VecRef&) const override { return 0.0; }
   void terminal_gradient(const VecRef&, VecOut g) const override { g.setZero(); }

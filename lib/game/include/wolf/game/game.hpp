@@ -35,7 +35,11 @@ class CostTerm {
   virtual ~CostTerm() = default;
   virtual double stage_value(double t, const VecRef& w) const = 0;
   virtual void stage_gradient(double t, const VecRef& w, VecOut g) const = 0;
-  virtual void stage_hessian(double t, const VecRef& w, MatOut H) const = 0;
+  // The stage Hessian's principal block in the stage indices `indices`
+  // (H: indices.size() square): FALCON's model of player i takes the block of
+  // i's own states and controls only, so a term computes no other entries.
+  virtual void stage_hessian(double t, const VecRef& w, const std::vector<int>& indices,
+                             MatOut H) const = 0;
   virtual double terminal_value(const VecRef& x) const = 0;
   virtual void terminal_gradient(const VecRef& x, VecOut g) const = 0;
   virtual void terminal_hessian(const VecRef& x, MatOut H) const = 0;

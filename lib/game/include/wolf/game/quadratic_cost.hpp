@@ -15,7 +15,8 @@ class QuadraticCost final : public CostTerm {
 
   double stage_value(double t, const VecRef& w) const override;
   void stage_gradient(double t, const VecRef& w, VecOut g) const override;
-  void stage_hessian(double t, const VecRef& w, MatOut H) const override;
+  void stage_hessian(double t, const VecRef& w, const std::vector<int>& indices,
+                     MatOut H) const override;
   double terminal_value(const VecRef& x) const override;
   void terminal_gradient(const VecRef& x, VecOut g) const override;
   void terminal_hessian(const VecRef& x, MatOut H) const override;
