@@ -205,6 +205,12 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
   if (!lu.isInvertible()) throw std::invalid_argument("acceleration control matrix is singular");
   B_inv_abs_ = lu.inverse().cwiseAbs();
   B_abs_ = B_a.cwiseAbs();
+  {
+    Eigen::VectorXd g_p, g_v;
+    Eigen::MatrixXd J_p, J_v;
+    error_bounds(Eigen::VectorXd::Zero(tube_dim()), g_p, g_v, &J_p, &J_v);
+    correction_jacobian_linear_ = B_inv_abs_ * (K_p_ * J_p + K_v_ * J_v);
+  }
   for (const NormBound& block : blocks_) {
     Eigen::MatrixXd B_kb(static_cast<Eigen::Index>(kinematic_.size()), block.size);
     for (std::size_t k = 0; k < kinematic_.size(); ++k)
@@ -288,13 +294,10 @@ void TubeBounds::correction(const VecRef& z, VecOut du) const {
 
 void TubeBounds::correction_jacobian(const VecRef& z, MatOut J) const {
   const int p = pairs(), a = tube_dim() - 1;
-  Eigen::VectorXd g_p, g_v;
-  Eigen::MatrixXd J_p, J_v;
-  error_bounds(z, g_p, g_v, &J_p, &J_v);
-  Eigen::MatrixXd dc = K_p_ * J_p + K_v_ * J_v;
-  dc.leftCols(p).diagonal().array() += z(a);
-  dc.col(a) += z.head(p);
-  J = B_inv_abs_ * dc;
+  // d/dz of |B_a^-1| (alpha Phi + K_p g_p + K_v g_v), alpha = z(a), Phi = z.head(p).
+  J = correction_jacobian_linear_;
+  J.leftCols(p) += z(a) * B_inv_abs_;
+  J.col(a).noalias() += B_inv_abs_ * z.head(p);
 }
 
 void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::VectorXd& a,

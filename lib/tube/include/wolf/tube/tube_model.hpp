@@ -137,7 +137,10 @@ class TubeBounds {
   std::vector<int> bound_of_;  // pair -> index of its P or Gamma in the tube state
   Eigen::MatrixXd K_p_, K_v_;  // c = alpha Phi + K_p g_p + K_v g_v (pairs x pairs)
   Eigen::MatrixXd B_inv_abs_;  // |B_a^-1| (m x pairs)
-  Eigen::MatrixXd B_abs_;      // |B_a| (pairs x m)
+  // |B_a^-1| (K_p dg_p/dz + K_v dg_v/dz) (m x tube_dim): the correction's
+  // Jacobian but for its alpha Phi term (g_p, g_v are linear in z).
+  Eigen::MatrixXd correction_jacobian_linear_;
+  Eigen::MatrixXd B_abs_;  // |B_a| (pairs x m)
   std::vector<NormBound> blocks_;
   std::vector<int> block_of_;  // control component -> block
   double fraction_;
