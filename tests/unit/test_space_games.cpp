@@ -3,6 +3,7 @@
 // mode, detection intensity.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <numbers>
 #include <numeric>
 
@@ -106,6 +107,23 @@ TEST(Geometry, EarthShadowIsTheAntiSunCylinder) {
   EXPECT_FALSE(in_earth_shadow(7e6 * s, s));
   EXPECT_TRUE(in_earth_shadow(-7e6 * s + 6.3e6 * side, s));
   EXPECT_FALSE(in_earth_shadow(-7e6 * s + 6.4e6 * side, s));
+}
+
+// A body axis in H is dcm_HN [BN]' axis, for MRPs inside and outside the
+// unit sphere (the shadow set describes the same attitude, so the same axis).
+TEST(Geometry, BodyAxisIsTheTransposedDcmAppliedToTheAxis) {
+  const Eigen::Matrix3d dcm_HN =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1.0, -2.0, 0.5).normalized()).toRotationMatrix();
+  const Eigen::Vector3d axis = Eigen::Vector3d(0.3, -0.4, 0.866).normalized();
+  for (const Eigen::Vector3d& sigma :
+       {Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.1, -0.3, 0.2),
+        Eigen::Vector3d(-0.6, 0.5, 0.4), Eigen::Vector3d(2.0, -1.0, 0.5)}) {
+    const Eigen::Vector3d expected = dcm_HN * mrp::dcm_BN(sigma).transpose() * axis;
+    EXPECT_LT((body_axis_H<double>(dcm_HN, sigma, axis) - expected).norm(), 1e-15);
+    if (sigma.norm() > 0.0) {
+      EXPECT_LT((body_axis_H<double>(dcm_HN, mrp::shadow(sigma), axis) - expected).norm(), 1e-14);
+    }
+  }
 }
 
 TEST(Geometry, GroundStationTurnsWithTheEarth) {

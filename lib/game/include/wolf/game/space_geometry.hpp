@@ -37,12 +37,21 @@ Eigen::Vector3d unit_from_ra_dec(double right_ascension_rad, double declination_
 // inertially fixed Sun direction s_N (unit, from the Earth toward the Sun).
 bool in_earth_shadow(const Eigen::Vector3d& r_N, const Eigen::Vector3d& s_N);
 
-// Body axis `axis_B` of a body with attitude sigma_BN, in H components.
+// Body axis `axis_B` of a body with attitude sigma_BN, in H components:
+// dcm_HN [BN]' a with [BN]' a = a + (8 s x (s x a) + 4 (1 - |s|^2) s x a) /
+// (1 + |s|^2)^2 (the MRP direction cosine matrix, transposed, applied to a
+// without forming it: two cross products instead of a 3 x 3 product, which
+// matters for automatic derivatives).
 template <class T>
 Vec3<T> body_axis_H(const Eigen::Matrix3d& dcm_HN, const Vec3<T>& sigma_BN,
                     const Eigen::Vector3d& axis_B) {
-  const Eigen::Matrix<T, 3, 3> dcm_NB = mrp::dcm_BN<T>(sigma_BN).transpose();
-  return dcm_HN.cast<T>() * (dcm_NB * axis_B.cast<T>());
+  const Vec3<T> a = axis_B.cast<T>();
+  const T s2 = sigma_BN.squaredNorm();
+  const Vec3<T> sa = sigma_BN.cross(a);
+  const Vec3<T> ssa = sigma_BN.cross(sa);
+  const T denom = (1.0 + s2) * (1.0 + s2);
+  const Vec3<T> axis_N = a + (8.0 * ssa + 4.0 * (1.0 - s2) * sa) / denom;
+  return dcm_HN.cast<T>() * axis_N;
 }
 
 // Where a spacecraft player's blocks sit in the joint stage vector w.
