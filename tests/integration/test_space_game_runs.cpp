@@ -130,11 +130,16 @@ namespace {
 
 // The shipped jamming game over half its pass: the jammer spends its whole
 // detection budget (the integral constraint is active with a positive
-// multiplier) and the SINR falls below 5 dB.
+// multiplier) and the SINR falls below 5 dB. The open-loop solve of this game
+// does not converge (docs/results.md, "Receding-horizon convergence"): at
+// 300 iterations the candidates' infeasibility still oscillates about
+// eps_feas (4e-6 .. 1.1e-5, where it stops depends on rounding), so the test
+// gives it 1000, where the plan is feasible to 1.2e-6.
 TEST(JammingGame, DetectionBoundIsActiveInTheFalconSolution) {
   const std::string source = WOLF_SOURCE_DIR;
   const std::vector<Override> overrides = {parse_override("duration_s=300", 1),
-                                           parse_override("falcon.nash_certificate=off", 2)};
+                                           parse_override("falcon.nash_certificate=off", 2),
+                                           parse_override("falcon.max_iterations=1000", 3)};
   const ScenarioSpec scenario = load_scenario(source + "/scenarios/jamming.yaml", overrides);
   const ConfigSpec config = load_config(source + "/configs/space_games.yaml", overrides);
   const auto dir = test::scratch_directory();
