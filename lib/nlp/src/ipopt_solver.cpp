@@ -280,7 +280,7 @@ NlpResult IpoptSolver::solve(SparseNlp& nlp, const NlpResult* warm) {
     warm = nullptr;  // another problem's point: start cold
   // Ipopt reads its options at every OptimizeTNLP: a warm start begins on the
   // previous point with small bound pushes and barrier parameter, a cold one
-  // with Ipopt's defaults.
+  // at mu_init with Ipopt's default pushes.
   opts.SetStringValue("warm_start_init_point", warm ? "yes" : "no");
   opts.SetNumericValue("mu_init",
                        warm ? impl_->options.warm_start_mu_init : impl_->options.mu_init);
