@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 
 #include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/scvx.hpp"
@@ -192,14 +193,6 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 void ConvexSubproblem::add_row_curvature() {
   const auto& blocks = evaluator_.blocks();
   Eigen::VectorXd w_stage(layout_.nw());
-  // Each player's own stage indices: states and controls (knots < K), states
-  // alone (knot K).
-  std::vector<std::vector<int>> own_xu(layout_.players()), own_x(layout_.players());
-  for (int i = 0; i < layout_.players(); ++i) {
-    for (int j = 0; j < layout_.n(i); ++j) own_x[i].push_back(layout_.x_offset(i) + j);
-    own_xu[i] = own_x[i];
-    for (int j = 0; j < layout_.m(i); ++j) own_xu[i].push_back(layout_.w_u_offset(i) + j);
-  }
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const InequalityBlock& b = blocks[bi];
     if (b.kind == InequalityBlock::Kind::kAccumulator) continue;
@@ -211,18 +204,19 @@ void ConvexSubproblem::add_row_curvature() {
     for (int k : evaluator_.block_knots(b)) {
       // Only the own blocks of the players the row is linearised in enter
       // the model: the Hessian is taken in their variables alone.
+      // Each player's block: its states and controls, its states alone at knot K.
       std::vector<int> columns;
-      std::vector<std::pair<int, Eigen::Index>> own_blocks;  // (player, first position)
+      std::vector<std::tuple<int, Eigen::Index, Eigen::Index>> own_blocks;  // player, first, size
       for (int i = 0; i < layout_.players(); ++i) {
         if (!linearised_in(bi, i)) continue;
-        const std::vector<int>& own = k < K_ ? own_xu[i] : own_x[i];
-        own_blocks.emplace_back(i, static_cast<Eigen::Index>(columns.size()));
-        columns.insert(columns.end(), own.begin(), own.end());
+        const std::vector<int>& own = evaluator_.own_stage_indices(i);
+        const int size = k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i);
+        own_blocks.emplace_back(i, static_cast<Eigen::Index>(columns.size()), size);
+        columns.insert(columns.end(), own.begin(), own.begin() + size);
       }
       reference_.stage_vector(layout_, k, w_stage);
       const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu, columns);
-      for (const auto& [i, first] : own_blocks) {
-        const auto size = static_cast<Eigen::Index>((k < K_ ? own_xu[i] : own_x[i]).size());
+      for (const auto& [i, first, size] : own_blocks) {
         const Eigen::MatrixXd own_block = weight * H.block(first, first, size, size);
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }

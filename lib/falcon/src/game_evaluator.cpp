@@ -109,7 +109,7 @@ void GameEvaluator::player_cost_derivatives(int i, const GameTrajectory& z, int 
   auto H_own = H_.topLeftCorner(n + m, n + m);
   for (const auto& term : p.costs) {
     term->stage_gradient(t, w_, g_);
-    term->stage_hessian(t, w_, own_stage_[static_cast<std::size_t>(i)], H_own);
+    term->stage_hessian(t, w_, own_stage_indices(i), H_own);
     g.head(n) += dt * g_.segment(xo, n);
     g.tail(m) += dt * g_.segment(uo, m);
     H += dt * H_own;

@@ -58,6 +58,10 @@ class GameEvaluator {
   // Knots whose stage vectors block b reads; its Jacobian has nw columns per
   // knot, in this order.
   std::vector<int> block_knots(const InequalityBlock& b) const;
+  // Player i's own indices in the stage vector: its states, then its controls.
+  const std::vector<int>& own_stage_indices(int i) const {
+    return own_stage_[static_cast<std::size_t>(i)];
+  }
   // Value (and Jacobian with respect to the stage vectors of block_knots) of block b.
   void block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c);
   void block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut J);
