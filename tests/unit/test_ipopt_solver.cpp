@@ -195,13 +195,14 @@ TEST_P(IpoptSolverWith, ARankDeficientJacobianIsRegularised) {
 }
 
 // A discretised control problem: states x_i and inputs u_i (200 each),
-// x_{i+1} = x_i + u_i, |u_i| <= 0.05, tracking cos(0.05 i) with a coupled
-// quadratic cost.
+// x_{i+1} = x_i + u_{input(i)}, |u_i| <= 0.05, tracking cos(0.05 i) with a
+// coupled quadratic cost. The inputs are numbered i or, reversed, 198 - i
+// (u_199 unused): the same problem in another pattern of the same size.
 class ChainQp final : public SparseNlp {
  public:
   static constexpr int kN = 200;
-  ChainQp() {
-    for (int i = 0; i + 1 < kN; ++i) jac_.add(i, i), jac_.add(i, i + 1), jac_.add(i, kN + i);
+  explicit ChainQp(bool reversed_inputs = false) : reversed_(reversed_inputs) {
+    for (int i = 0; i + 1 < kN; ++i) jac_.add(i, i), jac_.add(i, i + 1), jac_.add(i, input(i));
     for (int i = 0; i < 2 * kN; ++i) {
       hess_.add(i, i);
       if (i > 0 && i < kN) hess_.add(i, i - 1);
@@ -235,7 +236,7 @@ class ChainQp final : public SparseNlp {
     }
   }
   void constraints(const Vec& z, VecOut g) override {
-    for (int i = 0; i + 1 < kN; ++i) g(i) = z(i + 1) - z(i) - z(kN + i);
+    for (int i = 0; i + 1 < kN; ++i) g(i) = z(i + 1) - z(i) - z(input(i));
   }
   const SparsityPattern& jacobian_pattern() const override { return jac_; }
   void jacobian_values(const Vec&, double* v) override {
@@ -249,8 +250,10 @@ class ChainQp final : public SparseNlp {
     }
   }
   bool constraints_linear() const override { return true; }
+  int input(int i) const { return kN + (reversed_ ? kN - 2 - i : i); }
 
  private:
+  bool reversed_;
   SparsityPattern jac_, hess_;
 };
 
@@ -266,6 +269,30 @@ TEST(IpoptSolver, BothLinearSolversTakeTheSameIterates) {
   EXPECT_LT((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-9);
   EXPECT_LT((a.lambda - b.lambda).lpNorm<Eigen::Infinity>(), 1e-8);
   EXPECT_GT((b.x.tail(ChainQp::kN).array().abs() >= 0.05 - 1e-6).count(), 10);  // active bounds
+}
+
+// The LDL' keeps each pattern's analysis across solves: two patterns of
+// the same size, solved in turn, each factorised with its own (a solve of
+// one with the other's ordering or slots would not find the same optimum).
+TEST(IpoptSolver, TheLdlKeepsEachPatternsOwnAnalysis) {
+  ChainQp forward, reversed(true);
+  IpoptOptions ldl;
+  ldl.linear_solver = LinearSolver::kLdl;
+  IpoptSolver solver(ldl);
+  const NlpResult a = solver.solve(forward);
+  const NlpResult b = solver.solve(reversed);
+  const NlpResult again = solver.solve(forward);
+  const NlpResult mumps = IpoptSolver(IpoptOptions{}).solve(reversed);
+  ASSERT_EQ(a.status, NlpStatus::kSolved);
+  ASSERT_EQ(b.status, NlpStatus::kSolved);
+  ASSERT_EQ(again.status, NlpStatus::kSolved);
+  EXPECT_EQ(again.iterations, a.iterations);
+  EXPECT_EQ(again.x, a.x);  // the same arithmetic
+  EXPECT_EQ(b.iterations, mumps.iterations);
+  EXPECT_LT((b.x - mumps.x).lpNorm<Eigen::Infinity>(), 1e-9);
+  constexpr int n = ChainQp::kN;
+  EXPECT_LT((b.x.head(n) - a.x.head(n)).lpNorm<Eigen::Infinity>(), 1e-9);
+  for (int i = 0; i + 1 < n; ++i) EXPECT_NEAR(b.x(reversed.input(i)), a.x(n + i), 1e-9) << i;
 }
 
 TEST(IpoptSolver, UnknownOptionIsAClearError) {

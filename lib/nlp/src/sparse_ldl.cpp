@@ -120,30 +120,27 @@ std::vector<int> minimum_degree(const Adjacency& a, int n) {
   return {order.indices().data(), order.indices().data() + n};
 }
 
-// The upper triangle of P A P' by columns: start (n + 1 pointers), rows
-// (one per entry, repeated entries kept), and with values the entries'
-// values in the same slots; inverse gets P's inverse, next is workspace.
-void permuted_upper(const Pattern& p, std::span<const int> perm, std::span<int> inverse,
-                    std::span<int> start, std::span<int> rows, std::span<int> next,
-                    std::span<const double> values = {}, std::span<double> slot_values = {}) {
+// The upper triangle of P A P' by columns.
+void permuted_upper(const Pattern& p, std::span<const int> perm, const PermutedPattern& out) {
   const int n = p.n;
+  std::vector<int> inverse(n);
   for (int i = 0; i < n; ++i) inverse[perm[i]] = i;
-  std::fill(start.begin(), start.end(), 0);
+  std::fill(out.start.begin(), out.start.end(), 0);
   for (int e = 0; e < p.nonzeros(); ++e)
-    ++start[std::max(inverse[p.rows[e] - p.base], inverse[p.cols[e] - p.base]) + 1];
-  for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::copy(start.begin(), start.end() - 1, next.begin());  // insertion points
+    ++out.start[std::max(inverse[p.rows[e] - p.base], inverse[p.cols[e] - p.base]) + 1];
+  for (int i = 0; i < n; ++i) out.start[i + 1] += out.start[i];
+  std::vector<int> next(out.start.begin(), out.start.end() - 1);  // insertion points
   for (int e = 0; e < p.nonzeros(); ++e) {
     const int r = inverse[p.rows[e] - p.base], c = inverse[p.cols[e] - p.base];
     const int slot = next[std::max(r, c)]++;
-    rows[slot] = std::min(r, c);
-    if (!values.empty()) slot_values[slot] = values[e];
+    out.rows[slot] = std::min(r, c);
+    out.slot[e] = slot;
   }
 }
 
 }  // namespace
 
-std::int64_t analyze(const Pattern& p, const Symbolic& s) {
+std::int64_t analyze(const Pattern& p, const Symbolic& s, const PermutedPattern& permuted) {
   check_indices(p);
   const int n = p.n;
   const Adjacency adj = adjacency(p);
@@ -169,8 +166,9 @@ std::int64_t analyze(const Pattern& p, const Symbolic& s) {
 
   // Elimination tree and column counts of the permuted matrix (up-looking;
   // the diagonal entries are skipped by the flags).
-  std::vector<int> inverse(n), start(n + 1), rows(p.rows.size()), next(n), flag(n);
-  permuted_upper(p, s.perm, inverse, start, rows, next);
+  std::vector<int> flag(n);
+  permuted_upper(p, s.perm, permuted);
+  const std::span<const int> start = permuted.start, rows = permuted.rows;
   std::int64_t total = 0;
   for (int col = 0; col < n; ++col) {
     s.parent[col] = -1;
@@ -187,11 +185,12 @@ std::int64_t analyze(const Pattern& p, const Symbolic& s) {
   return total;
 }
 
-FactorInfo factorize(const Pattern& p, std::span<const double> values, const Symbolic& s,
-                     const Factor& f) {
-  const int n = p.n;
+FactorInfo factorize(std::span<const double> values, const Symbolic& s,
+                     const PermutedPattern& permuted, const Factor& f) {
+  const int n = static_cast<int>(s.perm.size());
   // The permuted upper triangle by columns (repeated entries kept: summed below).
-  permuted_upper(p, s.perm, f.inverse, f.Kp, f.Ki, f.row_counts, values, f.Kx);
+  for (std::size_t e = 0; e < values.size(); ++e) f.Kx[permuted.slot[e]] = values[e];
+  const std::span<const int> Kp = permuted.start, Ki = permuted.rows;
   f.Lp[0] = 0;
   for (int i = 0; i < n; ++i) f.Lp[i + 1] = f.Lp[i] + s.counts[i];
 
@@ -202,8 +201,8 @@ FactorInfo factorize(const Pattern& p, std::span<const double> values, const Sym
     int top = n;
     f.flag[k] = k;
     f.row_counts[k] = 0;
-    for (int q = f.Kp[k]; q < f.Kp[k + 1]; ++q) {
-      int i = f.Ki[q];
+    for (int q = Kp[k]; q < Kp[k + 1]; ++q) {
+      int i = Ki[q];
       f.y[i] += f.Kx[q];
       int len = 0;
       for (; f.flag[i] != k; i = s.parent[i]) f.pattern[len++] = i, f.flag[i] = k;
@@ -252,13 +251,13 @@ void apply_inverse(const Factor& f, std::span<double> x) {
 
 // r <- b - K x for the permuted matrix kept by factorize (upper triangle by
 // columns); returns max |r_i| and, in scale, max(|b_i| + sum_j |K_ij x_j|).
-double residual(const Factor& f, std::span<const double> b, std::span<const double> x,
-                std::span<double> r, std::span<double> scale) {
+double residual(const PermutedPattern& K, const Factor& f, std::span<const double> b,
+                std::span<const double> x, std::span<double> r, std::span<double> scale) {
   const int n = static_cast<int>(b.size());
   for (int i = 0; i < n; ++i) r[i] = b[i], scale[i] = std::abs(b[i]);
   for (int j = 0; j < n; ++j)
-    for (int q = f.Kp[j]; q < f.Kp[j + 1]; ++q) {
-      const int i = f.Ki[q];
+    for (int q = K.start[j]; q < K.start[j + 1]; ++q) {
+      const int i = K.rows[q];
       r[i] -= f.Kx[q] * x[j];
       scale[i] += std::abs(f.Kx[q] * x[j]);
       if (i != j) r[j] -= f.Kx[q] * x[i], scale[j] += std::abs(f.Kx[q] * x[i]);
@@ -270,41 +269,50 @@ double residual(const Factor& f, std::span<const double> b, std::span<const doub
 
 }  // namespace
 
-void solve(std::span<const int> perm, const Factor& f, std::span<double> b, std::span<double> work,
-           int max_refinement_steps) {
+void solve(std::span<const int> perm, const Factor& f, std::span<double> b,
+           std::span<double> work) {
   const std::size_t n = perm.size();
-  std::span<double> x = work.subspan(0, n);
-  for (std::size_t k = 0; k < n; ++k) x[k] = b[perm[k]];
+  for (std::size_t k = 0; k < n; ++k) work[k] = b[perm[k]];
+  apply_inverse(f, work.subspan(0, n));
+  for (std::size_t k = 0; k < n; ++k) b[perm[k]] = work[k];
+}
+
+void solve_refined(std::span<const int> perm, const PermutedPattern& K, const Factor& f,
+                   std::span<double> b, std::span<double> work, int max_refinement_steps) {
+  const std::size_t n = perm.size();
+  std::span<double> x = work.subspan(0, n), rhs = work.subspan(n, n), r = work.subspan(2 * n, n),
+                    next = work.subspan(3 * n, n), scale = work.subspan(4 * n, n);
+  for (std::size_t k = 0; k < n; ++k) rhs[k] = x[k] = b[perm[k]];
   apply_inverse(f, x);
-  if (max_refinement_steps > 0) {
-    std::span<double> rhs = work.subspan(n, n), r = work.subspan(2 * n, n),
-                      next = work.subspan(3 * n, n), scale = work.subspan(4 * n, n);
-    for (std::size_t k = 0; k < n; ++k) rhs[k] = b[perm[k]];
-    double error = residual(f, rhs, x, r, scale);
-    for (int step = 0; step < max_refinement_steps && error > kRefinedBackwardError; ++step) {
-      apply_inverse(f, r);
-      for (std::size_t k = 0; k < n; ++k) r[k] += x[k];  // the refined candidate
-      const double refined = residual(f, rhs, r, next, scale);
-      if (!(refined < 0.5 * error)) break;
-      std::swap(x, r);
-      std::swap(r, next);
-      error = refined;
-    }
+  double error = residual(K, f, rhs, x, r, scale);
+  for (int step = 0; step < max_refinement_steps && error > kRefinedBackwardError; ++step) {
+    apply_inverse(f, r);
+    for (std::size_t k = 0; k < n; ++k) r[k] += x[k];  // the refined candidate
+    const double refined = residual(K, f, rhs, r, next, scale);
+    if (!(refined < 0.5 * error)) break;
+    std::swap(x, r);
+    std::swap(r, next);
+    error = refined;
   }
   for (std::size_t k = 0; k < n; ++k) b[perm[k]] = x[k];
 }
 
 SparseLdl::SparseLdl(int n, std::vector<int> rows, std::vector<int> cols)
-    : n_(n), rows_(std::move(rows)), cols_(std::move(cols)), perm_(n), parent_(n), counts_(n) {
-  const std::int64_t lnz = analyze(pattern(), symbolic());
+    : n_(n),
+      rows_(std::move(rows)),
+      cols_(std::move(cols)),
+      perm_(n),
+      parent_(n),
+      counts_(n),
+      start_(n + 1),
+      permuted_rows_(rows_.size()),
+      slot_(rows_.size()) {
+  const std::int64_t lnz = analyze(pattern(), symbolic(), permuted());
   const std::size_t nz = rows_.size();
-  inverse_.resize(n);
   lp_.resize(n + 1);
   li_.resize(lnz);
   lx_.resize(lnz);
   d_.resize(n);
-  kp_.resize(n + 1);
-  ki_.resize(nz);
   kx_.resize(nz);
   flag_.resize(n);
   pattern_.resize(n);
@@ -314,17 +322,17 @@ SparseLdl::SparseLdl(int n, std::vector<int> rows, std::vector<int> cols)
 }
 
 Factor SparseLdl::factor() {
-  return {inverse_, lp_, li_, lx_, d_, kp_, ki_, flag_, pattern_, row_counts_, kx_, y_};
+  return {lp_, li_, lx_, d_, flag_, pattern_, row_counts_, kx_, y_};
 }
 
 FactorInfo SparseLdl::factorize(std::span<const double> values) {
   if (values.size() != rows_.size()) throw std::invalid_argument("ldl: one value per entry");
-  return ldl::factorize(pattern(), values, symbolic(), factor());
+  return ldl::factorize(values, symbolic(), permuted(), factor());
 }
 
 void SparseLdl::solve(std::span<double> b) {
   if (static_cast<int>(b.size()) != n_) throw std::invalid_argument("ldl: right-hand side size");
-  ldl::solve(perm_, factor(), b, work_, kMaxRefinementSteps);
+  ldl::solve_refined(perm_, permuted(), factor(), b, work_, kMaxRefinementSteps);
 }
 
 }  // namespace wolf::ldl

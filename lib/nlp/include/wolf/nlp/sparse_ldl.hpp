@@ -56,20 +56,31 @@ struct Symbolic {
   std::span<int> counts;  // entries below the diagonal in each column of L
 };
 
-// Orders the pattern and computes its elimination tree; returns nnz(L)
-// below the diagonal (int64: the caller checks its own index range). Throws
-// std::invalid_argument on an index outside [base, base + n).
-std::int64_t analyze(const Pattern& pattern, const Symbolic& symbolic);
+// The upper triangle of P A P' by columns, as every factorisation of the
+// pattern reads it: built once per pattern, so a factorisation only
+// scatters the values into their slots.
+struct PermutedPattern {
+  std::span<int> start;  // n + 1 column pointers
+  std::span<int> rows;   // one row per entry of the pattern (repeated entries kept)
+  std::span<int> slot;   // slot[e]: the position of the pattern's entry e in rows
+};
+
+// Orders the pattern, computes its elimination tree and its permuted upper
+// triangle; returns nnz(L) below the diagonal (int64: the caller checks its
+// own index range). Throws std::invalid_argument on an index outside
+// [base, base + n).
+std::int64_t analyze(const Pattern& pattern, const Symbolic& symbolic,
+                     const PermutedPattern& permuted);
 
 // Numeric factor and the workspaces of one factorisation.
 struct Factor {
-  std::span<int> inverse;  // inverse[i]: position of original index i
-  std::span<int> Lp, Li;   // L by columns (n + 1 pointers, nnz(L) rows)
+  std::span<int> Lp, Li;  // L by columns (n + 1 pointers, nnz(L) rows)
   std::span<double> Lx, D;
   // Workspaces (contents are not kept between calls).
-  std::span<int> Kp, Ki;                     // the permuted upper triangle: n + 1, nz
   std::span<int> flag, pattern, row_counts;  // n each
-  std::span<double> Kx, y;                   // nz, n
+  // The values of the permuted upper triangle (nz, in PermutedPattern's
+  // slots; refinement reads them after the factorisation) and n doubles.
+  std::span<double> Kx, y;
 };
 
 enum class FactorStatus { kOk, kSingular, kNotFinite };
@@ -81,15 +92,18 @@ struct FactorInfo {
 };
 
 // Factorises P A P' = L D L' for the values of the pattern's entries.
-FactorInfo factorize(const Pattern& pattern, std::span<const double> values,
-                     const Symbolic& symbolic, const Factor& factor);
+FactorInfo factorize(std::span<const double> values, const Symbolic& symbolic,
+                     const PermutedPattern& permuted, const Factor& factor);
 
-// Overwrites b with A^-1 b, then refines it on the matrix factorize kept by
-// at most max_refinement_steps steps; work holds n doubles, or
-// kRefinedSolveWorkspace * n with refinement. (Ipopt refines the solutions
-// of its whole system itself, so its MA27 interface asks for none.)
+// Overwrites b with A^-1 b; work holds n doubles. (Ipopt refines the
+// solutions of its whole system itself, so its MA27 interface needs no more.)
 void solve(std::span<const int> perm, const Factor& factor, std::span<double> b,
-           std::span<double> work, int max_refinement_steps);
+           std::span<double> work);
+
+// As solve, then refines b on the matrix factorize kept by at most
+// max_refinement_steps steps; work holds kRefinedSolveWorkspace * n doubles.
+void solve_refined(std::span<const int> perm, const PermutedPattern& permuted, const Factor& factor,
+                   std::span<double> b, std::span<double> work, int max_refinement_steps);
 
 // Owning storage for tests and direct use.
 class SparseLdl {
@@ -104,12 +118,13 @@ class SparseLdl {
  private:
   Pattern pattern() const { return {n_, rows_, cols_, 0}; }
   Symbolic symbolic() { return {perm_, parent_, counts_}; }
+  PermutedPattern permuted() { return {start_, permuted_rows_, slot_}; }
   Factor factor();
 
   int n_;
   std::vector<int> rows_, cols_;
-  std::vector<int> perm_, parent_, counts_;
-  std::vector<int> inverse_, lp_, li_, kp_, ki_, flag_, pattern_, row_counts_;
+  std::vector<int> perm_, parent_, counts_, start_, permuted_rows_, slot_;
+  std::vector<int> lp_, li_, flag_, pattern_, row_counts_;
   std::vector<double> lx_, d_, kx_, y_, work_;
 };
 
