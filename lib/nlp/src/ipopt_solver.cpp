@@ -252,6 +252,10 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
     // The workspaces MA27AD asks for are exact: no over-allocation.
     require(opts.SetNumericValue("ma27_liw_init_factor", 1.0), "ma27_liw_init_factor");
     require(opts.SetNumericValue("ma27_la_init_factor", 1.0), "ma27_la_init_factor");
+    // Refine a solve only when its residual asks for it (ratio above
+    // Ipopt's residual_ratio_max), not once always: Ipopt checks every
+    // solve's residual either way.
+    require(opts.SetIntegerValue("min_refinement_steps", 0), "min_refinement_steps");
   }
   for (const auto& [name, value] : options.string_options)
     require(opts.SetStringValue(name, value), name);
