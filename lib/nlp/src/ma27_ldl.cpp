@@ -21,12 +21,12 @@
 // small with the size needed in INFO(2); INFO(15): negative eigenvalues),
 // and MA27CD to solve with A and IW only (W holds MAXFRT reals). The factor
 // lives in Ipopt's workspaces:
-//   IKEEP: perm | parent | counts                          (3N)
 //   IW:    nnz(L) | NZ | perm | Lp | Li | flag | pattern | row counts
 //   A:     values (NZ, Ipopt's) | Kx | D | Lx | y
 // The analysis (ordering, elimination tree, permuted pattern) is kept here
-// besides, by pattern: FALCON solves many subproblems of one pattern, each
-// with its own Ipopt problem, and MA27BD's workspaces may be fresh memory.
+// instead, by pattern, and IKEEP's address names it: FALCON solves many
+// subproblems of one pattern, each with its own Ipopt problem, and MA27BD's
+// workspaces may be fresh memory.
 namespace wolf::detail {
 namespace {
 
@@ -63,10 +63,11 @@ struct Analysis {
   PermutedPattern permuted() { return {start, rows, slot}; }
 };
 
-// The analyses of the most recent patterns, and which analysis each IKEEP
-// array Ipopt holds was made with (MA27BD receives IKEEP, not its origin;
-// an IKEEP is bound by the MA27AD call that filled it, so a binding found
-// is that array's own, and one evicted is found again by its pattern).
+// The analyses of the most recent patterns, and which one each IKEEP array
+// Ipopt holds stands for. An IKEEP is bound by the MA27AD call given it (and
+// rebound by MA27BD when its binding was evicted); a live array belongs to
+// one Ipopt solver, whose pattern is fixed from MA27AD on, so a binding
+// found is that array's own, and one evicted is found again by the pattern.
 class AnalysisCache {
  public:
   std::shared_ptr<Analysis> analyse(int n, const int* irn, const int* icn, int nz) {
@@ -111,11 +112,13 @@ AnalysisCache& cache() {
   return c;
 }
 
-// The analysis IKEEP was made with, found again by the pattern if its
-// binding was evicted (the ordering is deterministic, so it is the same).
+// The analysis IKEEP stands for, found again by the pattern if its binding
+// was evicted (the ordering is deterministic, so it is the same one).
 std::shared_ptr<Analysis> analysis_of(int n, int nz, const int* irn, const int* icn,
                                       const int* ikeep) {
-  if (auto a = cache().bound(ikeep); a && a->has_pattern(n, irn, icn, nz)) return a;
+  if (auto a = cache().bound(ikeep);
+      a && a->n == n && a->irn.size() == static_cast<std::size_t>(nz))
+    return a;
   auto a = cache().analyse(n, irn, icn, nz);
   cache().bind(ikeep, a);
   return a;
@@ -179,9 +182,6 @@ void ma27ad(int* N, int* NZ, const int* IRN, const int* ICN, int* /*IW*/, int* /
       INFO[0] = -1;  // beyond the interface's 32-bit sizes
       return;
     }
-    std::copy(a->perm.begin(), a->perm.end(), IKEEP);
-    std::copy(a->parent.begin(), a->parent.end(), IKEEP + n);
-    std::copy(a->counts.begin(), a->counts.end(), IKEEP + 2 * n);
     cache().bind(IKEEP, a);
     INFO[4] = static_cast<int>(need.reals);
     INFO[5] = static_cast<int>(need.integers);
