@@ -15,7 +15,8 @@
 
 // MA27's calling sequence (Ipopt's Ma27TSolverInterface): MA27AD analyses
 // the pattern and reports the workspace sizes it needs (INFO(5) reals,
-// INFO(6) integers) and keeps its analysis in IKEEP (3N integers); Ipopt
+// INFO(6) integers) and, in HSL's MA27, keeps its analysis in IKEEP (3N
+// integers, which Ipopt holds on to for MA27BD); Ipopt
 // then allocates A and IW of those sizes, writes the values into A(1..NZ)
 // and calls MA27BD to factorise (INFO(1): 0, 3 singular, -3/-4 workspace too
 // small with the size needed in INFO(2); INFO(15): negative eigenvalues),

@@ -23,8 +23,8 @@
 // singular, as a zero pivot does, and the caller regularises.
 //
 // Storage is borrowed (spans), so the same code serves the owning SparseLdl
-// below and Ipopt's MA27 interface, which keeps every array in its own
-// workspaces (ma27_ldl.cpp).
+// below and Ipopt's MA27 interface, which keeps the factor in Ipopt's
+// workspaces and each pattern's analysis beside them (ma27_ldl.cpp).
 #include <cstdint>
 #include <span>
 #include <vector>
