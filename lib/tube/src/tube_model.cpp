@@ -197,19 +197,23 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
     }
     attitude_bound_ = p + static_cast<int>(kinematic_.size());
   }
-  K_p_ = coupling_margin * (pairs_.lambda.asDiagonal() * PP + VP);
-  K_v_ = coupling_margin * (pairs_.lambda.asDiagonal() * PV + VV);
+  // c = alpha Phi + K_p g_p + K_v g_v (the header's lambda o |P_*| + |A_*|).
+  const Eigen::MatrixXd K_p = coupling_margin * (pairs_.lambda.asDiagonal() * PP + VP);
+  const Eigen::MatrixXd K_v = coupling_margin * (pairs_.lambda.asDiagonal() * PV + VV);
   Eigen::MatrixXd B_a(p, m_);
   for (int i = 0; i < p; ++i) B_a.row(i) = B.row(vel[i]);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(B_a);
   if (!lu.isInvertible()) throw std::invalid_argument("acceleration control matrix is singular");
   B_inv_abs_ = lu.inverse().cwiseAbs();
-  B_abs_ = B_a.cwiseAbs();
+  disturbance_gain_ = Eigen::MatrixXd::Zero(p, static_cast<Eigen::Index>(blocks_.size()));
+  for (int k = 0; k < m_; ++k)
+    disturbance_gain_.col(block_of_[static_cast<std::size_t>(k)]) +=
+        fraction_ * B_a.col(k).cwiseAbs();
   {
     Eigen::VectorXd g_p, g_v;
     Eigen::MatrixXd J_p, J_v;
     error_bounds(Eigen::VectorXd::Zero(tube_dim()), g_p, g_v, &J_p, &J_v);
-    correction_jacobian_linear_ = B_inv_abs_ * (K_p_ * J_p + K_v_ * J_v);
+    correction_jacobian_linear_ = B_inv_abs_ * (K_p * J_p + K_v * J_v);
   }
   for (const NormBound& block : blocks_) {
     Eigen::MatrixXd B_kb(static_cast<Eigen::Index>(kinematic_.size()), block.size);
@@ -286,10 +290,9 @@ void TubeBounds::attitude_bound_rate(const VecRef& x_star, const VecRef& z, doub
 }
 
 void TubeBounds::correction(const VecRef& z, VecOut du) const {
-  const int p = pairs();
-  Eigen::VectorXd g_p, g_v;
-  error_bounds(z, g_p, g_v, nullptr, nullptr);
-  du = B_inv_abs_ * (z(tube_dim() - 1) * z.head(p) + K_p_ * g_p + K_v_ * g_v);
+  // |B_a^-1| (alpha Phi + K_p g_p + K_v g_v) with g_p, g_v linear in z.
+  du.noalias() = correction_jacobian_linear_ * z;
+  du.noalias() += z(tube_dim() - 1) * (B_inv_abs_ * z.head(pairs()));
 }
 
 void TubeBounds::correction_jacobian(const VecRef& z, MatOut J) const {
@@ -317,7 +320,7 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
     const auto row = static_cast<Eigen::Index>(b);
     const double eps = kSmoothing * block.max;
     const Eigen::VectorXd u = u_star.segment(block.offset, block.size);
-    const Eigen::VectorXd du_b = du.segment(block.offset, block.size);
+    const auto du_b = du.segment(block.offset, block.size);
     const double u_norm = smooth_magnitude(u, eps), du_norm = du_b.norm();
     a(row) = u_norm + du_norm;
     if (!J) continue;
@@ -331,16 +334,14 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
 void TubeBounds::disturbance(const VecRef& z, const VecRef& u_star, VecOut D) const {
   Eigen::VectorXd a;
   applied_norms(z, u_star, a, nullptr);
-  D.setZero();
-  for (int k = 0; k < m_; ++k) D += fraction_ * B_abs_.col(k) * a(block_of_[k]);
+  D.noalias() = disturbance_gain_ * a;
 }
 
 void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
   Eigen::VectorXd a;
   Eigen::MatrixXd Ja;
   applied_norms(z, u_star, a, &Ja);
-  J.setZero();
-  for (int k = 0; k < m_; ++k) J += fraction_ * B_abs_.col(k) * Ja.row(block_of_[k]);
+  J.noalias() = disturbance_gain_ * Ja;
 }
 
 void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) const {

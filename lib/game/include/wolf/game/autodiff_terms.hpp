@@ -35,13 +35,22 @@ using AdDerivatives = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxAdDim, 1>;
 using AdScalar = Eigen::AutoDiffScalar<AdDerivatives>;
 using AdVector = Eigen::Matrix<AdScalar, Eigen::Dynamic, 1>;
 
-// w with derivatives seeded on `inputs` (derivative j for w(inputs[j])).
-inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs) {
-  const auto k = static_cast<int>(inputs.size());
+// w with derivatives seeded on `seeds` (derivative j for w(seeds[j])), a
+// subset of `inputs`; the other inputs carry zero derivative vectors of the
+// same size, not empty ones: Eigen's AutoDiffScalar cannot add an empty
+// derivative expression to a sized one (e.g. (x * 2) + y: an assertion in
+// debug builds, wrong derivatives in optimised ones).
+inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs,
+                        const std::vector<int>& seeds) {
+  const auto k = static_cast<Eigen::Index>(seeds.size());
   AdVector a(w.size());
   for (Eigen::Index i = 0; i < w.size(); ++i) a(i) = AdScalar(w(i));
-  for (int j = 0; j < k; ++j) a(inputs[j]) = AdScalar(w(inputs[j]), k, j);
+  for (int i : inputs) a(i) = AdScalar(w(i), AdDerivatives::Zero(k));
+  for (Eigen::Index j = 0; j < k; ++j) a(seeds[j]) = AdScalar(w(seeds[j]), k, j);
   return a;
+}
+inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs) {
+  return make_ad(w, inputs, inputs);
 }
 
 // The inputs of F, checked against kMaxAdDim.
@@ -71,35 +80,35 @@ class AutoDiffStageCost final : public CostTerm {
     return weight_ * f_(t, Eigen::VectorXd(w));
   }
   void stage_gradient(double t, const VecRef& w, VecOut g) const override {
-    const Eigen::VectorXd d = input_gradient(t, w);
+    const Eigen::VectorXd d = seeded_gradient(t, w, inputs_);
     g.setZero();
     for (std::size_t j = 0; j < inputs_.size(); ++j)
       g(inputs_[j]) = d(static_cast<Eigen::Index>(j));
   }
   // Central differences of the exact gradient in the requested inputs (the
-  // block's columns); zero where an index is not an input.
+  // block's columns); zero where an index is not an input. The gradient is
+  // seeded on those columns alone: forward-mode derivatives are computed
+  // component by component, so each is the one a fully seeded gradient gives.
   void stage_hessian(double t, const VecRef& w, const std::vector<int>& indices,
                      MatOut H) const override {
-    // Each requested index's position among the inputs (-1: not an input)
-    // and among the differenced columns.
-    std::vector<int> input_of(indices.size(), -1), column_of(indices.size(), -1), columns;
+    // Each requested index's position among the differenced columns (-1:
+    // not an input).
+    std::vector<int> column_of(indices.size(), -1), columns;
     for (std::size_t a = 0; a < indices.size(); ++a) {
-      const auto it = std::find(inputs_.begin(), inputs_.end(), indices[a]);
-      if (it == inputs_.end()) continue;
-      input_of[a] = static_cast<int>(it - inputs_.begin());
+      if (std::find(inputs_.begin(), inputs_.end(), indices[a]) == inputs_.end()) continue;
       column_of[a] = static_cast<int>(columns.size());
       columns.push_back(indices[a]);
     }
     H.setZero();
     if (columns.empty()) return;
-    const Eigen::MatrixXd D =
-        central_difference_columns([&](const Eigen::VectorXd& x) { return input_gradient(t, x); },
-                                   Eigen::VectorXd(w), columns);
+    const Eigen::MatrixXd D = central_difference_columns(
+        [&](const Eigen::VectorXd& x) { return seeded_gradient(t, x, columns); },
+        Eigen::VectorXd(w), columns);
     for (std::size_t a = 0; a < indices.size(); ++a)
       for (std::size_t b = 0; b < indices.size(); ++b)
         if (column_of[a] >= 0 && column_of[b] >= 0)
           H(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) =
-              0.5 * (D(input_of[a], column_of[b]) + D(input_of[b], column_of[a]));
+              0.5 * (D(column_of[a], column_of[b]) + D(column_of[b], column_of[a]));
   }
   double terminal_value(const VecRef&) const override { return 0.0; }
   void terminal_gradient(const VecRef&, VecOut g) const override { g.setZero(); }
@@ -108,9 +117,9 @@ class AutoDiffStageCost final : public CostTerm {
   const F& function() const { return f_; }
 
  private:
-  // weight * dF / d(inputs).
-  Eigen::VectorXd input_gradient(double t, const VecRef& w) const {
-    return weight_ * input_derivatives(f_(t, make_ad(w, inputs_)), inputs_.size());
+  // weight * dF / dw(seeds), seeds a subset of the inputs.
+  Eigen::VectorXd seeded_gradient(double t, const VecRef& w, const std::vector<int>& seeds) const {
+    return weight_ * input_derivatives(f_(t, make_ad(w, inputs_, seeds)), seeds.size());
   }
 
   F f_;

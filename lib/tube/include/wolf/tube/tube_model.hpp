@@ -135,12 +135,14 @@ class TubeBounds {
   std::vector<int> attitude_pairs_;
   int attitude_bound_ = -1;
   std::vector<int> bound_of_;  // pair -> index of its P or Gamma in the tube state
-  Eigen::MatrixXd K_p_, K_v_;  // c = alpha Phi + K_p g_p + K_v g_v (pairs x pairs)
   Eigen::MatrixXd B_inv_abs_;  // |B_a^-1| (m x pairs)
-  // |B_a^-1| (K_p dg_p/dz + K_v dg_v/dz) (m x tube_dim): the correction's
+  // |B_a^-1| (K_p dg_p/dz + K_v dg_v/dz) (m x tube_dim), K_p and K_v the
+  // coupling bounds of c = alpha Phi + K_p g_p + K_v g_v: the correction's
   // Jacobian but for its alpha Phi term (g_p, g_v are linear in z).
   Eigen::MatrixXd correction_jacobian_linear_;
-  Eigen::MatrixXd B_abs_;  // |B_a| (pairs x m)
+  // f sum_{k in b} |B_a|_jk (pairs x blocks): D = disturbance_gain_ a for the
+  // blocks' applied norms a.
+  Eigen::MatrixXd disturbance_gain_;
   std::vector<NormBound> blocks_;
   std::vector<int> block_of_;  // control component -> block
   double fraction_;
