@@ -19,8 +19,11 @@ falcon:
   # A cold subproblem (the first of a solve, or after a rejected step)
   # starts at the reference, which satisfies the trust region and the
   # linearised rows' slacks: a smaller initial barrier parameter than
-  # Ipopt's 0.1 skips the centring it does not need.
-  ipopt_mu_init: 1.0e-3
+  # Ipopt's 0.1 skips the centring it does not need (Ipopt iterations over
+  # the jamming WOLF pass, seed 1, at 1e-3 / 1e-5 / 1e-6 / 1e-7: 10.3 /
+  # 9.3 / 8.9 / 8.6 k; the sun-blocking game's first 600 s: 943 / 704 /
+  # 626 / 608; docs/results.md).
+  ipopt_mu_init: 1.0e-6
   # The multiplier-weighted curvature of the dynamics in the model
   # (falcon.dynamics_curvature in configs/default.yaml): the jamming game's
   # WOLF steps stall on the tube layer's dynamics without it.

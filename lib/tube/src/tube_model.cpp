@@ -312,7 +312,7 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
   if (J) {
     ddu.resize(m_, nz);
     correction_jacobian(z, ddu);
-    *J = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
+    J->setZero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
   }
   a.resize(static_cast<Eigen::Index>(blocks_.size()));
   for (std::size_t b = 0; b < blocks_.size(); ++b) {
@@ -325,9 +325,11 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
     a(row) = u_norm + du_norm;
     if (!J) continue;
     J->block(row, nz + block.offset, 1, block.size) = u.transpose() / u_norm;
+    // Coefficient-wise products: these are a few entries wide, below where
+    // a blocked product pays.
     if (du_norm > 0.0)
       J->block(row, 0, 1, nz) =
-          du_b.transpose() * ddu.middleRows(block.offset, block.size) / du_norm;
+          (du_b.transpose() / du_norm).lazyProduct(ddu.middleRows(block.offset, block.size));
   }
 }
 
@@ -341,7 +343,7 @@ void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, Mat
   Eigen::VectorXd a;
   Eigen::MatrixXd Ja;
   applied_norms(z, u_star, a, &Ja);
-  J.noalias() = disturbance_gain_ * Ja;
+  J.noalias() = disturbance_gain_.lazyProduct(Ja);
 }
 
 void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) const {
