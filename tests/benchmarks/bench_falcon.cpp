@@ -97,7 +97,26 @@ LinearSolver linear_solver(const benchmark::State& state) {
   return state.range(1) == 1 ? LinearSolver::kMumps : LinearSolver::kLdl;
 }
 
-double kkt_factorisation_s();
+struct Kkt;
+
+// Times one factorisation of the subproblem's KKT matrix with WOLF's LDL'.
+class KktFloor {
+ public:
+  KktFloor();
+  // The median of `samples` timed factorisations [s].
+  double seconds(int samples);
+
+ private:
+  explicit KktFloor(const Kkt& k);
+  std::vector<double> values_;
+  ldl::SparseLdl ldl_;
+};
+
+double median(std::vector<double> v) {
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
 
 void BM_Subproblem(benchmark::State& state) {
   const Game game = spacecraft_game();
@@ -111,22 +130,28 @@ void BM_Subproblem(benchmark::State& state) {
   options.mehrotra = state.range(0) == 1;
   options.linear_solver = linear_solver(state);
   IpoptSolver ipopt(options);
+  KktFloor floor;
   int iterations = 0;
-  double solve_s = 0.0;
+  std::vector<double> ratios;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     const NlpResult r = ipopt.solve(sub);
-    solve_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double solve_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!succeeded(r.status)) state.SkipWithError(to_string(r.status));
     iterations = r.iterations;
+    // The subproblem against its linear-algebra floor: (time of the solve) /
+    // (Ipopt iterations x one factorisation of its KKT matrix with WOLF's
+    // LDL', the median of 5 timed right after it). Each solve is paired with
+    // its own floor: a shared machine's speed drifts between measurements
+    // taken seconds apart.
+    state.PauseTiming();
+    ratios.push_back(solve_s / (iterations * floor.seconds(5)));
+    state.ResumeTiming();
   }
   state.counters["variables"] = sub.variable_count();
   state.counters["ipopt_iterations"] = iterations;
-  // The subproblem against its linear-algebra floor, measured in the same
-  // run: (time per solve) / (Ipopt iterations x one factorisation of its KKT
-  // matrix with WOLF's LDL', the median of 51).
-  state.counters["floor_ratio"] =
-      solve_s / static_cast<double>(state.iterations()) / (iterations * kkt_factorisation_s());
+  state.counters["floor_ratio"] = median(ratios);  // over the benchmark's iterations
 }
 BENCHMARK(BM_Subproblem)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
 
@@ -200,20 +225,19 @@ void BM_KktFactorisation(benchmark::State& state) {
 }
 BENCHMARK(BM_KktFactorisation)->Unit(benchmark::kMillisecond);
 
-// One factorisation of the subproblem's KKT matrix with WOLF's LDL' (the
-// median of 51 timed ones), for the floor of BM_Subproblem.
-double kkt_factorisation_s() {
-  const Kkt k = subproblem_kkt(0.0);
-  ldl::SparseLdl ldl(k.n, k.rows, k.cols);
+KktFloor::KktFloor() : KktFloor(subproblem_kkt(0.0)) {}
+
+KktFloor::KktFloor(const Kkt& k) : values_(k.values), ldl_(k.n, k.rows, k.cols) {}
+
+double KktFloor::seconds(int samples) {
   std::vector<double> times;
-  for (int i = 0; i < 51; ++i) {
+  for (int i = 0; i < samples; ++i) {
     const auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(ldl.factorize(k.values));
+    benchmark::DoNotOptimize(ldl_.factorize(values_));
     times.push_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  std::nth_element(times.begin(), times.begin() + 25, times.end());
-  return times[25];
+  return median(times);
 }
 
 // WOLF's KKT order (sparse_ldl.hpp) on the unregularised matrix.
