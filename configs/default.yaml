@@ -152,6 +152,10 @@ receding_horizon:
   # carried_weight_fraction of its final weight (not below the steps' w_init).
   warm_multipliers: true
   carried_weight_fraction: 0.01
+  # true: each step's first convex subproblem starts from the previous
+  # converged step's last subproblem solution, its multipliers moved back by
+  # the replan interval (Ipopt's warm start), instead of cold.
+  warm_start_subproblem: false
   # A step that FALCON finds locally infeasible while a paced budget applies
   # is solved once more with that budget's share times borrow_factor (at most
   # what is left): the pace is a planning device, the budget is the game's.

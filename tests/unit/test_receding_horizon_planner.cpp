@@ -7,6 +7,7 @@
 
 #include "../support/lq_games.hpp"
 #include "wolf/dynamics/rk4.hpp"
+#include "wolf/falcon/convex_subproblem.hpp"
 #include "wolf/game/autodiff_terms.hpp"
 #include "wolf/mpc/receding_horizon.hpp"
 
@@ -207,6 +208,100 @@ TEST(ShiftedPenalty, MovesEachMultiplierBackByTheShiftAndKeepsTheIntegralRow) {
     ++checked;
   }
   EXPECT_EQ(checked, 5);  // the integral row and the cap at knots 1..4
+}
+
+TEST(CarriedPoint, MovesEveryPerKnotMultiplierBackByTheShiftAndStartsAtTheReference) {
+  Game game = budget_game(4, 2.0);
+  Constraint cap;
+  cap.name = "position_cap";
+  cap.function =
+      std::make_shared<AutoDiffConstraint<PositionCap>>(PositionCap{game.layout.x_offset(0)});
+  game.constraints.push_back(cap);
+  game.finalize();
+  GameEvaluator evaluator(game);
+  ConvexSubproblem sub(evaluator);
+  PenaltyState penalty;
+  penalty.lambda.assign(2, Eigen::MatrixXd::Zero(2, 4));
+  penalty.mu = Eigen::VectorXd::Zero(evaluator.inequality_rows());
+  sub.set_penalty(penalty);
+  ASSERT_TRUE(sub.linearize(zero_control_rollout(game)));
+  // The documented layout: per player [x_k, u_k, xi_k] for k < 4 (stride 5),
+  // then x_4; then one slack per inequality row. Rows: the dynamics (2 per
+  // knot and player), then the inequality rows (integral, cap at knots 1-4).
+  const int n_var = sub.variable_count(), n_con = sub.constraint_count();
+  ASSERT_EQ(n_var, 2 * 22 + 5);
+  ASSERT_EQ(n_con, 2 * 8 + 5);
+  auto x_var = [](int i, int k) { return 22 * i + 5 * k; };
+  NlpResult previous;
+  previous.x = Eigen::VectorXd::Constant(n_var, 9.0);
+  previous.z_lower = Eigen::VectorXd::LinSpaced(n_var, 1.0, n_var);  // entry j: j + 1
+  previous.z_upper = previous.z_lower.array() + 1000.0;
+  previous.lambda = Eigen::VectorXd::LinSpaced(n_con, 1.0, n_con);
+  const std::vector<int> source =
+      carried_rows(evaluator.blocks(), evaluator.inequality_rows(), evaluator, 1);
+  const std::optional<NlpResult> p = sub.carried_point(previous, 1, source);
+  ASSERT_TRUE(p.has_value());
+
+  Eigen::VectorXd reference(n_var);
+  sub.initial_point(reference);
+  EXPECT_EQ(p->x, reference);
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 4; ++k) {
+      const int to = x_var(i, k), from = x_var(i, k + 1);
+      EXPECT_EQ(p->z_lower.segment(to, 2), previous.z_lower.segment(from, 2)) << i << " " << k;
+      EXPECT_EQ(p->z_upper.segment(to, 2), previous.z_upper.segment(from, 2)) << i << " " << k;
+      const bool planned = k + 1 < 4;  // u and xi of knot k + 1 exist
+      EXPECT_EQ(p->z_lower.segment(to + 2, 3),
+                planned ? previous.z_lower.segment(from + 2, 3).eval() : Eigen::VectorXd::Zero(3))
+          << i << " " << k;
+      EXPECT_EQ(p->lambda.segment(8 * i + 2 * k, 2),
+                planned ? previous.lambda.segment(8 * i + 2 * (k + 1), 2).eval()
+                        : Eigen::VectorXd::Zero(2))
+          << i << " " << k;
+    }
+    EXPECT_TRUE(p->z_lower.segment(x_var(i, 4), 2).isZero());  // the new last knot
+  }
+  int checked = 0;
+  for (const InequalityBlock& b : evaluator.blocks()) {
+    const int r = b.first_row;
+    const int from = b.kind == InequalityBlock::Kind::kIntegral ? r : (b.knot < 4 ? r + 1 : -1);
+    ASSERT_EQ(source[static_cast<std::size_t>(r)], from) << "knot " << b.knot;
+    EXPECT_EQ(p->lambda(16 + r), from < 0 ? 0.0 : previous.lambda(16 + from));
+    EXPECT_EQ(p->z_lower(44 + r), from < 0 ? 0.0 : previous.z_lower(44 + from));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+
+  NlpResult other = previous;
+  other.lambda.conservativeResize(n_con - 1);
+  EXPECT_FALSE(sub.carried_point(other, 1, source).has_value());
+}
+
+TEST(RecedingHorizonPlanner, AStepStartedFromTheCarriedPointFindsTheColdStepsPlan) {
+  const Game base = budget_game(8, 3.0);
+  RecedingHorizonSettings settings{2, 4, FalconSettings{}};
+  settings.falcon.scvx.max_iterations = 200;
+  settings.falcon.scvx.eps_opt = 1e-9;
+  settings.falcon.scvx.eps_feas = 1e-9;
+  std::vector<PlannedStep> steps[2];
+  for (const bool carry : {false, true}) {
+    settings.warm_start_subproblem = carry;
+    RecedingHorizonPlanner planner(base, settings);
+    Measurement m = at_rest(base, 0.0);
+    for (int k0 : {0, 2, 4}) {
+      PlannedStep step = planner.plan(k0, m);
+      ASSERT_EQ(step.result.status, FalconStatus::kConverged) << step.result.message;
+      m.x0 = {step.flown.X[0].col(2), step.flown.X[1].col(2)};
+      *m.spent[0] += 0.1;
+      steps[carry].push_back(std::move(step));
+    }
+  }
+  for (std::size_t s = 0; s < 3; ++s)
+    for (int i = 0; i < 2; ++i)
+      EXPECT_LT((steps[1][s].flown.U[i] - steps[0][s].flown.U[i]).cwiseAbs().maxCoeff(), 1e-6)
+          << "step " << s << " player " << i;
+  // The first step has nothing to carry: the same solve.
+  EXPECT_EQ(steps[1][0].ipopt_iterations, steps[0][0].ipopt_iterations);
 }
 
 TEST(RecedingHorizonPlanner, CarriesTheMultipliersAndBorrowsAShareBelowWhatAnyPlanSpends) {

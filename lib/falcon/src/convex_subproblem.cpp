@@ -523,4 +523,53 @@ Eigen::VectorXd ConvexSubproblem::inequality_multipliers(const Eigen::VectorXd& 
   return lambda.segment(ineq_row_offset_, evaluator_.inequality_rows());
 }
 
+std::optional<NlpResult> ConvexSubproblem::carried_point(const NlpResult& previous, int shift,
+                                                         const std::vector<int>& row_source) const {
+  const int rows = evaluator_.inequality_rows();
+  if (previous.x.size() != variables_ || previous.z_lower.size() != variables_ ||
+      previous.z_upper.size() != variables_ || previous.lambda.size() != constraints_ ||
+      static_cast<int>(row_source.size()) != rows || shift < 0)
+    return std::nullopt;
+  NlpResult p;
+  p.status = previous.status;
+  p.x.resize(variables_);
+  initial_point(p.x);
+  p.z_lower = Eigen::VectorXd::Zero(variables_);
+  p.z_upper = Eigen::VectorXd::Zero(variables_);
+  p.lambda = Eigen::VectorXd::Zero(constraints_);
+  auto carry_variables = [&](int to, int from, int size) {
+    p.z_lower.segment(to, size) = previous.z_lower.segment(from, size);
+    p.z_upper.segment(to, size) = previous.z_upper.segment(from, size);
+  };
+  for (int i = 0; i < layout_.players(); ++i) {
+    const int n = layout_.n(i);
+    for (int k = 0; k + shift <= K_; ++k) {
+      carry_variables(x_var(i, k), x_var(i, k + shift), n);
+      if (k + shift == K_) continue;  // the last planned knot has no control
+      carry_variables(u_var(i, k), u_var(i, k + shift), layout_.m(i) + n);  // [u, xi]
+      p.lambda.segment(dyn_row_offset_[i] + k * n, n) =
+          previous.lambda.segment(dyn_row_offset_[i] + (k + shift) * n, n);
+    }
+  }
+  for (int r = 0; r < rows; ++r) {
+    const int from = row_source[static_cast<std::size_t>(r)];
+    if (from < 0 || from >= rows) continue;
+    carry_variables(zeta_var(r), zeta_var(from), 1);
+    p.lambda(ineq_row_offset_ + r) = previous.lambda(ineq_row_offset_ + from);
+  }
+  for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
+    const ConvexRow& row = convex_rows_[r];
+    if (row.knot + shift > K_) continue;
+    for (int q : convex_rows_at_[row.player][row.knot + shift]) {
+      const ConvexRow& old = convex_rows_[static_cast<std::size_t>(q)];
+      if (old.offset == row.offset && old.size == row.size) {
+        p.lambda(convex_row_offset_ + static_cast<int>(r)) =
+            previous.lambda(convex_row_offset_ + q);
+        break;
+      }
+    }
+  }
+  return p;
+}
+
 }  // namespace wolf

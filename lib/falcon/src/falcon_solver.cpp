@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 namespace wolf {
@@ -99,7 +100,7 @@ bool FalconSolver::fits(const PenaltyState& penalty) const {
 }
 
 FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
-                                 const PenaltyState* initial_penalty) {
+                                 const PenaltyState* initial_penalty, const CarriedPoint* carried) {
   const auto start = Clock::now();
   const ScvxSettings& s = settings_.scvx;
   FalconResult result;
@@ -141,6 +142,13 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
   result.status = FalconStatus::kMaxIterations;
   NlpResult warm_point;  // the last accepted subproblem solution, when it may seed the next
   bool warm = false;
+  if (carried && carried->previous) {
+    if (std::optional<NlpResult> point =
+            subproblem_.carried_point(*carried->previous, carried->shift, carried->row_source)) {
+      warm_point = std::move(*point);
+      warm = true;
+    }
+  }
 
   for (int it = 1; it <= s.max_iterations; ++it) {
     const auto iteration_start = Clock::now();
@@ -211,6 +219,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
     if (accept) reference = candidate;
     if (accept || keep_reference) {
       result.inequality_multipliers = subproblem_.inequality_multipliers(sol.lambda);
+      result.last_subproblem = sol;
       if (converged) {
         log_iteration(accept);
         result.status = FalconStatus::kConverged;

@@ -31,6 +31,29 @@ GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Gam
   return z;
 }
 
+std::vector<int> carried_rows(const std::vector<InequalityBlock>& previous_blocks,
+                              int previous_rows, const GameEvaluator& step, int shift) {
+  const Game& game = step.game();
+  int previous_end = 0;  // the previous step's last knot, where its terminal rows sit
+  for (const InequalityBlock& b : previous_blocks) previous_end = std::max(previous_end, b.knot);
+  std::vector<int> source(static_cast<std::size_t>(step.inequality_rows()), -1);
+  for (const InequalityBlock& b : step.blocks()) {
+    const Constraint::Timing timing =
+        game.constraints[static_cast<std::size_t>(b.constraint)].timing;
+    const int knot = timing == Constraint::Timing::kIntegral   ? b.knot
+                     : timing == Constraint::Timing::kTerminal ? previous_end
+                                                               : b.knot + shift;
+    for (const InequalityBlock& o : previous_blocks)
+      if (o.constraint == b.constraint && o.kind == b.kind && o.knot == knot && o.dim == b.dim &&
+          o.first_row + o.dim <= previous_rows) {
+        for (int r = 0; r < b.dim; ++r)
+          source[static_cast<std::size_t>(b.first_row + r)] = o.first_row + r;
+        break;
+      }
+  }
+  return source;
+}
+
 PenaltyState shifted_penalty(const PenaltyState& previous,
                              const std::vector<InequalityBlock>& previous_blocks,
                              const GameEvaluator& step, int shift) {
@@ -47,22 +70,11 @@ PenaltyState shifted_penalty(const PenaltyState& previous,
     }
     out.lambda.push_back(std::move(lambda));
   }
-  int previous_end = 0;  // the previous step's last knot, where its terminal rows sit
-  for (const InequalityBlock& b : previous_blocks) previous_end = std::max(previous_end, b.knot);
+  const std::vector<int> source =
+      carried_rows(previous_blocks, static_cast<int>(previous.mu.size()), step, shift);
   out.mu = Eigen::VectorXd::Zero(step.inequality_rows());
-  for (const InequalityBlock& b : step.blocks()) {
-    const Constraint::Timing timing =
-        game.constraints[static_cast<std::size_t>(b.constraint)].timing;
-    const int knot = timing == Constraint::Timing::kIntegral   ? b.knot
-                     : timing == Constraint::Timing::kTerminal ? previous_end
-                                                               : b.knot + shift;
-    for (const InequalityBlock& o : previous_blocks)
-      if (o.constraint == b.constraint && o.kind == b.kind && o.knot == knot && o.dim == b.dim &&
-          o.first_row + o.dim <= previous.mu.size()) {
-        out.mu.segment(b.first_row, b.dim) = previous.mu.segment(o.first_row, o.dim);
-        break;
-      }
-  }
+  for (std::size_t r = 0; r < source.size(); ++r)
+    if (source[r] >= 0) out.mu(static_cast<Eigen::Index>(r)) = previous.mu(source[r]);
   return out;
 }
 
@@ -121,7 +133,14 @@ RecedingHorizonPlanner::Attempt RecedingHorizonPlanner::solve(const Game& game,
     penalty->weight =
         std::max(settings_.falcon.scvx.w_init, settings_.carried_weight_fraction * penalty->weight);
   }
-  Attempt a{solver.solve(guess, penalty ? &*penalty : nullptr), solver.evaluator().blocks()};
+  std::optional<CarriedPoint> carried;
+  if (settings_.warm_start_subproblem && previous_penalty_ && previous_subproblem_.x.size() > 0)
+    carried =
+        CarriedPoint{&previous_subproblem_, settings_.replan_intervals,
+                     carried_rows(previous_blocks_, static_cast<int>(previous_penalty_->mu.size()),
+                                  solver.evaluator(), settings_.replan_intervals)};
+  Attempt a{solver.solve(guess, penalty ? &*penalty : nullptr, carried ? &*carried : nullptr),
+            solver.evaluator().blocks()};
   step.scp_iterations += a.result.iterations;
   step.ipopt_iterations += a.result.ipopt_iterations;
   step.log.insert(step.log.end(), a.result.log.begin(), a.result.log.end());
@@ -158,8 +177,10 @@ PlannedStep RecedingHorizonPlanner::plan(int k0, const Measurement& m) {
   if (step.result.status == FalconStatus::kConverged) {
     previous_penalty_ = step.result.penalty;
     previous_blocks_ = std::move(attempt.blocks);
+    previous_subproblem_ = step.result.last_subproblem;
   } else {
     previous_penalty_.reset();
+    previous_subproblem_ = NlpResult{};
   }
   step.flown = step.fallback ? guess : step.result.trajectory;
   step.solve_time_s =

@@ -18,6 +18,7 @@ RecedingHorizonConfig read_receding_horizon_config(MapReader r) {
   rh.warm_multipliers = r.boolean("warm_multipliers", rh.warm_multipliers);
   rh.carried_weight_fraction =
       r.number("carried_weight_fraction", rh.carried_weight_fraction, in_range(0.0, 1.0));
+  rh.warm_start_subproblem = r.boolean("warm_start_subproblem", rh.warm_start_subproblem);
   rh.borrow_factor = r.number("borrow_factor", rh.borrow_factor, [](double v) {
     return v >= 1.0 ? std::string()
                     : "must be at least 1 (1: never borrow), got " + format_number(v);

@@ -193,6 +193,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
   if (rh.w_init) settings.falcon.scvx.w_init = *rh.w_init;
   settings.warm_multipliers = rh.warm_multipliers;
   settings.carried_weight_fraction = rh.carried_weight_fraction;
+  settings.warm_start_subproblem = rh.warm_start_subproblem;
   settings.borrow_factor = rh.borrow_factor;
   RecedingHorizonPlanner planner(base, settings);
 

@@ -24,9 +24,11 @@
 // Variables: per player i and knot k < K the block [x_ik, u_ik, xi_ik], then
 // x_iK; after all players, one slack zeta per inequality row.
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "wolf/falcon/game_evaluator.hpp"
+#include "wolf/nlp/ipopt_solver.hpp"
 #include "wolf/nlp/sparse_nlp.hpp"
 
 namespace wolf {
@@ -72,6 +74,16 @@ class ConvexSubproblem final : public SparseNlp {
   double trust_region_usage(const Eigen::VectorXd& z) const;
   // Multipliers of the inequality rows in a solver's multiplier vector.
   Eigen::VectorXd inequality_multipliers(const Eigen::VectorXd& lambda) const;
+  // A starting point for this subproblem (after linearize) from `previous`,
+  // a solution of the same game's subproblem posed `shift` knots earlier (a
+  // receding-horizon step's last one): the multipliers of every per-knot
+  // bound and row (states, controls, virtual controls; dynamics and norm
+  // rows) moved back by `shift` knots, zero on the knots it did not plan;
+  // an inequality row's and its slack's from row `row_source[r]` of
+  // `previous` (-1: zero); the primal point this subproblem's own initial
+  // point (its reference). nullopt when `previous` has another size.
+  std::optional<NlpResult> carried_point(const NlpResult& previous, int shift,
+                                         const std::vector<int>& row_source) const;
 
   // SparseNlp
   int variable_count() const override { return variables_; }

@@ -77,6 +77,19 @@ struct FalconResult {
   // (>= 0), in GameEvaluator::blocks() row order: one vector for all players.
   Eigen::VectorXd inequality_multipliers;
   PenaltyState penalty;
+  // The last accepted (or, at convergence, the final) subproblem's
+  // primal-dual solution; empty when none was.
+  NlpResult last_subproblem;
+};
+
+// A solution of this game's subproblem posed `shift` knots earlier (a
+// receding-horizon step's last one), to start the first subproblem from
+// (ConvexSubproblem::carried_point; `row_source`: the earlier inequality row
+// of each row, -1 for none).
+struct CarriedPoint {
+  const NlpResult* previous = nullptr;
+  int shift = 0;
+  std::vector<int> row_source;
 };
 
 class FalconSolver {
@@ -87,9 +100,11 @@ class FalconSolver {
   // `initial_penalty`: the augmented Lagrangian's multipliers and weight to
   // start from (e.g. a previous receding-horizon step's, shifted), instead of
   // zero multipliers at w_init; throws std::invalid_argument when it does not
-  // fit the game (see fits).
+  // fit the game (see fits). `carried`: the first subproblem starts from that
+  // point when it fits this game's subproblem (cold otherwise).
   FalconResult solve(const GameTrajectory& initial_guess,
-                     const PenaltyState* initial_penalty = nullptr);
+                     const PenaltyState* initial_penalty = nullptr,
+                     const CarriedPoint* carried = nullptr);
   // The shapes of this game's multipliers (n_i x K per player, one per
   // inequality row, >= 0 and finite) and a positive weight.
   bool fits(const PenaltyState& penalty) const;

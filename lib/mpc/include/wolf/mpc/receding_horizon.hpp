@@ -25,6 +25,10 @@ struct RecedingHorizonSettings {
   // multipliers at w_init.
   bool warm_multipliers = true;
   double carried_weight_fraction = 0.01;
+  // Start each step's first convex subproblem from the previous converged
+  // step's last subproblem solution, its multipliers moved back by the
+  // replan interval (ConvexSubproblem::carried_point), instead of cold.
+  bool warm_start_subproblem = false;
   // A step found locally infeasible under a paced whole-game budget is solved
   // once more with that budget's share times this factor (at most what is
   // left): the pace is a planning device, the budget is the game's. 1: never.
@@ -67,6 +71,13 @@ GameTrajectory shifted_plan(const GameTrajectory& previous, int shift, const Gam
 PenaltyState shifted_penalty(const PenaltyState& previous,
                              const std::vector<InequalityBlock>& previous_blocks,
                              const GameEvaluator& step, int shift);
+
+// For each inequality row of the step, the previous step's row it continues
+// (the same constraint `shift` knots later; an integral or terminal row its
+// own), -1 where there is none; `previous_rows` is the previous step's row
+// count.
+std::vector<int> carried_rows(const std::vector<InequalityBlock>& previous_blocks,
+                              int previous_rows, const GameEvaluator& step, int shift);
 
 // The fallback policy: a step flies its plan when FALCON converged, or
 // stopped at the iteration limit on an iterate that meets the dynamics and
@@ -126,6 +137,7 @@ class RecedingHorizonPlanner {
   // none before the first step and after one that did not.
   std::optional<PenaltyState> previous_penalty_;
   std::vector<InequalityBlock> previous_blocks_;
+  NlpResult previous_subproblem_;  // that step's last subproblem solution
 };
 
 }  // namespace wolf

@@ -15,9 +15,11 @@ struct RecedingHorizonConfig {
   // Initial augmented-Lagrangian weight of the steps (warm-started near
   // feasibility); none: falcon.w_init.
   std::optional<double> w_init;
-  // RecedingHorizonSettings' warm multipliers and budget borrowing.
+  // RecedingHorizonSettings' warm multipliers, carried subproblem point and
+  // budget borrowing.
   bool warm_multipliers = true;
   double carried_weight_fraction = 0.01;
+  bool warm_start_subproblem = false;
   double borrow_factor = 2.0;
 };
 
