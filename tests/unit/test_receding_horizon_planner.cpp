@@ -71,6 +71,19 @@ Game budget_game(int K, double budget, double floor_per_s = 0.0) {
   return game;
 }
 
+// budget_game over 4 knots with the first player's position capped at every
+// knot: an integral row and per-knot rows.
+Game capped_budget_game() {
+  Game game = budget_game(4, 2.0);
+  Constraint cap;
+  cap.name = "position_cap";
+  cap.function =
+      std::make_shared<AutoDiffConstraint<PositionCap>>(PositionCap{game.layout.x_offset(0)});
+  game.constraints.push_back(cap);
+  game.finalize();
+  return game;
+}
+
 Measurement at_rest(const Game& game, std::optional<double> spent) {
   Measurement m;
   for (const Player& p : game.players) {
@@ -171,13 +184,7 @@ TEST(RecedingHorizonPlanner, FliesTheFallbackWhenTheSolveGivesNoPlan) {
 }
 
 TEST(ShiftedPenalty, MovesEachMultiplierBackByTheShiftAndKeepsTheIntegralRow) {
-  Game game = budget_game(4, 2.0);
-  Constraint cap;
-  cap.name = "position_cap";
-  cap.function =
-      std::make_shared<AutoDiffConstraint<PositionCap>>(PositionCap{game.layout.x_offset(0)});
-  game.constraints.push_back(cap);
-  game.finalize();
+  const Game game = capped_budget_game();
   const GameEvaluator evaluator(game);
   PenaltyState previous;
   previous.weight = 3e6;
@@ -211,13 +218,7 @@ TEST(ShiftedPenalty, MovesEachMultiplierBackByTheShiftAndKeepsTheIntegralRow) {
 }
 
 TEST(CarriedPoint, MovesEveryPerKnotMultiplierBackByTheShiftAndStartsAtTheReference) {
-  Game game = budget_game(4, 2.0);
-  Constraint cap;
-  cap.name = "position_cap";
-  cap.function =
-      std::make_shared<AutoDiffConstraint<PositionCap>>(PositionCap{game.layout.x_offset(0)});
-  game.constraints.push_back(cap);
-  game.finalize();
+  const Game game = capped_budget_game();
   GameEvaluator evaluator(game);
   ConvexSubproblem sub(evaluator);
   PenaltyState penalty;
