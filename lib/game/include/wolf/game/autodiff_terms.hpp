@@ -87,8 +87,9 @@ class AutoDiffStageCost final : public CostTerm {
   }
   // Central differences of the exact gradient in the requested inputs (the
   // block's columns); zero where an index is not an input. The gradient is
-  // seeded on those columns alone: forward-mode derivatives are computed
-  // component by component, so each is the one a fully seeded gradient gives.
+  // seeded on those columns alone: forward mode computes each derivative
+  // component on its own, so each is the one a fully seeded gradient gives
+  // (to rounding), at a fraction of the cost.
   void stage_hessian(double t, const VecRef& w, const std::vector<int>& indices,
                      MatOut H) const override {
     // Each requested index's position among the differenced columns (-1:
