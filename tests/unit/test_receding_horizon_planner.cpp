@@ -303,6 +303,12 @@ TEST(RecedingHorizonPlanner, AStepStartedFromTheCarriedPointFindsTheColdStepsPla
           << "step " << s << " player " << i;
   // The first step has nothing to carry: the same solve.
   EXPECT_EQ(steps[1][0].ipopt_iterations, steps[0][0].ipopt_iterations);
+  // The later steps' first subproblems do start from the carried point (a
+  // cold start there takes 17 and 12 Ipopt iterations, the carried one 13
+  // and 3): were it refused, they would repeat the cold solves exactly.
+  for (std::size_t s = 1; s < 3; ++s)
+    EXPECT_LT(steps[1][s].log.front().ipopt_iterations, steps[0][s].log.front().ipopt_iterations)
+        << "step " << s;
 }
 
 TEST(RecedingHorizonPlanner, CarriesTheMultipliersAndBorrowsAShareBelowWhatAnyPlanSpends) {
