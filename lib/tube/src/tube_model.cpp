@@ -303,17 +303,10 @@ void TubeBounds::correction_jacobian(const VecRef& z, MatOut J) const {
   J.col(a).noalias() += B_inv_abs_ * z.head(p);
 }
 
-void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::VectorXd& a,
-                               Eigen::MatrixXd* J) const {
+void TubeBounds::applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, const VecRef& u_star,
+                               Eigen::VectorXd& a, Eigen::MatrixXd* J) const {
   const int nz = tube_dim();
-  Eigen::VectorXd du(m_);
-  correction(z, du);
-  Eigen::MatrixXd ddu;
-  if (J) {
-    ddu.resize(m_, nz);
-    correction_jacobian(z, ddu);
-    J->setZero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
-  }
+  if (J) J->setZero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
   a.resize(static_cast<Eigen::Index>(blocks_.size()));
   for (std::size_t b = 0; b < blocks_.size(); ++b) {
     const NormBound& block = blocks_[b];
@@ -329,20 +322,23 @@ void TubeBounds::applied_norms(const VecRef& z, const VecRef& u_star, Eigen::Vec
     // a blocked product pays.
     if (du_norm > 0.0)
       J->block(row, 0, 1, nz) =
-          (du_b.transpose() / du_norm).lazyProduct(ddu.middleRows(block.offset, block.size));
+          (du_b.transpose() / du_norm).lazyProduct(ddu->middleRows(block.offset, block.size));
   }
 }
 
 void TubeBounds::disturbance(const VecRef& z, const VecRef& u_star, VecOut D) const {
-  Eigen::VectorXd a;
-  applied_norms(z, u_star, a, nullptr);
+  Eigen::VectorXd du(m_), a;
+  correction(z, du);
+  applied_norms(du, nullptr, u_star, a, nullptr);
   D.noalias() = disturbance_gain_ * a;
 }
 
 void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
-  Eigen::VectorXd a;
-  Eigen::MatrixXd Ja;
-  applied_norms(z, u_star, a, &Ja);
+  Eigen::VectorXd du(m_), a;
+  Eigen::MatrixXd ddu(m_, tube_dim()), Ja;
+  correction(z, du);
+  correction_jacobian(z, ddu);
+  applied_norms(du, &ddu, u_star, a, &Ja);
   J.noalias() = disturbance_gain_.lazyProduct(Ja);
 }
 
@@ -354,9 +350,9 @@ void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) 
     gamma(pairs_.position[j]) = g_p(j);
     gamma(pairs_.velocity[j]) = g_v(j);
   }
-  Eigen::VectorXd a;
-  applied_norms(z, u_star, a, nullptr);
   correction(z, gamma.tail(m_));
+  Eigen::VectorXd a;
+  applied_norms(gamma.tail(m_), nullptr, u_star, a, nullptr);
   for (int k = 0; k < m_; ++k) gamma(n_ + k) += fraction_ * a(block_of_[k]);
 }
 
@@ -370,10 +366,12 @@ void TubeBounds::deviation_jacobian(const VecRef& z, const VecRef& u_star, MatOu
     J.block(pairs_.position[j], 0, 1, nz) = J_p.row(j);
     J.block(pairs_.velocity[j], 0, 1, nz) = J_v.row(j);
   }
-  correction_jacobian(z, J.block(n_, 0, m_, nz));
-  Eigen::VectorXd a;
-  Eigen::MatrixXd Ja;
-  applied_norms(z, u_star, a, &Ja);
+  Eigen::VectorXd du(m_), a;
+  Eigen::MatrixXd ddu(m_, nz), Ja;
+  correction(z, du);
+  correction_jacobian(z, ddu);
+  J.block(n_, 0, m_, nz) = ddu;
+  applied_norms(du, &ddu, u_star, a, &Ja);
   for (int k = 0; k < m_; ++k) J.row(n_ + k) += fraction_ * Ja.row(block_of_[k]);
 }
 

@@ -125,9 +125,11 @@ class TubeBounds {
   // z (pairs x tube_dim).
   void error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
                     Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const;
-  // Per block: |u*_b| (smooth) + |du_b| and its Jacobian in [z; u*].
-  void applied_norms(const VecRef& z, const VecRef& u_star, Eigen::VectorXd& a,
-                     Eigen::MatrixXd* J) const;
+  // Per block: |u*_b| (smooth) + |du_b| for the correction du, and, given
+  // its Jacobian ddu in z, the Jacobian in [z; u*]. The callers compute du
+  // (and ddu) once for this and their own use.
+  void applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, const VecRef& u_star,
+                     Eigen::VectorXd& a, Eigen::MatrixXd* J) const;
 
   int n_, m_;
   SlidingPairs pairs_;
