@@ -70,33 +70,40 @@ TEST(GameEvaluator, InequalityRowJacobiansMatchFiniteDifferences) {
   z.U[0].col(1) << 0.7, -0.4;
   z.U[1].col(1) << -0.5, 0.3;
   const JointLayout& L = game.layout;
-  int checked_accumulators = 0;
+  int checked_accumulators = 0, met_accumulators = 0;
   for (const auto& b : ev.blocks()) {
-    if (b.knot != 1) continue;
+    const int k = b.knot;
     Eigen::VectorXd c(b.dim);
     Eigen::MatrixXd J(b.dim, L.nw());
     ev.block_jacobian(b, z, c, J);
     Eigen::VectorXd w(L.nw());
-    z.stage_vector(L, 1, w);
+    z.stage_vector(L, k, w);
     auto f = [&](const Eigen::VectorXd& wv) {
       GameTrajectory zz = z;
       for (int p = 0; p < 2; ++p) {
-        zz.X[p].col(1) = wv.segment(L.x_offset(p), L.n(p));
-        zz.U[p].col(1) = wv.segment(L.w_u_offset(p), L.m(p));
+        zz.X[p].col(k) = wv.segment(L.x_offset(p), L.n(p));
+        if (k < game.intervals) zz.U[p].col(k) = wv.segment(L.w_u_offset(p), L.m(p));
       }
       Eigen::VectorXd out(b.dim);
       ev.block_value(b, zz, out);
       return out;
     };
     const Eigen::MatrixXd J_fd = test::central_difference(f, w);
-    EXPECT_LE(test::worst_excess(J, J_fd, 1e-8, 1e-6), 0.0) << "J\n" << J << "\nFD\n" << J_fd;
-    if (b.kind == InequalityBlock::Kind::kAccumulator) {
+    EXPECT_LE(test::worst_excess(J, J_fd, 1e-8, 1e-6), 0.0) << "knot " << k << "\nJ\n"
+                                                            << J << "\nFD\n"
+                                                            << J_fd;
+    if (b.kind != InequalityBlock::Kind::kAccumulator) continue;
+    if (k == 1) {
       EXPECT_GT(c(0), 0.0);  // violated between knots
       EXPECT_GT(J.cwiseAbs().maxCoeff(), 1e-3);
       ++checked_accumulators;
+    } else if (c(0) == -game.continuous_time_eps) {
+      EXPECT_EQ(J.cwiseAbs().maxCoeff(), 0.0);  // met at every stage: no increment, no slope
+      ++met_accumulators;
     }
   }
   EXPECT_EQ(checked_accumulators, 1);
+  EXPECT_GE(met_accumulators, 1);
 }
 
 TEST(GameEvaluator, InfeasibilityIsTheNormOfDefectsAndPositiveRows) {

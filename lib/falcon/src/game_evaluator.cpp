@@ -210,13 +210,23 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
 void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& z, VecOut out,
                                 MatOut* J) {
   out.setConstant(-game_.continuous_time_eps);
-  if (J) J->setZero();
-  interval_integral(game_.constraints[b.constraint], b.dim, z, b.knot, /*cubic_penalty=*/true, out,
-                    J);
+  const Constraint& con = game_.constraints[b.constraint];
+  if (!J) {
+    interval_integral(con, b.dim, z, b.knot, /*cubic_penalty=*/true, out, nullptr);
+    return;
+  }
+  J->setZero();
+  // A row met at every stage of the interval has a zero increment and a zero
+  // Jacobian: the values alone (no sensitivities) tell whether any is not.
+  const Eigen::VectorXd start = out;
+  if (!interval_integral(con, b.dim, z, b.knot, /*cubic_penalty=*/true, out, nullptr)) return;
+  out = start;
+  interval_integral(con, b.dim, z, b.knot, /*cubic_penalty=*/true, out, J);
 }
 
-void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTrajectory& z, int k,
+bool GameEvaluator::interval_integral(const Constraint& con, int d, const GameTrajectory& z, int k,
                                       bool cubic_penalty, VecOut out, MatOut* J) {
+  bool violated = false;
   const JointLayout& L = game_.layout;
   const auto& f = *con.function;
   const int np = L.players(), S = game_.continuous_time_substeps;
@@ -237,21 +247,24 @@ void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
     }
     for (int s = 0; s < 4; ++s) {
       for (int p = 0; p < np; ++p) {
-        if (!J) {
-          rk4_[p].stage_state(s, stage_x_[p]);
-          w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
-          continue;
-        }
-        rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
+        rk4_[p].stage_state(s, stage_x_[p]);
         w_.segment(L.x_offset(p), L.n(p)) = stage_x_[p];
-        // Chain to the interval's start: d stage / d(x_k, u_k).
-        stage_du_[p] += stage_dx_[p] * sub_du_[p];
-        stage_dx_[p] = stage_dx_[p] * sub_dx_[p];
       }
       const double ts = t_sub + Rk4Discretization::kStageTime[s] * h;
       const double weight = h * Rk4Discretization::kStageWeight[s];
       f.value(ts, w_, c_.head(d));
-      if (J) f.jacobian(ts, w_, Jc_.topRows(d));
+      const bool active = (c_.head(d).array() > 0.0).any();
+      violated = violated || active;
+      // Under the cubic penalty a stage where every row is met adds nothing.
+      if (J && (active || !cubic_penalty)) {
+        for (int p = 0; p < np; ++p) {
+          rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
+          // Chain to the interval's start: d stage / d(x_k, u_k).
+          stage_du_[p] += stage_dx_[p] * sub_du_[p];
+          stage_dx_[p] = stage_dx_[p] * sub_dx_[p];
+        }
+        f.jacobian(ts, w_, Jc_.topRows(d));
+      }
       for (int r = 0; r < d; ++r) {
         const double pos = std::max(0.0, c_(r));
         out(r) += weight * (cubic_penalty ? pos * pos * pos : c_(r));
@@ -272,6 +285,7 @@ void GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
       sub_dx_[p] = A_[p] * sub_dx_[p];
     }
   }
+  return violated;
 }
 
 void GameEvaluator::residuals(const GameTrajectory& z, std::vector<Eigen::MatrixXd>& defects,

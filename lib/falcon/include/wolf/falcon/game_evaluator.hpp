@@ -89,7 +89,8 @@ class GameEvaluator {
   // with cubic_penalty, else c) to `out`, and its Jacobian in w_k to *J:
   // RK4 stages of game.continuous_time_substeps sub-steps of every player
   // under the held controls, sensitivities chained through the sub-steps.
-  void interval_integral(const Constraint& con, int dim, const GameTrajectory& z, int k,
+  // Returns whether c > 0 in some row at some stage.
+  bool interval_integral(const Constraint& con, int dim, const GameTrajectory& z, int k,
                          bool cubic_penalty, VecOut out, MatOut* J);
 
   const Game& game_;
