@@ -1,5 +1,6 @@
 add_library(wolf_dynamics
   src/layout.cpp
+  src/model.cpp
   src/mrp.cpp
   src/chief_orbit.cpp
   src/relative_orbit_model.cpp

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "../support/finite_difference.hpp"
+#include "../support/weighted_hessian.hpp"
 #include "wolf/dynamics/attitude_model.hpp"
 #include "wolf/dynamics/augmented_model.hpp"
 #include "wolf/dynamics/linear_model.hpp"
@@ -156,13 +157,52 @@ TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
     EXPECT_LE(test::worst_excess(Bd, Bd_fd, 1e-8, 1e-6), 0.0) << "h=" << h << "\nBd =\n"
                                                               << Bd << "\nFD =\n"
                                                               << Bd_fd;
-    // The adjoint pass gives the same weighted gradient as the sensitivities.
-    const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
-    Eigen::VectorXd gx(n), gu(nu);
-    rk4.weighted_gradient(c.t, h, c.x, c.u, weights, gx, gu);
-    const Eigen::VectorXd gx_ref = Ad.transpose() * weights, gu_ref = Bd.transpose() * weights;
-    EXPECT_LE((gx - gx_ref).norm(), 1e-12 * std::max(1.0, gx_ref.norm())) << "h=" << h;
-    EXPECT_LE((gu - gu_ref).norm(), 1e-12 * std::max(1.0, gu_ref.norm())) << "h=" << h;
+  }
+}
+
+// Against central differences of the weighted Jacobian: the models' forward
+// differences (steps 1e-6 max(1, |w_j|)) carry about the step times the third
+// derivatives, bounded against the derivatives' scale. A model with its own
+// structure (a stack, a linear model) also gives the generic differences of
+// its whole Jacobian, to roundoff.
+TEST_P(ModelJacobians, WeightedHessianMatchesDifferencesOfTheWeightedJacobian) {
+  const Case& c = GetParam();
+  const DynamicsModel& m = *c.model;
+  const int n = m.state_dim(), nu = m.control_dim();
+  const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  Eigen::MatrixXd H(n + nu, n + nu), H_generic(n + nu, n + nu);
+  H.setConstant(42.0);  // must be assigned completely
+  m.weighted_hessian(c.t, c.x, c.u, a, H);
+  m.DynamicsModel::weighted_hessian(c.t, c.x, c.u, a, H_generic);
+  const Eigen::MatrixXd H_ref = test::model_weighted_hessian_reference(m, c.t, c.x, c.u, a);
+  const double scale = test::derivative_scale(H_ref);
+  EXPECT_LE(test::worst_excess(H, H_ref, 1e-5 * scale, 1e-5), 0.0) << "H =\n"
+                                                                   << H << "\nFD =\n"
+                                                                   << H_ref;
+  EXPECT_LE(test::worst_excess(H, H_generic, 1e-8 * scale, 0.0), 0.0) << "H =\n"
+                                                                      << H << "\ngeneric =\n"
+                                                                      << H_generic;
+}
+
+// The stage sum against differences of the RK4 step's exact weighted
+// gradient, with stage Hessians by central differences (so what is left is
+// the chain through the stages).
+TEST_P(ModelJacobians, Rk4WeightedHessianMatchesDifferencesOfTheStepsWeightedGradient) {
+  const Case& c = GetParam();
+  const test::CentralHessianModel m(*c.model);
+  const int n = m.state_dim(), nu = m.control_dim();
+  Rk4Discretization rk4(m);
+  const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  for (double h : {1.0, 10.0}) {
+    Eigen::MatrixXd H(n + nu, n + nu);
+    H.setConstant(42.0);
+    rk4.weighted_hessian(c.t, h, c.x, c.u, weights, H);
+    const Eigen::MatrixXd H_ref =
+        test::rk4_weighted_hessian_reference(m, c.t, h, c.x, c.u, weights, 1e-4);
+    EXPECT_LE(test::worst_excess(H, H_ref, 1e-7 * test::derivative_scale(H_ref), 1e-6), 0.0)
+        << "h=" << h << "\nH =\n"
+        << H << "\nFD =\n"
+        << H_ref;
   }
 }
 

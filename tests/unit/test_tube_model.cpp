@@ -8,6 +8,7 @@
 #include <random>
 
 #include "../support/finite_difference.hpp"
+#include "../support/weighted_hessian.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/tube/robust_constraints.hpp"
@@ -75,6 +76,19 @@ Eigen::VectorXd tube_state(const Eigen::VectorXd& phi, const Eigen::Vector3d& bo
   return z;
 }
 
+// A spacecraft's state with its tube state, and a control with the tube's v.
+Eigen::VectorXd tube_model_state() {
+  Eigen::VectorXd x(23);
+  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.03, 0.2;
+  return x;
+}
+
+Eigen::VectorXd tube_model_control() {
+  Eigen::VectorXd u(7);
+  u << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.004;
+  return u;
+}
+
 TEST(TubeModel, JacobiansMatchCentralDifferences) {
   const ChiefOrbit chief = leo_chief();
   const auto core = spacecraft(chief);
@@ -85,9 +99,7 @@ TEST(TubeModel, JacobiansMatchCentralDifferences) {
   ASSERT_EQ(model.state_dim(), 23);
   ASSERT_EQ(model.control_dim(), 7);
   ASSERT_EQ(model.bounds().attitude_bound_index(), 9);
-  Eigen::VectorXd x(23), u(7);
-  x << spacecraft_state(), 2e-3, 1e-3, 3e-3, 4e-3, 2e-3, 1e-3, 5e-3, 2e-3, 8e-3, 0.03, 0.2;
-  u << 0.3, -0.2, 0.1, 0.01, -0.02, 0.03, 0.004;
+  const Eigen::VectorXd x = tube_model_state(), u = tube_model_control();
   Eigen::MatrixXd A(23, 23), B(23, 7);
   model.jacobians(100.0, x, u, A, B);
   auto f_x = [&](const Eigen::VectorXd& y) {
@@ -120,6 +132,37 @@ TEST(TubeModel, JacobiansMatchCentralDifferences) {
                   0.25 * (2 + 3 * (2 * a + G)) * w * G,
               1e-15);
   EXPECT_DOUBLE_EQ(xdot(22), 0.004);
+}
+
+// The structured weighted Hessian (the core's parts, -alpha Phi exact, D and
+// Gamma' differenced alone) is the generic forward differences of the whole
+// weighted Jacobian, to roundoff; the RK4 stage sum over it (with central
+// stage Hessians) is the differences of the step's weighted gradient. The
+// weights reach every row (Phi, P, Gamma, alpha included).
+TEST(TubeModel, WeightedHessiansMatchDifferencesOfTheWeightedJacobians) {
+  const ChiefOrbit chief = leo_chief();
+  const auto core = spacecraft(chief);
+  const TubeModel model(core, tube_bounds(*core, 0.03), tube_parameters(), phi_layout(),
+                        bound_layout());
+  const Eigen::VectorXd x = tube_model_state(), u = tube_model_control();
+  const Eigen::VectorXd a = Eigen::VectorXd::LinSpaced(23, -1.0, 2.0);
+  Eigen::MatrixXd H(30, 30), H_generic(30, 30);
+  H.setConstant(42.0);  // must be assigned completely
+  model.weighted_hessian(100.0, x, u, a, H);
+  model.DynamicsModel::weighted_hessian(100.0, x, u, a, H_generic);
+  EXPECT_LE(test::worst_excess(H, H_generic, 1e-8 * test::derivative_scale(H_generic), 0.0), 0.0)
+      << "H =\n"
+      << H << "\ngeneric =\n"
+      << H_generic;
+  const test::CentralHessianModel central(model);
+  Rk4Discretization rk4(central);
+  rk4.weighted_hessian(100.0, 10.0, x, u, a, H);
+  const Eigen::MatrixXd H_rk4 =
+      test::rk4_weighted_hessian_reference(central, 100.0, 10.0, x, u, a, 1e-6);
+  EXPECT_LE(test::worst_excess(H, H_rk4, 1e-7 * test::derivative_scale(H_rk4), 1e-6), 0.0)
+      << "H =\n"
+      << H << "\nFD =\n"
+      << H_rk4;
 }
 
 // A fixed nominal (state, control, tube) for the controller.

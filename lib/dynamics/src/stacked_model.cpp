@@ -37,6 +37,25 @@ void StackedModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut 
   }
 }
 
+void StackedModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
+                                    MatOut H) const {
+  H.setZero();
+  const int N = state_dim();
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const auto& p = *parts_[i];
+    const Offsets& o = offsets_[i];
+    const int n = p.state_dim(), m = p.control_dim();
+    Eigen::MatrixXd Hp(n + m, n + m);
+    p.weighted_hessian(t, x.segment(o.state, n), u.segment(o.control, m), a.segment(o.state, n),
+                       Hp);
+    // The part's (x, u) blocks into the stack's, whose controls start at N.
+    H.block(o.state, o.state, n, n) = Hp.topLeftCorner(n, n);
+    H.block(o.state, N + o.control, n, m) = Hp.topRightCorner(n, m);
+    H.block(N + o.control, o.state, m, n) = Hp.bottomLeftCorner(m, n);
+    H.block(N + o.control, N + o.control, m, m) = Hp.bottomRightCorner(m, m);
+  }
+}
+
 void StackedModel::event_functions(const VecRef& x, VecOut g) const {
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const auto& p = *parts_[i];

@@ -233,8 +233,7 @@ void ConvexSubproblem::add_row_curvature() {
 void ConvexSubproblem::add_dynamics_curvature(int i, int k) {
   const Eigen::VectorXd nu = penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
   if (!(nu.array() != 0.0).any()) return;
-  const Eigen::MatrixXd H =
-      -evaluator_.weighted_dynamics_hessian(i, reference_, k, nu, A_[i][k], B_[i][k]);
+  const Eigen::MatrixXd H = -evaluator_.weighted_dynamics_hessian(i, reference_, k, nu);
   H_[i][k] += psd_part(H);
 }
 

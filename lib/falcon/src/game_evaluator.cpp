@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <optional>
 
-#include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/scvx.hpp"
 
 namespace wolf {
@@ -128,23 +127,10 @@ void GameEvaluator::defect_with_jacobians(int i, const GameTrajectory& z, int k,
 }
 
 Eigen::MatrixXd GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
-                                                         const Eigen::VectorXd& nu,
-                                                         const Eigen::MatrixXd& A,
-                                                         const Eigen::MatrixXd& B) {
+                                                         const Eigen::VectorXd& nu) {
   const int n = game_.layout.n(i), m = game_.layout.m(i);
-  Eigen::VectorXd w(n + m), gradient(n + m);
-  w << z.X[i].col(k), z.U[i].col(k);
-  gradient << A.transpose() * nu, B.transpose() * nu;
-  std::vector<int> all(static_cast<std::size_t>(n + m));
-  for (int j = 0; j < n + m; ++j) all[static_cast<std::size_t>(j)] = j;
-  const Eigen::MatrixXd H = forward_difference_columns(
-      [&](const Eigen::VectorXd& v) -> Eigen::VectorXd {
-        Eigen::VectorXd g(n + m);
-        rk4_[i].weighted_gradient(game_.time(k), game_.dt_s, v.head(n), v.tail(m), nu, g.head(n),
-                                  g.tail(m));
-        return g;
-      },
-      w, gradient, all);
+  Eigen::MatrixXd H(n + m, n + m);
+  rk4_[i].weighted_hessian(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), nu, H);
   return 0.5 * (H + H.transpose());
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/game/smooth.hpp"
 
@@ -123,6 +124,57 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
     A.block(n + g, n, 1, nz) = d_z;
   }
   B(alpha_offset(), v_offset()) = 1.0;
+}
+
+void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
+                                 MatOut H) const {
+  const int n = core_->state_dim(), m = core_->control_dim(), p = pairs();
+  const int nz = bounds_->tube_dim(), N = state_dim();
+  H.setZero();
+  Eigen::MatrixXd H_core(n + m, n + m);
+  core_->weighted_hessian(t, x.head(n), u.head(m), a.head(n), H_core);
+  H.topLeftCorner(n, n) = H_core.topLeftCorner(n, n);
+  H.block(0, N, n, m) = H_core.topRightCorner(n, m);
+  H.block(N, 0, m, n) = H_core.bottomLeftCorner(m, n);
+  H.block(N, N, m, m) = H_core.bottomRightCorner(m, m);
+  const auto a_phi = a.segment(n, p);
+  for (int j = 0; j < p; ++j) {  // d^2 (-a_j alpha Phi_j) / d alpha d Phi_j
+    H(alpha_offset(), n + j) -= a_phi(j);
+    H(n + j, alpha_offset()) -= a_phi(j);
+  }
+  std::vector<int> columns;
+  // a_Phi' D(z, u*) in v = [z; u*]: z at n, u* at N in (x, u).
+  {
+    Eigen::VectorXd v(nz + m);
+    v << x.segment(n, nz), u.head(m);
+    Eigen::MatrixXd dD(p, nz + m);
+    auto gradient = [&](const Eigen::VectorXd& w) -> Eigen::VectorXd {
+      bounds_->disturbance_jacobian(w.head(nz), w.tail(m), dD);
+      return dD.transpose() * a_phi;
+    };
+    columns.resize(static_cast<std::size_t>(nz + m));
+    for (int j = 0; j < nz + m; ++j) columns[static_cast<std::size_t>(j)] = j;
+    const Eigen::MatrixXd H_D = forward_difference_columns(gradient, v, gradient(v), columns);
+    H.block(n, n, nz, nz) += H_D.topLeftCorner(nz, nz);
+    H.block(n, N, nz, m) += H_D.topRightCorner(nz, m);
+    H.block(N, n, m, nz) += H_D.bottomLeftCorner(m, nz);
+    H.block(N, N, m, m) += H_D.bottomRightCorner(m, m);
+  }
+  // a_Gamma Gamma'(x*, z): [x*; z] is the state's head.
+  if (const int g = bounds_->attitude_bound_index(); g >= 0 && a(n + g) != 0.0) {
+    auto gradient = [&](const Eigen::VectorXd& w) -> Eigen::VectorXd {
+      double rate = 0.0;
+      Eigen::RowVectorXd d_x, d_z;
+      bounds_->attitude_bound_rate(w.head(n), w.tail(nz), rate, &d_x, &d_z);
+      Eigen::VectorXd grad(n + nz);
+      grad << a(n + g) * d_x.transpose(), a(n + g) * d_z.transpose();
+      return grad;
+    };
+    const Eigen::VectorXd v = x.head(N);
+    columns.resize(static_cast<std::size_t>(N));
+    for (int j = 0; j < N; ++j) columns[static_cast<std::size_t>(j)] = j;
+    H.topLeftCorner(N, N) += forward_difference_columns(gradient, v, gradient(v), columns);
+  }
 }
 
 TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,

@@ -20,6 +20,10 @@ class LinearModel final : public DynamicsModel {
   const VectorLayout& control_layout() const override { return control_layout_; }
   void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const override;
   void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const override;
+  void weighted_hessian(double, const VecRef&, const VecRef&, const VecRef&,
+                        MatOut H) const override {
+    H.setZero();
+  }
 
   const Eigen::MatrixXd& A() const { return A_; }
   const Eigen::MatrixXd& B() const { return B_; }

@@ -29,6 +29,12 @@ class DynamicsModel {
   virtual void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const = 0;
   // A (n x n) and B (n x m) are assigned completely.
   virtual void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const = 0;
+  // H ((n+m) x (n+m), assigned): the Hessian in (x, u) of a' f(t, x, u), not
+  // symmetrised. By default forward differences of the weighted Jacobian
+  // [A' a; B' a] in every column; a model that knows its structure (a linear
+  // model, a stack of independent parts) does less work.
+  virtual void weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
+                                MatOut H) const;
 
   // Truth propagation keeps some parameterisations in their valid set by
   // switching at the roots of event functions (MRP shadow sets). Planning does

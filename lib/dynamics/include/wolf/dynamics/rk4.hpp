@@ -19,11 +19,11 @@ class Rk4Discretization {
   void step(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next);
   void step_with_jacobians(double t, double h, const VecRef& x, const VecRef& u, VecOut x_next,
                            MatOut A_d, MatOut B_d);
-  // Gradient of nu' F(t, h, x, u): A_d' nu and B_d' nu by the adjoint of the
-  // four stages (matrix-vector products only, no sensitivity matrices).
-  // stage_state() refers to it afterwards; stage() does not (no sensitivities).
-  void weighted_gradient(double t, double h, const VecRef& x, const VecRef& u, const VecRef& nu,
-                         VecOut grad_x, VecOut grad_u);
+  // H ((n+m) x (n+m), assigned, not symmetrised): the Hessian in (x, u) of
+  // nu' F(t, h, x, u), from the model's weighted Hessians at the four stages
+  // (DynamicsModel::weighted_hessian) chained through the stages' sensitivities.
+  void weighted_hessian(double t, double h, const VecRef& x, const VecRef& u, const VecRef& nu,
+                        MatOut H);
 
   // After step_with_jacobians (and before the next step): stage s (0..3) state X_s = x + c_s h
   // k_{s-1}, its time t + c_s h, and its sensitivities to x and u. Quadratures over the interval
@@ -41,10 +41,12 @@ class Rk4Discretization {
   double h_ = 0.0;
   Eigen::VectorXd k_[4];
   Eigen::VectorXd stage_x_;
-  Eigen::MatrixXd A_stage_, B_stage_;
   Eigen::MatrixXd kx_[4], ku_[4];
-  Eigen::MatrixXd A_stages_[4], B_stages_[4];  // stage Jacobians of the adjoint pass
-  Eigen::VectorXd adjoint_;
+  Eigen::MatrixXd A_stages_[4], B_stages_[4];  // stage Jacobians
+  Eigen::VectorXd adjoint_, stage_adjoint_;    // a_s and A_s' a_s
+  Eigen::MatrixXd stage_hessian_, stage_jacobian_, pulled_;
+
+  void stages_with_sensitivities(double t, double h, const VecRef& x, const VecRef& u);
 };
 
 }  // namespace wolf

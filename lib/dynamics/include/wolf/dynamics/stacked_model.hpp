@@ -18,6 +18,9 @@ class StackedModel final : public DynamicsModel {
   const VectorLayout& control_layout() const override { return control_layout_; }
   void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const override;
   void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const override;
+  // Block diagonal: each part's own Hessian in its own states and controls.
+  void weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
+                        MatOut H) const override;
 
   int event_count() const override { return event_count_; }
   void event_functions(const VecRef& x, VecOut g) const override;

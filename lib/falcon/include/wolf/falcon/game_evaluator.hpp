@@ -48,12 +48,11 @@ class GameEvaluator {
   void defect(int i, const GameTrajectory& z, int k, VecOut g);
   void defect_with_jacobians(int i, const GameTrajectory& z, int k, VecOut g, MatOut A, MatOut B);
   // Hessian of nu' F(x_k, u_k) in (x_k, u_k): the curvature of player i's
-  // dynamics weighted by the multipliers nu of its defects, by forward
-  // differences of the exact Jacobians from their values A, B at the knot
-  // (symmetrised).
+  // dynamics weighted by the multipliers nu of its defects, from the model's
+  // weighted Hessians at the RK4 stages (Rk4Discretization::weighted_hessian),
+  // symmetrised.
   Eigen::MatrixXd weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
-                                            const Eigen::VectorXd& nu, const Eigen::MatrixXd& A,
-                                            const Eigen::MatrixXd& B);
+                                            const Eigen::VectorXd& nu);
 
   // Knots whose stage vectors block b reads; its Jacobian has nw columns per
   // knot, in this order.
