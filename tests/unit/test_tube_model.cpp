@@ -353,6 +353,12 @@ TEST(RobustConstraints, JacobiansMatchCentralDifferences) {
     EXPECT_LE(test::worst_excess(J, test::central_difference(value, w), 1e-7, 1e-5), 0.0)
         << J << "\n\n"
         << test::central_difference(value, w);
+    // Both at once are the two apart.
+    Eigen::VectorXd v_both(c->dim());
+    Eigen::MatrixXd J_both(c->dim(), w.size());
+    c->value_and_jacobian(0.0, w, v_both, J_both);
+    EXPECT_EQ(v_both, value(w));
+    EXPECT_EQ(J_both, J);
   }
 }
 

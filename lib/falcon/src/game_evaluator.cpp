@@ -59,6 +59,7 @@ GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality
   }
   w_.resize(L.nw());
   g_.resize(L.nw());
+  row_.resize(L.nw());
   H_.resize(L.nw(), L.nw());
   int max_dim = 1;
   for (const auto& c : game.constraints) max_dim = std::max(max_dim, c.function->dim());
@@ -184,9 +185,7 @@ void GameEvaluator::block_jacobian(const InequalityBlock& b, const GameTrajector
     integral(b, z, c, &J);
   } else {
     z.stage_vector(game_.layout, b.knot, w_);
-    const auto& f = *game_.constraints[b.constraint].function;
-    f.value(game_.time(b.knot), w_, c);
-    f.jacobian(game_.time(b.knot), w_, J);
+    game_.constraints[b.constraint].function->value_and_jacobian(game_.time(b.knot), w_, c, J);
   }
   c.array() += game_.constraint_backoff;
 }
@@ -238,18 +237,17 @@ bool GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
       }
       const double ts = t_sub + Rk4Discretization::kStageTime[s] * h;
       const double weight = h * Rk4Discretization::kStageWeight[s];
-      f.value(ts, w_, c_.head(d));
+      // Under the cubic penalty a stage where every row is met adds nothing:
+      // its Jacobian is taken only where the value shows a violated row.
+      if (J && !cubic_penalty)
+        f.value_and_jacobian(ts, w_, c_.head(d), Jc_.topRows(d));
+      else
+        f.value(ts, w_, c_.head(d));
       const bool active = (c_.head(d).array() > 0.0).any();
       violated = violated || active;
-      // Under the cubic penalty a stage where every row is met adds nothing.
       if (J && (active || !cubic_penalty)) {
-        for (int p = 0; p < np; ++p) {
-          rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
-          // Chain to the interval's start: d stage / d(x_k, u_k).
-          stage_du_[p] += stage_dx_[p] * sub_du_[p];
-          stage_dx_[p] = stage_dx_[p] * sub_dx_[p];
-        }
-        f.jacobian(ts, w_, Jc_.topRows(d));
+        if (cubic_penalty) f.jacobian(ts, w_, Jc_.topRows(d));
+        for (int p = 0; p < np; ++p) rk4_[p].stage(s, stage_x_[p], stage_dx_[p], stage_du_[p]);
       }
       for (int r = 0; r < d; ++r) {
         const double pos = std::max(0.0, c_(r));
@@ -257,10 +255,14 @@ bool GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
         const double dq = weight * (cubic_penalty ? 3.0 * pos * pos : 1.0);
         if (!J || dq == 0.0) continue;
         for (int p = 0; p < np; ++p) {
+          // Chained to the interval's start through the sub-step's
+          // sensitivities, row first: (g' dX/dx_j) d x_j / d(x_k, u_k).
           const int xo = L.x_offset(p), uo = L.w_u_offset(p), n = L.n(p), m = L.m(p);
           const auto Jx = Jc_.row(r).segment(xo, n);
-          J->row(r).segment(xo, n) += dq * Jx * stage_dx_[p];
-          J->row(r).segment(uo, m) += dq * (Jx * stage_du_[p] + Jc_.row(r).segment(uo, m));
+          row_.head(n).noalias() = Jx * stage_dx_[p];
+          J->row(r).segment(xo, n).noalias() += dq * row_.head(n) * sub_dx_[p];
+          J->row(r).segment(uo, m).noalias() +=
+              dq * (row_.head(n) * sub_du_[p] + Jx * stage_du_[p] + Jc_.row(r).segment(uo, m));
         }
       }
     }

@@ -35,10 +35,11 @@ TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunctio
 }
 
 void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
-                                    Eigen::MatrixXd* dgamma_dw) const {
+                                    std::vector<Eigen::MatrixXd>* dgamma) const {
   gamma = Eigen::VectorXd::Zero(w.size());
-  if (dgamma_dw) *dgamma_dw = Eigen::MatrixXd::Zero(w.size(), w.size());
-  for (const PlayerTube& p : tubes_) {
+  if (dgamma) dgamma->resize(tubes_.size());
+  for (std::size_t t = 0; t < tubes_.size(); ++t) {
+    const PlayerTube& p = tubes_[t];
     const TubeBounds& b = *p.bounds;
     const int n = b.state_dim(), m = b.control_dim(), nz = b.tube_dim();
     const Eigen::VectorXd z = w.segment(p.tube_offset, nz);
@@ -47,38 +48,59 @@ void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
     b.deviation(z, u_star, g);
     gamma.segment(p.x_offset, n) = g.head(n);
     gamma.segment(p.u_offset, m) = g.tail(m);
-    if (!dgamma_dw) continue;
-    Eigen::MatrixXd dg(n + m, nz + m);
-    b.deviation_jacobian(z, u_star, dg);
-    for (const auto& [row, rows, from] :
-         {std::tuple{p.x_offset, n, 0}, std::tuple{p.u_offset, m, n}}) {
-      dgamma_dw->block(row, p.tube_offset, rows, nz) = dg.block(from, 0, rows, nz);
-      dgamma_dw->block(row, p.u_offset, rows, m) = dg.block(from, nz, rows, m);
-    }
+    if (!dgamma) continue;
+    (*dgamma)[t].resize(n + m, nz + m);
+    b.deviation_jacobian(z, u_star, (*dgamma)[t]);
+  }
+}
+
+void TightenedConstraint::add_through_deviation(const Eigen::RowVectorXd& v,
+                                                const std::vector<Eigen::MatrixXd>& dgamma,
+                                                Eigen::Ref<Eigen::RowVectorXd> out) const {
+  for (std::size_t t = 0; t < tubes_.size(); ++t) {
+    const PlayerTube& p = tubes_[t];
+    const int n = p.bounds->state_dim(), m = p.bounds->control_dim(), nz = p.bounds->tube_dim();
+    const Eigen::MatrixXd& dg = dgamma[t];
+    const auto v_x = v.segment(p.x_offset, n), v_u = v.segment(p.u_offset, m);
+    out.segment(p.tube_offset, nz).noalias() += v_x * dg.topLeftCorner(n, nz);
+    out.segment(p.tube_offset, nz).noalias() += v_u * dg.bottomLeftCorner(m, nz);
+    out.segment(p.u_offset, m).noalias() += v_x * dg.topRightCorner(n, m);
+    out.segment(p.u_offset, m).noalias() += v_u * dg.bottomRightCorner(m, m);
   }
 }
 
 void TightenedConstraint::value(double t, const VecRef& w, VecOut c) const {
-  const int d = dim();
-  Eigen::MatrixXd J(d, w.size());
-  inner_->value(t, w, c);
-  inner_->jacobian(t, w, J);
-  Eigen::VectorXd gamma;
-  deviation(w, gamma, nullptr);
-  for (int r = 0; r < d; ++r)
-    c(r) += smoothed_magnitude(J.row(r), hessian_diagonal_, gamma, smoothing_).dot(gamma) +
-            0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
+  evaluate(t, w, &c, nullptr);
 }
 
 void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
+  evaluate(t, w, nullptr, &J);
+}
+
+void TightenedConstraint::value_and_jacobian(double t, const VecRef& w, VecOut c, MatOut J) const {
+  evaluate(t, w, &c, &J);
+}
+
+void TightenedConstraint::evaluate(double t, const VecRef& w, VecOut* c, MatOut* J) const {
   const int d = dim();
   const Eigen::Index nw = w.size();
-  Eigen::MatrixXd J_inner(d, nw), J_plus(d, nw), J_minus(d, nw), dgamma;
+  Eigen::MatrixXd J_inner(d, nw);
   Eigen::VectorXd gamma;
+  std::vector<Eigen::MatrixXd> dgamma;
   inner_->jacobian(t, w, J_inner);
-  deviation(w, gamma, &dgamma);
+  deviation(w, gamma, J ? &dgamma : nullptr);
+  if (c) {
+    inner_->value(t, w, *c);
+    for (int r = 0; r < d; ++r)
+      (*c)(r) +=
+          smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_).dot(gamma) +
+          0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
+  }
+  if (!J) return;
+  Eigen::MatrixXd J_plus(d, nw), J_minus(d, nw);
   const Eigen::RowVectorXd h_gamma_sq =
       (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
+  const Eigen::RowVectorXd h_gamma = hessian_diagonal_.cwiseProduct(gamma).transpose();
   for (int r = 0; r < d; ++r) {
     // d S_j / d g_j = g_j / S_j and d (S_j gamma_j) / d gamma_j = S_j + (h_j
     // gamma_j)^2 / S_j; both vanish with S_j.
@@ -87,7 +109,8 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
     const Eigen::RowVectorXd inv_S = (S.array() > 0.0).select(S.cwiseInverse(), 0.0);
     const Eigen::VectorXd direction =
         J_inner.row(r).cwiseProduct(inv_S).transpose().cwiseProduct(gamma);
-    Eigen::RowVectorXd curvature = Eigen::RowVectorXd::Zero(nw);
+    auto row = J->row(r);
+    row = J_inner.row(r);
     const double size = direction.lpNorm<Eigen::Infinity>();
     if (size > 0.0) {
       // Central difference of grad c_r along the direction; the step moves w
@@ -95,10 +118,12 @@ void TightenedConstraint::jacobian(double t, const VecRef& w, MatOut J) const {
       const double h = 1e-6 * std::max(1.0, w.lpNorm<Eigen::Infinity>()) / size;
       inner_->jacobian(t, w + h * direction, J_plus);
       inner_->jacobian(t, w - h * direction, J_minus);
-      curvature = (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
+      row += (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
     }
-    J.row(r) = J_inner.row(r) + curvature + (S + h_gamma_sq.cwiseProduct(inv_S)) * dgamma +
-               hessian_diagonal_.cwiseProduct(gamma).transpose() * dgamma;
+    Eigen::RowVectorXd through = S + h_gamma_sq.cwiseProduct(inv_S) + h_gamma;
+    Eigen::RowVectorXd added = Eigen::RowVectorXd::Zero(nw);
+    add_through_deviation(through, dgamma, added);
+    row += added;
   }
 }
 

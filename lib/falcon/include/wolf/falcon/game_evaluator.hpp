@@ -99,6 +99,7 @@ class GameEvaluator {
   std::vector<std::vector<int>> own_stage_;  // each player's stage indices: states, then controls
   // scratch
   Eigen::VectorXd w_, g_, c_;
+  Eigen::RowVectorXd row_;  // a constraint row through a stage's sensitivity
   Eigen::MatrixXd H_, Jc_;
   std::vector<Eigen::VectorXd> stage_x_;
   std::vector<Eigen::MatrixXd> stage_dx_, stage_du_, A_, B_;

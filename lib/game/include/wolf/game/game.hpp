@@ -52,6 +52,11 @@ class ConstraintFunction {
   virtual int dim() const = 0;
   virtual void value(double t, const VecRef& w, VecOut c) const = 0;
   virtual void jacobian(double t, const VecRef& w, MatOut J) const = 0;  // dim x nw
+  // Both at once, for a function whose value and Jacobian share work.
+  virtual void value_and_jacobian(double t, const VecRef& w, VecOut c, MatOut J) const {
+    value(t, w, c);
+    jacobian(t, w, J);
+  }
 };
 
 // What the truth integrates an integral constraint's rate by (its spent

@@ -51,11 +51,21 @@ class TightenedConstraint final : public ConstraintFunction {
   int dim() const override { return inner_->dim(); }
   void value(double t, const VecRef& w, VecOut c) const override;
   void jacobian(double t, const VecRef& w, MatOut J) const override;
+  void value_and_jacobian(double t, const VecRef& w, VecOut c, MatOut J) const override;
 
-  // gamma over w (zero outside the core blocks) and d gamma / dw.
-  void deviation(const VecRef& w, Eigen::VectorXd& gamma, Eigen::MatrixXd* dgamma_dw) const;
+  // gamma over w (zero outside the core blocks) and, when asked, each tube's
+  // d[gamma_x; gamma_u] / d[z; u*] ((n + m) x (tube_dim + m), in tubes' order).
+  void deviation(const VecRef& w, Eigen::VectorXd& gamma,
+                 std::vector<Eigen::MatrixXd>* dgamma) const;
 
  private:
+  // c (when asked) and J (when asked) from one inner Jacobian and deviation.
+  void evaluate(double t, const VecRef& w, VecOut* c, MatOut* J) const;
+  // out += v' d gamma / dw, from the tubes' blocks.
+  void add_through_deviation(const Eigen::RowVectorXd& v,
+                             const std::vector<Eigen::MatrixXd>& dgamma,
+                             Eigen::Ref<Eigen::RowVectorXd> out) const;
+
   std::shared_ptr<const ConstraintFunction> inner_;
   std::vector<PlayerTube> tubes_;
   Eigen::VectorXd hessian_diagonal_;  // h over w (zero where gamma is zero)
