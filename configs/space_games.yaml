@@ -35,6 +35,11 @@ receding_horizon:
   # higher starting weight keeps its first trust-region steps near
   # feasibility instead of trading it for cost.
   w_init: 1.0e5
+  # Each step's first convex subproblem starts Ipopt from the previous
+  # converged step's last subproblem solution (multipliers moved back by the
+  # replan interval): a third fewer Ipopt iterations on the sun-blocking
+  # game (docs/results.md, Performance).
+  warm_start_subproblem: true
 
 wolf:
   hessian_bounds:
