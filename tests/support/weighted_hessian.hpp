@@ -55,27 +55,4 @@ inline Eigen::MatrixXd rk4_weighted_hessian_reference(const DynamicsModel& model
       w, rel_step);
 }
 
-// A model whose weighted Hessian is the central-difference reference (error
-// O(step^2) where the models' own forward differences have O(step)): it
-// isolates the RK4 chain through the stages from the stage Hessians' error.
-class CentralHessianModel final : public DynamicsModel {
- public:
-  explicit CentralHessianModel(const DynamicsModel& model) : model_(model) {}
-  const VectorLayout& state_layout() const override { return model_.state_layout(); }
-  const VectorLayout& control_layout() const override { return model_.control_layout(); }
-  void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const override {
-    model_.dynamics(t, x, u, xdot);
-  }
-  void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const override {
-    model_.jacobians(t, x, u, A, B);
-  }
-  void weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
-                        MatOut H) const override {
-    H = model_weighted_hessian_reference(model_, t, x, u, a);
-  }
-
- private:
-  const DynamicsModel& model_;
-};
-
 }  // namespace wolf::test

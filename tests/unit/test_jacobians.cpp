@@ -160,11 +160,10 @@ TEST_P(ModelJacobians, Rk4DiscretisationJacobiansMatchCentralDifferences) {
   }
 }
 
-// Against central differences of the weighted Jacobian: the models' forward
-// differences (steps 1e-6 max(1, |w_j|)) carry about the step times the third
-// derivatives, bounded against the derivatives' scale. A model with its own
-// structure (a stack, a linear model) also gives the generic differences of
-// its whole Jacobian, to roundoff.
+// Against central differences of the whole weighted Jacobian with the
+// models' own steps (1e-6 max(1, |w_j|)), to roundoff against the
+// derivatives' scale; a model with its own structure (a stack, a linear
+// model) also gives the generic differences, to roundoff.
 TEST_P(ModelJacobians, WeightedHessianMatchesDifferencesOfTheWeightedJacobian) {
   const Case& c = GetParam();
   const DynamicsModel& m = *c.model;
@@ -176,20 +175,19 @@ TEST_P(ModelJacobians, WeightedHessianMatchesDifferencesOfTheWeightedJacobian) {
   m.DynamicsModel::weighted_hessian(c.t, c.x, c.u, a, H_generic);
   const Eigen::MatrixXd H_ref = test::model_weighted_hessian_reference(m, c.t, c.x, c.u, a);
   const double scale = test::derivative_scale(H_ref);
-  EXPECT_LE(test::worst_excess(H, H_ref, 1e-5 * scale, 1e-5), 0.0) << "H =\n"
-                                                                   << H << "\nFD =\n"
-                                                                   << H_ref;
+  EXPECT_LE(test::worst_excess(H, H_ref, 1e-8 * scale, 0.0), 0.0) << "H =\n"
+                                                                  << H << "\nFD =\n"
+                                                                  << H_ref;
   EXPECT_LE(test::worst_excess(H, H_generic, 1e-8 * scale, 0.0), 0.0) << "H =\n"
                                                                       << H << "\ngeneric =\n"
                                                                       << H_generic;
 }
 
 // The stage sum against differences of the RK4 step's exact weighted
-// gradient, with stage Hessians by central differences (so what is left is
-// the chain through the stages).
+// gradient.
 TEST_P(ModelJacobians, Rk4WeightedHessianMatchesDifferencesOfTheStepsWeightedGradient) {
   const Case& c = GetParam();
-  const test::CentralHessianModel m(*c.model);
+  const DynamicsModel& m = *c.model;
   const int n = m.state_dim(), nu = m.control_dim();
   Rk4Discretization rk4(m);
   const Eigen::VectorXd weights = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);

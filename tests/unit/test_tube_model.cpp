@@ -135,10 +135,10 @@ TEST(TubeModel, JacobiansMatchCentralDifferences) {
 }
 
 // The structured weighted Hessian (the core's parts, -alpha Phi exact, D and
-// Gamma' differenced alone) is the generic forward differences of the whole
-// weighted Jacobian, to roundoff; the RK4 stage sum over it (with central
-// stage Hessians) is the differences of the step's weighted gradient. The
-// weights reach every row (Phi, P, Gamma, alpha included).
+// Gamma' differenced alone) is the generic differences of the whole weighted
+// Jacobian, to roundoff; the RK4 stage sum over it is the differences of the
+// step's weighted gradient. The weights reach every row (Phi, P, Gamma,
+// alpha included).
 TEST(TubeModel, WeightedHessiansMatchDifferencesOfTheWeightedJacobians) {
   const ChiefOrbit chief = leo_chief();
   const auto core = spacecraft(chief);
@@ -154,11 +154,11 @@ TEST(TubeModel, WeightedHessiansMatchDifferencesOfTheWeightedJacobians) {
       << "H =\n"
       << H << "\ngeneric =\n"
       << H_generic;
-  const test::CentralHessianModel central(model);
-  Rk4Discretization rk4(central);
+  Rk4Discretization rk4(model);
   rk4.weighted_hessian(100.0, 10.0, x, u, a, H);
+  // A step small against the tube states (~1e-3) and their smoothing.
   const Eigen::MatrixXd H_rk4 =
-      test::rk4_weighted_hessian_reference(central, 100.0, 10.0, x, u, a, 1e-6);
+      test::rk4_weighted_hessian_reference(model, 100.0, 10.0, x, u, a, 1e-6);
   EXPECT_LE(test::worst_excess(H, H_rk4, 1e-7 * test::derivative_scale(H_rk4), 1e-6), 0.0)
       << "H =\n"
       << H << "\nFD =\n"

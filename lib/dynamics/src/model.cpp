@@ -20,7 +20,7 @@ void DynamicsModel::weighted_hessian(double t, const VecRef& x, const VecRef& u,
   w << x, u;
   std::vector<int> all(static_cast<std::size_t>(n + m));
   for (int j = 0; j < n + m; ++j) all[static_cast<std::size_t>(j)] = j;
-  H = forward_difference_columns(weighted_jacobian, w, weighted_jacobian(w), all);
+  H = central_difference_columns(weighted_jacobian, w, all);
 }
 
 }  // namespace wolf

@@ -154,7 +154,7 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
     };
     columns.resize(static_cast<std::size_t>(nz + m));
     for (int j = 0; j < nz + m; ++j) columns[static_cast<std::size_t>(j)] = j;
-    const Eigen::MatrixXd H_D = forward_difference_columns(gradient, v, gradient(v), columns);
+    const Eigen::MatrixXd H_D = central_difference_columns(gradient, v, columns);
     H.block(n, n, nz, nz) += H_D.topLeftCorner(nz, nz);
     H.block(n, N, nz, m) += H_D.topRightCorner(nz, m);
     H.block(N, n, m, nz) += H_D.bottomLeftCorner(m, nz);
@@ -173,7 +173,7 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
     const Eigen::VectorXd v = x.head(N);
     columns.resize(static_cast<std::size_t>(N));
     for (int j = 0; j < N; ++j) columns[static_cast<std::size_t>(j)] = j;
-    H.topLeftCorner(N, N) += forward_difference_columns(gradient, v, gradient(v), columns);
+    H.topLeftCorner(N, N) += central_difference_columns(gradient, v, columns);
   }
 }
 

@@ -30,9 +30,11 @@ class DynamicsModel {
   // A (n x n) and B (n x m) are assigned completely.
   virtual void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const = 0;
   // H ((n+m) x (n+m), assigned): the Hessian in (x, u) of a' f(t, x, u), not
-  // symmetrised. By default forward differences of the weighted Jacobian
-  // [A' a; B' a] in every column; a model that knows its structure (a linear
-  // model, a stack of independent parts) does less work.
+  // symmetrised. By default central differences of the weighted Jacobian
+  // [A' a; B' a] in every column (forward ones miss by the step over a
+  // smoothing scale: 1e-3 relative on a norm smoothed at 1e-3); a model that
+  // knows its structure (a linear model, a stack of independent parts) does
+  // less work.
   virtual void weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
                                 MatOut H) const;
 

@@ -173,9 +173,9 @@ class TubeModel final : public DynamicsModel {
   const VectorLayout& control_layout() const override { return control_layout_; }
   void dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot) const override;
   void jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, MatOut B) const override;
-  // The core's own Hessian, -alpha Phi's exact cross terms, and differences
-  // of D's weighted Jacobian in [z; u*] and of Gamma' in [x*; z] only (P' and
-  // alpha' are linear).
+  // The core's own Hessian, -alpha Phi's exact cross terms, and central
+  // differences of D's weighted Jacobian in [z; u*] and of Gamma' in [x*; z]
+  // only (P' and alpha' are linear).
   void weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
                         MatOut H) const override;
 
