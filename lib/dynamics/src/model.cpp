@@ -1,7 +1,5 @@
 #include "wolf/dynamics/model.hpp"
 
-#include <vector>
-
 #include "wolf/core/finite_difference.hpp"
 
 namespace wolf {
@@ -18,9 +16,15 @@ void DynamicsModel::weighted_hessian(double t, const VecRef& x, const VecRef& u,
   };
   Eigen::VectorXd w(n + m);
   w << x, u;
-  std::vector<int> all(static_cast<std::size_t>(n + m));
-  for (int j = 0; j < n + m; ++j) all[static_cast<std::size_t>(j)] = j;
-  H = central_difference_columns(weighted_jacobian, w, all);
+  H = central_difference_jacobian(weighted_jacobian, w);
+}
+
+void add_part_hessian(const Eigen::MatrixXd& H_part, int n, int m, int N, int x_offset,
+                      int u_offset, MatOut H) {
+  H.block(x_offset, x_offset, n, n) += H_part.topLeftCorner(n, n);
+  H.block(x_offset, N + u_offset, n, m) += H_part.topRightCorner(n, m);
+  H.block(N + u_offset, x_offset, m, n) += H_part.bottomLeftCorner(m, n);
+  H.block(N + u_offset, N + u_offset, m, m) += H_part.bottomRightCorner(m, m);
 }
 
 }  // namespace wolf

@@ -48,11 +48,7 @@ void StackedModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, 
     Eigen::MatrixXd Hp(n + m, n + m);
     p.weighted_hessian(t, x.segment(o.state, n), u.segment(o.control, m), a.segment(o.state, n),
                        Hp);
-    // The part's (x, u) blocks into the stack's, whose controls start at N.
-    H.block(o.state, o.state, n, n) = Hp.topLeftCorner(n, n);
-    H.block(o.state, N + o.control, n, m) = Hp.topRightCorner(n, m);
-    H.block(N + o.control, o.state, m, n) = Hp.bottomLeftCorner(m, n);
-    H.block(N + o.control, N + o.control, m, m) = Hp.bottomRightCorner(m, m);
+    add_part_hessian(Hp, n, m, N, o.state, o.control, H);
   }
 }
 

@@ -133,16 +133,12 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
   H.setZero();
   Eigen::MatrixXd H_core(n + m, n + m);
   core_->weighted_hessian(t, x.head(n), u.head(m), a.head(n), H_core);
-  H.topLeftCorner(n, n) = H_core.topLeftCorner(n, n);
-  H.block(0, N, n, m) = H_core.topRightCorner(n, m);
-  H.block(N, 0, m, n) = H_core.bottomLeftCorner(m, n);
-  H.block(N, N, m, m) = H_core.bottomRightCorner(m, m);
+  add_part_hessian(H_core, n, m, N, 0, 0, H);
   const auto a_phi = a.segment(n, p);
   for (int j = 0; j < p; ++j) {  // d^2 (-a_j alpha Phi_j) / d alpha d Phi_j
     H(alpha_offset(), n + j) -= a_phi(j);
     H(n + j, alpha_offset()) -= a_phi(j);
   }
-  std::vector<int> columns;
   // a_Phi' D(z, u*) in v = [z; u*]: z at n, u* at N in (x, u).
   {
     Eigen::VectorXd v(nz + m);
@@ -152,13 +148,7 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
       bounds_->disturbance_jacobian(w.head(nz), w.tail(m), dD);
       return dD.transpose() * a_phi;
     };
-    columns.resize(static_cast<std::size_t>(nz + m));
-    for (int j = 0; j < nz + m; ++j) columns[static_cast<std::size_t>(j)] = j;
-    const Eigen::MatrixXd H_D = central_difference_columns(gradient, v, columns);
-    H.block(n, n, nz, nz) += H_D.topLeftCorner(nz, nz);
-    H.block(n, N, nz, m) += H_D.topRightCorner(nz, m);
-    H.block(N, n, m, nz) += H_D.bottomLeftCorner(m, nz);
-    H.block(N, N, m, m) += H_D.bottomRightCorner(m, m);
+    add_part_hessian(central_difference_jacobian(gradient, v), nz, m, N, n, 0, H);
   }
   // a_Gamma Gamma'(x*, z): [x*; z] is the state's head.
   if (const int g = bounds_->attitude_bound_index(); g >= 0 && a(n + g) != 0.0) {
@@ -170,10 +160,7 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
       grad << a(n + g) * d_x.transpose(), a(n + g) * d_z.transpose();
       return grad;
     };
-    const Eigen::VectorXd v = x.head(N);
-    columns.resize(static_cast<std::size_t>(N));
-    for (int j = 0; j < N; ++j) columns[static_cast<std::size_t>(j)] = j;
-    H.topLeftCorner(N, N) += central_difference_columns(gradient, v, columns);
+    H.topLeftCorner(N, N) += central_difference_jacobian(gradient, x.head(N));
   }
 }
 

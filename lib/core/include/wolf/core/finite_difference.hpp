@@ -29,6 +29,14 @@ Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
   return D;
 }
 
+// Every column of dg/dw, as above.
+template <class G>
+Eigen::MatrixXd central_difference_jacobian(const G& g, const Eigen::VectorXd& w) {
+  std::vector<int> all(static_cast<std::size_t>(w.size()));
+  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
+  return central_difference_columns(g, w, all);
+}
+
 // The same by forward differences from g_w = g(w) (one evaluation per column
 // instead of two), for model Hessians where g(w) is known already.
 template <class G>
