@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <tuple>
 
 #include "wolf/game/smooth.hpp"
 
