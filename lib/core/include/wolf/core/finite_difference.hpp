@@ -1,6 +1,6 @@
 #pragma once
-// Central and forward differences of a vector function, for Hessians taken
-// from exact gradients or Jacobians.
+// Central differences of a vector function, for Hessians taken from exact
+// gradients or Jacobians.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -35,24 +35,6 @@ Eigen::MatrixXd central_difference_jacobian(const G& g, const Eigen::VectorXd& w
   std::vector<int> all(static_cast<std::size_t>(w.size()));
   for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
   return central_difference_columns(g, w, all);
-}
-
-// The same by forward differences from g_w = g(w) (one evaluation per column
-// instead of two), for model Hessians where g(w) is known already.
-template <class G>
-Eigen::MatrixXd forward_difference_columns(const G& g, const Eigen::VectorXd& w,
-                                           const Eigen::VectorXd& g_w,
-                                           const std::vector<int>& columns) {
-  Eigen::MatrixXd D(g_w.size(), static_cast<Eigen::Index>(columns.size()));
-  Eigen::VectorXd x = w;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const int j = columns[c];
-    const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
-    x(j) = w(j) + h;
-    D.col(static_cast<Eigen::Index>(c)) = (g(x) - g_w) / h;
-    x(j) = w(j);
-  }
-  return D;
 }
 
 }  // namespace wolf
