@@ -11,6 +11,7 @@
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/relative_orbit_model.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
+#include "wolf/falcon/convex_subproblem.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/game/autodiff_terms.hpp"
@@ -378,6 +379,139 @@ TEST(FalconNonlinear, RowCurvatureReachesTheEquilibriumWhereTheLinearisedBudgetS
   for (const NashGap& g : nash_certificate(ev, with.trajectory, cert))
     EXPECT_LT(g.relative_gap, 1e-2) << g.player;
   EXPECT_GT(cost_sum(ev, without.trajectory), 10.0 * cost_sum(ev, with.trajectory));
+}
+
+// The same budget declaring its rate as the convex term it is
+// (Constraint::convex_terms): the subproblems keep sum_k dt |u_k|_eps exact.
+Game crossing_game_with_exact_budget(double delta_v_m_s) {
+  Game game = crossing_game_with_budget(delta_v_m_s);
+  game.constraints.back().convex_terms = {{0, game.layout.w_u_offset(0), 2, 1.0, 1e-3, 1.0}};
+  game.finalize();
+  return game;
+}
+
+// The linearised smoothed norm misses a change of the row of the first order
+// in the step (its gradient vanishes at zero thrust, and a step through zero
+// flips it), so the linearised budget above creeps within 1 % of an
+// equilibrium in 150 iterations; kept exact, the same game converges to an
+// equilibrium certified to 1e-6 with the budget active.
+TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLinearisedOneCreeps) {
+  const Game game = crossing_game_with_exact_budget(2.5);
+  GameEvaluator ev(game);
+  const FalconResult r = solve_with(game, &FalconSettings::row_curvature, true, 150);
+  EXPECT_EQ(r.status, FalconStatus::kConverged) << r.message;
+  EXPECT_LT(r.final_infeasibility, 1e-6);
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  ev.residuals(r.trajectory, defects, h);
+  EXPECT_NEAR(h(ev.blocks().back().first_row), 0.0, 1e-5);  // the budget is active
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, r.trajectory, cert))
+    EXPECT_LT(g.relative_gap, 1e-6) << g.player;
+}
+
+TEST(FalconNonlinear, AConvexTermOutsideOnePlayersControlsOrWithoutSmoothingIsRefused) {
+  Game game = crossing_game_with_exact_budget(2.5);
+  game.constraints.back().convex_terms[0].offset = 0;  // player a's position
+  EXPECT_THROW(game.finalize(), std::invalid_argument);
+  game = crossing_game_with_exact_budget(2.5);
+  game.constraints.back().convex_terms[0].eps = 0.0;
+  EXPECT_THROW(game.finalize(), std::invalid_argument);
+  game = crossing_game_with_exact_budget(2.5);
+  game.constraints.back().timing = Constraint::Timing::kPath;
+  EXPECT_THROW(game.finalize(), std::invalid_argument);
+}
+
+// A row that is its convex term alone (the delta-v budget, which reads no
+// state): the subproblem's row at any point, far from the reference and
+// through zero thrust, is the row itself; its Jacobian and its part of the
+// Lagrangian Hessian are the row's derivatives (central differences of the
+// subproblem's own row).
+TEST(FalconNonlinear, TheSubproblemKeepsADeclaredConvexTermExact) {
+  const Game game = crossing_game_with_exact_budget(2.5);
+  GameEvaluator ev(game);
+  ConvexSubproblem sub(ev);
+  PenaltyState penalty;
+  for (int i = 0; i < game.layout.players(); ++i)
+    penalty.lambda.push_back(Eigen::MatrixXd::Zero(game.layout.n(i), game.intervals));
+  penalty.mu = Eigen::VectorXd::Zero(ev.inequality_rows());
+  sub.set_penalty(penalty);
+  sub.set_trust_radius(1e3);
+  GameTrajectory reference = zero_control_rollout(game);
+  std::srand(3);
+  reference.U[0] = 0.05 * Eigen::MatrixXd::Random(game.layout.m(0), game.intervals);
+  ASSERT_TRUE(sub.linearize(reference));
+  // Variables per player: [x_k, u_k, xi_k] for k < K, then x_K (player a first).
+  const int n = game.layout.n(0), m = game.layout.m(0), stride = 2 * n + m;
+  Eigen::VectorXd z(sub.variable_count());
+  sub.initial_point(z);
+  for (int k = 0; k < game.intervals; ++k)
+    z.segment(k * stride + n, m) = -reference.U[0].col(k) + 0.3 * Eigen::VectorXd::Random(m);
+  const int budget = ev.blocks().back().first_row;
+  int row = budget;  // after the dynamics' rows
+  for (int i = 0; i < game.layout.players(); ++i) row += game.intervals * game.layout.n(i);
+  const int rows = sub.constraint_count(), vars = sub.variable_count();
+  const int slack = vars - ev.inequality_rows() + budget;  // zeta, after all players
+  Eigen::VectorXd xl(vars), xu(vars), gl(rows), gu(rows), g(rows);
+  sub.bounds(xl, xu, gl, gu);
+  const auto model_row = [&](const Eigen::VectorXd& at) {
+    sub.constraints(at, g);
+    return g(row) + at(slack) - gu(row);  // cbar + J (w - wbar) + R(u)
+  };
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  ev.residuals(sub.trajectory(z), defects, h);
+  EXPECT_NEAR(model_row(z), h(budget), 1e-12 * game.constraints.back().integral_bound);
+
+  const SparsityPattern& jp = sub.jacobian_pattern();
+  std::vector<double> jv(static_cast<std::size_t>(jp.size()));
+  sub.jacobian_values(z, jv.data());
+  Eigen::RowVectorXd J = Eigen::RowVectorXd::Zero(vars);
+  for (int e = 0; e < jp.size(); ++e)
+    if (jp.rows[e] == row) J(jp.cols[e]) += jv[e];
+  const auto row_gradient = [&](const Eigen::VectorXd& at) {
+    Eigen::VectorXd grad(vars);
+    for (int c = 0; c < vars; ++c) {
+      Eigen::VectorXd plus = at, minus = at;
+      plus(c) += 1e-6;
+      minus(c) -= 1e-6;
+      grad(c) = (model_row(plus) - model_row(minus)) / 2e-6;
+    }
+    return grad;
+  };
+  J(slack) += 1.0;  // model_row adds the slack back
+  EXPECT_LT((J.transpose() - row_gradient(z)).cwiseAbs().maxCoeff(), 1e-6);
+
+  // The row's part of the Lagrangian Hessian: multiplier 1 on it, 0 elsewhere.
+  Eigen::VectorXd lambda = Eigen::VectorXd::Zero(rows);
+  lambda(row) = 1.0;
+  const SparsityPattern& hp = sub.hessian_pattern();
+  std::vector<double> hv(static_cast<std::size_t>(hp.size()));
+  sub.hessian_values(z, 0.0, lambda, hv.data());
+  for (int k = 0; k < game.intervals; ++k) {
+    const int u = k * stride + n;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m, m), H_fd(m, m);
+    for (int e = 0; e < hp.size(); ++e) {
+      const int r = hp.rows[e] - u, c = hp.cols[e] - u;
+      if (r >= 0 && r < m && c >= 0 && c < m) H(r, c) += hv[e];
+    }
+    for (int c = 0; c < m; ++c) {
+      Eigen::VectorXd plus = z, minus = z;
+      plus(u + c) += 1e-5;
+      minus(u + c) -= 1e-5;
+      Eigen::RowVectorXd Jp = Eigen::RowVectorXd::Zero(vars), Jm = Jp;
+      sub.jacobian_values(plus, jv.data());
+      for (int e = 0; e < jp.size(); ++e)
+        if (jp.rows[e] == row) Jp(jp.cols[e]) += jv[e];
+      sub.jacobian_values(minus, jv.data());
+      for (int e = 0; e < jp.size(); ++e)
+        if (jp.rows[e] == row) Jm(jp.cols[e]) += jv[e];
+      H_fd.col(c) = (Jp - Jm).segment(u, m).transpose() / 2e-5;
+    }
+    const Eigen::MatrixXd H_sym = H.selfadjointView<Eigen::Lower>();
+    EXPECT_LT((H_sym - H_fd).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + H_fd.cwiseAbs().maxCoeff())) << k;
+  }
 }
 
 // Delivered delta-v of a planar double integrator as a state,

@@ -9,6 +9,7 @@
 
 #include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/scvx.hpp"
+#include "wolf/game/smooth.hpp"
 
 namespace wolf {
 namespace {
@@ -45,6 +46,27 @@ Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
       w, columns);
   const Eigen::MatrixXd H = D(columns, Eigen::all);
   return 0.5 * (H + H.transpose());
+}
+
+// The exact terms' phi(a) = sqrt(|a|^2 + eps^2) - eps at a = s u: the
+// remainder phi(a) - phi(abar) - grad phi(abar)' (u - ubar) over the
+// linearisation at abar, its gradient s (a / S - abar / Sbar) and Hessian
+// (s^2 / S) (I - a a' / S^2) in u, S = sqrt(|a|^2 + eps^2).
+double exact_remainder(const Eigen::VectorXd& a, const Eigen::VectorXd& abar, double eps) {
+  return smooth_norm(a, eps) - smooth_norm(abar, eps) -
+         abar.dot(a - abar) / smooth_magnitude(abar, eps);
+}
+
+Eigen::VectorXd exact_remainder_gradient(const Eigen::VectorXd& a, const Eigen::VectorXd& abar,
+                                         double s, double eps) {
+  return s * (a / smooth_magnitude(a, eps) - abar / smooth_magnitude(abar, eps));
+}
+
+Eigen::MatrixXd exact_hessian(const Eigen::VectorXd& a, double s, double eps) {
+  const double S = smooth_magnitude(a, eps);
+  Eigen::MatrixXd H = -(a / S) * (a / S).transpose();
+  H.diagonal().array() += 1.0;
+  return (s * s / S) * H;
 }
 
 }  // namespace
@@ -91,9 +113,10 @@ ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
     if (owner) in[*owner] = true;
     block_players_.push_back(std::move(in));
   }
+  build_exact_terms();
 
   walk_jacobian(nullptr, [&](int r, int c, double) { jacobian_pattern_.add(r, c); });
-  walk_hessian(0.0, nullptr, [&](int r, int c, double) { hessian_pattern_.add(r, c); });
+  walk_hessian(nullptr, 0.0, nullptr, [&](int r, int c, double) { hessian_pattern_.add(r, c); });
 
   A_.resize(N);
   B_.resize(N);
@@ -116,6 +139,40 @@ ConvexSubproblem::ConvexSubproblem(GameEvaluator& evaluator)
     Jc_.emplace_back(b.dim, layout_.nw() * static_cast<int>(evaluator.block_knots(b).size()));
   cbar_.resize(evaluator.inequality_rows());
   row_upper_.resize(evaluator.inequality_rows());
+}
+
+// Every integral row's declared convex terms at every knot, in the players
+// the row is linearised in (a term of a player held at the reference is a
+// constant there and stays in the linearisation).
+void ConvexSubproblem::build_exact_terms() {
+  const auto& blocks = evaluator_.blocks();
+  exact_terms_of_row_.resize(static_cast<std::size_t>(evaluator_.inequality_rows()));
+  exact_terms_at_.assign(layout_.players(), std::vector<std::vector<int>>(K_ + 1));
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    if (blocks[b].kind != InequalityBlock::Kind::kIntegral) continue;
+    const Constraint& con = game_.constraints[blocks[b].constraint];
+    for (int k = 0; k < K_; ++k)
+      for (int p = 0; p < layout_.players(); ++p)
+        for (const Constraint::SmoothNormTerm& t : con.convex_terms) {
+          const int first = layout_.w_u_offset(p);
+          if (!linearised_in(b, p) || t.offset < first || t.offset >= first + layout_.m(p))
+            continue;
+          const int row = blocks[b].first_row + t.row;
+          exact_terms_of_row_[static_cast<std::size_t>(row)].push_back(
+              static_cast<int>(exact_terms_.size()));
+          exact_terms_at_[p][k].push_back(static_cast<int>(exact_terms_.size()));
+          exact_terms_.push_back(
+              {row, p, k, t.offset - first, t.size, t.scale, t.eps, t.weight * game_.dt_s});
+        }
+  }
+}
+
+Eigen::VectorXd ConvexSubproblem::scaled_controls(const Vec& z, const ExactTerm& t) const {
+  return t.scale * z.segment(u_var(t.player, t.knot) + t.offset, t.size);
+}
+
+Eigen::VectorXd ConvexSubproblem::scaled_reference_controls(const ExactTerm& t) const {
+  return t.scale * reference_.U[t.player].col(t.knot).segment(t.offset, t.size);
 }
 
 bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
@@ -217,7 +274,16 @@ void ConvexSubproblem::add_row_curvature() {
       reference_.stage_vector(layout_, k, w_stage);
       const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu, columns);
       for (const auto& [i, first, size] : own_blocks) {
-        const Eigen::MatrixXd own_block = weight * H.block(first, first, size, size);
+        Eigen::MatrixXd own_block = weight * H.block(first, first, size, size);
+        // The exact terms' curvature comes with their own rows' multipliers.
+        for (int t : exact_terms_at_[i][k]) {
+          const ExactTerm& e = exact_terms_[t];
+          const int j = e.row - b.first_row;
+          if (j < 0 || j >= b.dim) continue;
+          const auto u = static_cast<Eigen::Index>(layout_.n(i) + e.offset);
+          own_block.block(u, u, e.size, e.size) -=
+              nu(j) * e.weight * exact_hessian(scaled_reference_controls(e), e.scale, e.eps);
+        }
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }
     }
@@ -253,19 +319,34 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
     }
   }
   const auto& blocks = evaluator_.blocks();
+  Eigen::VectorXd du;  // a row's derivatives in one player's controls at one knot
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
     for (int j = 0; j < blocks[b].dim; ++j) {
       const int row = ineq_row_offset_ + blocks[b].first_row + j;
+      // The row's exact terms, in the order of the knots and players below.
+      const std::vector<int>& exact =
+          exact_terms_of_row_[static_cast<std::size_t>(blocks[b].first_row + j)];
+      std::size_t next = 0;
       for (std::size_t q = 0; q < knots.size(); ++q) {
         const int k = knots[q], off = static_cast<int>(q) * layout_.nw();
         for (int p = 0; p < layout_.players(); ++p) {
           if (!linearised_in(b, p)) continue;
           for (int c = 0; c < layout_.n(p); ++c)
             emit(row, x_var(p, k) + c, values ? Jc_[b](j, off + layout_.x_offset(p) + c) : 0.0);
-          if (k < K_)
-            for (int c = 0; c < layout_.m(p); ++c)
-              emit(row, u_var(p, k) + c, values ? Jc_[b](j, off + layout_.w_u_offset(p) + c) : 0.0);
+          if (k == K_) continue;
+          if (values) {
+            du = Jc_[b].row(j).segment(off + layout_.w_u_offset(p), layout_.m(p)).transpose();
+            for (; next < exact.size() && exact_terms_[exact[next]].knot == k &&
+                   exact_terms_[exact[next]].player == p;
+                 ++next) {
+              const ExactTerm& t = exact_terms_[exact[next]];
+              du.segment(t.offset, t.size) +=
+                  t.weight * exact_remainder_gradient(scaled_controls(*x, t),
+                                                      scaled_reference_controls(t), t.scale, t.eps);
+            }
+          }
+          for (int c = 0; c < layout_.m(p); ++c) emit(row, u_var(p, k) + c, values ? du(c) : 0.0);
         }
       }
       emit(row, zeta_var(blocks[b].first_row + j), -1.0);
@@ -281,7 +362,8 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
 }
 
 template <class Emit>
-void ConvexSubproblem::walk_hessian(double obj_factor, const Vec* lambda, Emit&& emit) const {
+void ConvexSubproblem::walk_hessian(const Vec* z, double obj_factor, const Vec* lambda,
+                                    Emit&& emit) const {
   const bool values = lambda != nullptr;
   const double w = penalty_ ? penalty_->weight : 0.0;
   Eigen::MatrixXd M;
@@ -294,6 +376,12 @@ void ConvexSubproblem::walk_hessian(double obj_factor, const Vec* lambda, Emit&&
           const ConvexRow& cr = convex_rows_[r];
           M.diagonal().segment(cr.offset, cr.size).array() +=
               2.0 * (*lambda)(convex_row_offset_ + r);
+        }
+        for (int t : exact_terms_at_[i][k]) {
+          const ExactTerm& e = exact_terms_[t];
+          const auto u = static_cast<Eigen::Index>(layout_.n(i) + e.offset);
+          M.block(u, u, e.size, e.size) += (*lambda)(ineq_row_offset_ + e.row) * e.weight *
+                                           exact_hessian(scaled_controls(*z, e), e.scale, e.eps);
         }
       }
       for (int a = 0; a < size; ++a)
@@ -487,6 +575,9 @@ void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
       g(ineq_row_offset_ + blocks[b].first_row + j) = v;
     }
   }
+  for (const ExactTerm& t : exact_terms_)
+    g(ineq_row_offset_ + t.row) +=
+        t.weight * exact_remainder(scaled_controls(z, t), scaled_reference_controls(t), t.eps);
   for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
     const ConvexRow& cr = convex_rows_[r];
     g(convex_row_offset_ + static_cast<int>(r)) =
@@ -499,10 +590,10 @@ void ConvexSubproblem::jacobian_values(const Vec& z, double* values) {
   walk_jacobian(&z, [&](int, int, double v) { values[e++] = v; });
 }
 
-void ConvexSubproblem::hessian_values(const Vec&, double obj_factor, const Vec& lambda,
+void ConvexSubproblem::hessian_values(const Vec& z, double obj_factor, const Vec& lambda,
                                       double* values) {
   int e = 0;
-  walk_hessian(obj_factor, &lambda, [&](int, int, double v) { values[e++] = v; });
+  walk_hessian(&z, obj_factor, &lambda, [&](int, int, double v) { values[e++] = v; });
 }
 
 GameTrajectory ConvexSubproblem::trajectory(const Eigen::VectorXd& z) const {

@@ -1,5 +1,6 @@
 #include "wolf/game/game.hpp"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 
@@ -61,6 +62,21 @@ void Game::finalize() {
       throw std::invalid_argument(c.name + ": owner out of range");
     if (c.continuous_time && c.timing != Constraint::Timing::kPath)
       throw std::invalid_argument(c.name + ": only path constraints can be continuous-time");
+    for (const Constraint::SmoothNormTerm& t : c.convex_terms) {
+      const bool in_one_players_controls = [&] {
+        for (int i = 0; i < layout.players(); ++i)
+          if (t.offset >= layout.w_u_offset(i) &&
+              t.offset + t.size <= layout.w_u_offset(i) + layout.m(i))
+            return true;
+        return false;
+      }();
+      if (c.timing != Constraint::Timing::kIntegral || t.row < 0 || t.row >= c.function->dim() ||
+          t.size < 1 || !in_one_players_controls || !(t.eps > 0.0) || !(t.weight >= 0.0) ||
+          !std::isfinite(t.scale) || !std::isfinite(t.weight))
+        throw std::invalid_argument(c.name +
+                                    ": a convex term needs an integral constraint, a row of it, "
+                                    "one player's control block, eps > 0 and a weight >= 0");
+    }
   }
   if (!(continuous_time_eps > 0.0)) throw std::invalid_argument("continuous-time eps must be > 0");
   if (continuous_time_substeps < 1)

@@ -20,6 +20,10 @@ double JammingModel::intensity_bound() const {
   return -std::log(1.0 - p_.detection_bound);
 }
 
+Constraint::SmoothNormTerm JammingModel::thruster_rate_term() const {
+  return {0, J_.thrust, 3, 1.0 / p_.jammer_mass_kg, p_.eps_accel_m_s2, p_.thruster_rate_per_m_s2_s};
+}
+
 std::vector<int> JammingModel::inputs() const {
   return positions_attitudes_thrust(T_, J_, J_);
 }

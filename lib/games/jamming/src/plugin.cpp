@@ -39,6 +39,7 @@ class JammingInstance final : public GameInstance {
     detection.timing = Constraint::Timing::kIntegral;
     detection.integral_bound = models_.planning->intensity_bound();
     detection.truth_integral = section_.detection;
+    detection.convex_terms = {models_.planning->thruster_rate_term()};
     game.constraints.push_back(std::move(detection));
   }
 

@@ -5,9 +5,11 @@
 //   min  sum_i Jhat_i(own variables)                       (potential)
 //        + lambda' xi + (w/2)|xi|^2 + mu' zeta + (w/2)|zeta|^2  (AL penalty)
 //   s.t. x_{k+1} = F + A (x_k - xbar_k) + B (u_k - ubar_k) + xi_k   (dynamics)
-//        cbar + J (w_k - wbar_k) <= zeta, zeta >= 0       (nonconvex rows)
+//        cbar + J (w_k - wbar_k) + R(u) <= zeta, zeta >= 0  (nonconvex rows)
 //        (a private row of player i: J in player i's variables only, the
-//         others held at the reference)
+//         others held at the reference; R the remainder over its
+//         linearisation of each term convex in the controls that the game
+//         declares, Constraint::convex_terms, which is kept exact)
 //        |u_block| <= max, |x_block| <= max                (kept hard)
 //        box bounds, |x - xbar|_j <= r scale_j (trust region on states)
 //
@@ -123,7 +125,18 @@ class ConvexSubproblem final : public SparseNlp {
   template <class Emit>
   void walk_jacobian(const Vec* x, Emit&& emit) const;
   template <class Emit>
-  void walk_hessian(double obj_factor, const Vec* lambda, Emit&& emit) const;
+  void walk_hessian(const Vec* x, double obj_factor, const Vec* lambda, Emit&& emit) const;
+  // An integral row's term convex in one player's controls at one knot
+  // (Constraint::convex_terms), kept exact: the row adds weight times
+  // phi(u) - phi(ubar) - grad phi(ubar)' (u - ubar), phi(u) = sqrt(|s u|^2 +
+  // eps^2) - eps of the player's controls [offset, offset + size).
+  struct ExactTerm {
+    int row, player, knot, offset, size;
+    double scale, eps, weight;  // weight: the constraint's times dt
+  };
+  Eigen::VectorXd scaled_controls(const Vec& z, const ExactTerm& t) const;  // s u
+  Eigen::VectorXd scaled_reference_controls(const ExactTerm& t) const;      // s ubar
+  void build_exact_terms();
 
   GameEvaluator& evaluator_;
   const Game& game_;
@@ -136,6 +149,9 @@ class ConvexSubproblem final : public SparseNlp {
   std::vector<std::vector<std::vector<int>>> convex_rows_at_;  // [player][knot] -> rows
   std::vector<std::vector<bool>> block_players_;               // [block][player]
   SparsityPattern jacobian_pattern_, hessian_pattern_;
+  std::vector<ExactTerm> exact_terms_;
+  std::vector<std::vector<int>> exact_terms_of_row_;           // [row] -> terms, by knot, player
+  std::vector<std::vector<std::vector<int>>> exact_terms_at_;  // [player][knot] -> terms
 
   // Linearisation at the reference.
   GameTrajectory reference_;

@@ -88,6 +88,19 @@ struct Constraint {
   double integral_bound = 0.0;  // kIntegral only
   // kIntegral only: the truth state that integrates the rate (see TruthIntegral).
   std::shared_ptr<const TruthIntegral> truth_integral;
+  // kIntegral only: terms of the rate convex in one player's controls,
+  // weight * (sqrt(|scale u|^2 + eps^2) - eps) in row `row` for the control
+  // block u = w[offset, offset + size) (a smoothed thrust norm). They are part
+  // of the function's value; FALCON's convex subproblem keeps them exact (held
+  // controls: dt times the term per interval) and linearises the rest, since
+  // the linearisation of a norm near its minimum misses a change of the
+  // row's first order in the step.
+  struct SmoothNormTerm {
+    int row = 0;
+    int offset = 0, size = 0;
+    double scale = 1.0, eps = 0.0, weight = 0.0;
+  };
+  std::vector<SmoothNormTerm> convex_terms;
   // What the game that adds the constraint knows of its rows' curvature, for
   // WOLF's tightening (lib/tube) and inter-knot margin.
   struct Curvature {

@@ -18,6 +18,7 @@
 #include <memory>
 
 #include "wolf/game/autodiff_terms.hpp"
+#include "wolf/game/game.hpp"
 #include "wolf/game/space_geometry.hpp"
 
 namespace wolf {
@@ -94,6 +95,9 @@ class JammingModel {
   const GroundStation& station() const { return station_; }
   // -ln(1 - P_bar): the bound on the integrated detection intensity.
   double intensity_bound() const;
+  // The rate's thruster term, convex in the jammer's thrust (kept exact by
+  // FALCON's subproblems; Constraint::convex_terms).
+  Constraint::SmoothNormTerm thruster_rate_term() const;
 
  private:
   ChiefOrbit chief_;
