@@ -201,11 +201,13 @@ TEST_F(WolfRun, TheTubesCoverAModelErrorInMass) {
 
 // A detection budget that binds (P_bar 0.06 over 150 s: the jammer on
 // boresight would spend it in ~60 s): the receding horizon paces it, every
-// step converges and the truth ends on the bound without crossing it. Without
-// the rows' curvature (falcon.row_curvature=false) steps stall at the
-// iteration limit once the budget binds.
+// step converges and the truth ends on the bound without crossing it. With
+// the rate's thruster term linearised, the steps stalled at the iteration
+// limit once the budget bound unless the rows' curvature was in the model;
+// kept exact (Constraint::convex_terms), they converge with the rows'
+// curvature off as well (falcon.row_curvature=false).
 TEST_F(WolfRun, ABindingBudgetIsPacedKeptAndSpentByTheRecedingHorizon) {
-  auto run = [&](bool curvature) {
+  for (const bool curvature : {true, false}) {
     const auto o = overrides(
         {"duration_s=150", "game.jamming.detection.p_bar=0.06", "falcon.max_iterations=100",
          std::string("falcon.row_curvature=") + (curvature ? "true" : "false")});
@@ -213,19 +215,18 @@ TEST_F(WolfRun, ABindingBudgetIsPacedKeptAndSpentByTheRecedingHorizon) {
     const ConfigSpec config = load_config(source_ + "/configs/space_games.yaml", o);
     const std::string file = path(curvature ? "with.h5" : "without.h5");
     run_receding_horizon(scenario, config, {file, 1});
-    return file;
-  };
-  const Hdf5Reader with(run(true)), without(run(false));
-  const Eigen::MatrixXd steps = with.read_matrix("/solver/steps");
-  for (Eigen::Index j = 0; j < steps.rows(); ++j) EXPECT_EQ(steps(j, 4), 0.0) << "step " << j;
-  const Eigen::MatrixXd constraints = with.read_matrix("/metrics/constraints");
-  ASSERT_EQ(constraints.rows(), 6);  // keep-out, detection budget, thrust and torque limits
-  EXPECT_EQ(constraints(1, 1), 0.0);
-  const double bound = -std::log(1.0 - 0.06);
-  const Eigen::MatrixXd lambda = with.read_matrix("/metrics/jamming/lambda_detection");
-  EXPECT_GT(lambda(lambda.size() - 1), 0.99 * bound);  // spent
-  EXPECT_LT(lambda(lambda.size() - 1), bound);         // and kept
-  EXPECT_GT(without.read_matrix("/solver/steps").col(4).maxCoeff(), 0.0);
+    const Hdf5Reader h5(file);
+    const Eigen::MatrixXd steps = h5.read_matrix("/solver/steps");
+    for (Eigen::Index j = 0; j < steps.rows(); ++j)
+      EXPECT_EQ(steps(j, 4), 0.0) << "step " << j << ", row curvature " << curvature;
+    const Eigen::MatrixXd constraints = h5.read_matrix("/metrics/constraints");
+    ASSERT_EQ(constraints.rows(), 6);  // keep-out, detection budget, thrust and torque limits
+    EXPECT_EQ(constraints(1, 1), 0.0);
+    const double bound = -std::log(1.0 - 0.06);
+    const Eigen::MatrixXd lambda = h5.read_matrix("/metrics/jamming/lambda_detection");
+    EXPECT_GT(lambda(lambda.size() - 1), 0.99 * bound) << curvature;  // spent
+    EXPECT_LT(lambda(lambda.size() - 1), bound) << curvature;         // and kept
+  }
 }
 
 TEST_F(WolfRun, AlphaTooFastForTheKnotsIsALocatedError) {
