@@ -104,6 +104,39 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
   std::filesystem::remove_all(dir);
 }
 
+// The jamming game with its detection budget binding (P_bar 0.02 over 60 s)
+// is a generalized Nash equilibrium with the budget as the jammer's private
+// constraint: both players' relative Nash gaps at most 1e-6, the budget
+// active with a positive multiplier. A Nash gap is about the stopping
+// tolerances times the multipliers: at the shipped eps_opt (1e-5) the
+// jammer's gap is 1.4e-6, at 1e-6 it is 2e-7.
+TEST(JammingGame, ABindingBudgetIsAnEquilibriumCertifiedTo1e6) {
+  const std::string source = WOLF_SOURCE_DIR;
+  const std::vector<Override> overrides = {parse_override("duration_s=60", 1),
+                                           parse_override("game.jamming.detection.p_bar=0.02", 2),
+                                           parse_override("falcon.eps_opt=1e-6", 3)};
+  const ScenarioSpec scenario = load_scenario(source + "/scenarios/jamming.yaml", overrides);
+  const ConfigSpec config = load_config(source + "/configs/space_games.yaml", overrides);
+  const auto dir = test::scratch_directory();
+  const std::string path = (dir / "run.h5").string();
+  run_falcon(scenario, config, {path, 0});
+
+  const Hdf5Reader h5(path);
+  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "converged");
+  const Eigen::VectorXd mu = h5.read_matrix("/solver/private_multipliers").col(0);
+  ASSERT_EQ(mu.size(), 1);
+  EXPECT_GT(mu(0), 0.0);  // the budget binds
+  const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
+  EXPECT_NEAR(p_det, 0.02, 1e-3);
+  const Eigen::MatrixXd gaps = h5.read_matrix("/solver/nash_gap");
+  ASSERT_EQ(gaps.rows(), 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(gaps(i, 5), 0.0) << "certificate Ipopt status of player " << i;
+    EXPECT_LT(gaps(i, 3), 1e-6) << "relative Nash gap of player " << i;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     ShippedGames, SpaceGameRun,
     ::testing::Values(
