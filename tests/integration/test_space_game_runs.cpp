@@ -26,6 +26,30 @@ struct ShortRun {
 
 class SpaceGameRun : public ::testing::TestWithParam<ShortRun> {};
 
+// scenarios/<scenario>.yaml with configs/<config> and the overrides
+// (key=value), solved open loop (--mode falcon) into `path`.
+void run_open_loop(const std::string& scenario, const std::string& config,
+                   const std::vector<std::string>& settings, const std::string& path) {
+  const std::string source = WOLF_SOURCE_DIR;
+  std::vector<Override> overrides;
+  for (std::size_t i = 0; i < settings.size(); ++i)
+    overrides.push_back(parse_override(settings[i], static_cast<int>(i) + 1));
+  run_falcon(load_scenario(source + "/scenarios/" + scenario + ".yaml", overrides),
+             load_config(source + "/configs/" + config, overrides), {path, 0});
+}
+
+// A converged solve whose two players' certificates solved, each relative
+// Nash gap below `max_relative_gap`.
+void expect_certified(const Hdf5Reader& h5, double max_relative_gap) {
+  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "converged");
+  const Eigen::MatrixXd gaps = h5.read_matrix("/solver/nash_gap");
+  ASSERT_EQ(gaps.rows(), 2);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(gaps(i, 5), 0.0) << "certificate Ipopt status of player " << i;
+    EXPECT_LT(gaps(i, 3), max_relative_gap) << "relative Nash gap of player " << i;
+  }
+}
+
 // The stories' attributes recomputed from the written series (left-point
 // sums over the sample intervals).
 void expect_jamming_story(const Hdf5Reader& h5) {
@@ -75,23 +99,12 @@ void expect_sun_blocking_story(const Hdf5Reader& h5) {
 
 TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
   const ShortRun& run = GetParam();
-  const std::string source = WOLF_SOURCE_DIR;
-  const std::vector<Override> overrides = {parse_override("duration_s=" + run.duration, 1)};
-  const ScenarioSpec scenario =
-      load_scenario(source + "/scenarios/" + run.scenario + ".yaml", overrides);
-  const ConfigSpec config = load_config(source + "/configs/" + run.config, overrides);
   const auto dir = test::scratch_directory();
   const std::string path = (dir / "run.h5").string();
-  run_falcon(scenario, config, {path, 0});
+  run_open_loop(run.scenario, run.config, {"duration_s=" + run.duration}, path);
 
   const Hdf5Reader h5(path);
-  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "converged");
-  const Eigen::MatrixXd gaps = h5.read_matrix("/solver/nash_gap");
-  ASSERT_EQ(gaps.rows(), 2);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(gaps(i, 5), 0.0) << "certificate Ipopt status of player " << i;
-    EXPECT_LT(gaps(i, 3), 1e-4) << "relative Nash gap of player " << i;
-  }
+  expect_certified(h5, 1e-4);
   for (const auto& m : run.metrics) {
     const Eigen::MatrixXd v = h5.read_matrix(m);
     EXPECT_EQ(v.rows(), h5.read_matrix("/agents/target/truth/t_s").rows()) << m;
@@ -111,29 +124,19 @@ TEST_P(SpaceGameRun, SolvesWithSmallNashGapAndWritesMetrics) {
 // tolerances times the multipliers: at the shipped eps_opt (1e-5) the
 // jammer's gap is 1.4e-6, at 1e-6 it is 2e-7.
 TEST(JammingGame, ABindingBudgetIsAnEquilibriumCertifiedTo1e6) {
-  const std::string source = WOLF_SOURCE_DIR;
-  const std::vector<Override> overrides = {parse_override("duration_s=60", 1),
-                                           parse_override("game.jamming.detection.p_bar=0.02", 2),
-                                           parse_override("falcon.eps_opt=1e-6", 3)};
-  const ScenarioSpec scenario = load_scenario(source + "/scenarios/jamming.yaml", overrides);
-  const ConfigSpec config = load_config(source + "/configs/space_games.yaml", overrides);
   const auto dir = test::scratch_directory();
   const std::string path = (dir / "run.h5").string();
-  run_falcon(scenario, config, {path, 0});
+  run_open_loop("jamming", "space_games.yaml",
+                {"duration_s=60", "game.jamming.detection.p_bar=0.02", "falcon.eps_opt=1e-6"},
+                path);
 
   const Hdf5Reader h5(path);
-  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "converged");
+  expect_certified(h5, 1e-6);
   const Eigen::VectorXd mu = h5.read_matrix("/solver/private_multipliers").col(0);
   ASSERT_EQ(mu.size(), 1);
   EXPECT_GT(mu(0), 0.0);  // the budget binds
   const double p_det = h5.read_matrix("/metrics/jamming/p_det").bottomRows(1)(0, 0);
   EXPECT_NEAR(p_det, 0.02, 1e-3);
-  const Eigen::MatrixXd gaps = h5.read_matrix("/solver/nash_gap");
-  ASSERT_EQ(gaps.rows(), 2);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(gaps(i, 5), 0.0) << "certificate Ipopt status of player " << i;
-    EXPECT_LT(gaps(i, 3), 1e-6) << "relative Nash gap of player " << i;
-  }
   std::filesystem::remove_all(dir);
 }
 
