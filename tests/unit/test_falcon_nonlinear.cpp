@@ -464,24 +464,21 @@ TEST(FalconNonlinear, TheSubproblemKeepsADeclaredConvexTermExact) {
   ev.residuals(sub.trajectory(z), defects, h);
   EXPECT_NEAR(model_row(z), h(budget), 1e-12 * game.constraints.back().integral_bound);
 
+  // The budget row of the subproblem's Jacobian at `at`, dense.
   const SparsityPattern& jp = sub.jacobian_pattern();
   std::vector<double> jv(static_cast<std::size_t>(jp.size()));
-  sub.jacobian_values(z, jv.data());
-  Eigen::RowVectorXd J = Eigen::RowVectorXd::Zero(vars);
-  for (int e = 0; e < jp.size(); ++e)
-    if (jp.rows[e] == row) J(jp.cols[e]) += jv[e];
-  const auto row_gradient = [&](const Eigen::VectorXd& at) {
-    Eigen::VectorXd grad(vars);
-    for (int c = 0; c < vars; ++c) {
-      Eigen::VectorXd plus = at, minus = at;
-      plus(c) += 1e-6;
-      minus(c) -= 1e-6;
-      grad(c) = (model_row(plus) - model_row(minus)) / 2e-6;
-    }
-    return grad;
+  const auto row_jacobian = [&](const Eigen::VectorXd& at) {
+    sub.jacobian_values(at, jv.data());
+    Eigen::VectorXd J = Eigen::VectorXd::Zero(vars);
+    for (int e = 0; e < jp.size(); ++e)
+      if (jp.rows[e] == row) J(jp.cols[e]) += jv[e];
+    return J;
   };
+  Eigen::VectorXd J = row_jacobian(z);
   J(slack) += 1.0;  // model_row adds the slack back
-  EXPECT_LT((J.transpose() - row_gradient(z)).cwiseAbs().maxCoeff(), 1e-6);
+  const Eigen::MatrixXd J_fd = test::central_difference(
+      [&](const Eigen::VectorXd& at) { return Eigen::VectorXd::Constant(1, model_row(at)); }, z);
+  EXPECT_LT((J.transpose() - J_fd).cwiseAbs().maxCoeff(), 1e-6);
 
   // The row's part of the Lagrangian Hessian: multiplier 1 on it, 0 elsewhere.
   Eigen::VectorXd lambda = Eigen::VectorXd::Zero(rows);
@@ -491,24 +488,19 @@ TEST(FalconNonlinear, TheSubproblemKeepsADeclaredConvexTermExact) {
   sub.hessian_values(z, 0.0, lambda, hv.data());
   for (int k = 0; k < game.intervals; ++k) {
     const int u = k * stride + n;
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m, m), H_fd(m, m);
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m, m);
     for (int e = 0; e < hp.size(); ++e) {
       const int r = hp.rows[e] - u, c = hp.cols[e] - u;
       if (r >= 0 && r < m && c >= 0 && c < m) H(r, c) += hv[e];
     }
-    for (int c = 0; c < m; ++c) {
-      Eigen::VectorXd plus = z, minus = z;
-      plus(u + c) += 1e-5;
-      minus(u + c) -= 1e-5;
-      Eigen::RowVectorXd Jp = Eigen::RowVectorXd::Zero(vars), Jm = Jp;
-      sub.jacobian_values(plus, jv.data());
-      for (int e = 0; e < jp.size(); ++e)
-        if (jp.rows[e] == row) Jp(jp.cols[e]) += jv[e];
-      sub.jacobian_values(minus, jv.data());
-      for (int e = 0; e < jp.size(); ++e)
-        if (jp.rows[e] == row) Jm(jp.cols[e]) += jv[e];
-      H_fd.col(c) = (Jp - Jm).segment(u, m).transpose() / 2e-5;
-    }
+    // Differences of the row's Jacobian in this knot's controls.
+    const Eigen::MatrixXd H_fd = test::central_difference(
+        [&](const Eigen::VectorXd& uk) {
+          Eigen::VectorXd at = z;
+          at.segment(u, m) = uk;
+          return Eigen::VectorXd(row_jacobian(at).segment(u, m));
+        },
+        z.segment(u, m), 1e-5);
     const Eigen::MatrixXd H_sym = H.selfadjointView<Eigen::Lower>();
     EXPECT_LT((H_sym - H_fd).cwiseAbs().maxCoeff(), 1e-5 * (1.0 + H_fd.cwiseAbs().maxCoeff())) << k;
   }

@@ -48,18 +48,12 @@ Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
   return 0.5 * (H + H.transpose());
 }
 
-// The exact terms' phi(a) = sqrt(|a|^2 + eps^2) - eps at a = s u: the
-// remainder phi(a) - phi(abar) - grad phi(abar)' (u - ubar) over the
-// linearisation at abar, its gradient s (a / S - abar / Sbar) and Hessian
-// (s^2 / S) (I - a a' / S^2) in u, S = sqrt(|a|^2 + eps^2).
-double exact_remainder(const Eigen::VectorXd& a, const Eigen::VectorXd& abar, double eps) {
-  return smooth_norm(a, eps) - smooth_norm(abar, eps) -
-         abar.dot(a - abar) / smooth_magnitude(abar, eps);
-}
-
-Eigen::VectorXd exact_remainder_gradient(const Eigen::VectorXd& a, const Eigen::VectorXd& abar,
-                                         double s, double eps) {
-  return s * (a / smooth_magnitude(a, eps) - abar / smooth_magnitude(abar, eps));
+// The exact terms' phi(a) = sqrt(|a|^2 + eps^2) - eps at a = s u, its
+// gradient a / S in a and Hessian (s^2 / S) (I - a a' / S^2) in u, S =
+// sqrt(|a|^2 + eps^2). A row holds the remainder phi(a) - phi(abar) -
+// grad phi(abar)' (a - abar) over the linearisation at the reference abar.
+Eigen::VectorXd exact_gradient(const Eigen::VectorXd& a, double eps) {
+  return a / smooth_magnitude(a, eps);
 }
 
 Eigen::MatrixXd exact_hessian(const Eigen::VectorXd& a, double s, double eps) {
@@ -171,14 +165,18 @@ Eigen::VectorXd ConvexSubproblem::scaled_controls(const Vec& z, const ExactTerm&
   return t.scale * z.segment(u_var(t.player, t.knot) + t.offset, t.size);
 }
 
-Eigen::VectorXd ConvexSubproblem::scaled_reference_controls(const ExactTerm& t) const {
-  return t.scale * reference_.U[t.player].col(t.knot).segment(t.offset, t.size);
-}
-
 bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
   reference_ = reference;
   cost_sum_ = 0.0;
   bool finite = true;
+  exact_reference_.resize(exact_terms_.size());
+  for (std::size_t e = 0; e < exact_terms_.size(); ++e) {
+    const ExactTerm& t = exact_terms_[e];
+    ExactReference& r = exact_reference_[e];
+    r.a = t.scale * reference.U[t.player].col(t.knot).segment(t.offset, t.size);
+    r.value = smooth_norm(r.a, t.eps);
+    r.gradient = exact_gradient(r.a, t.eps);
+  }
   for (int i = 0; i < layout_.players(); ++i) {
     cost_sum_ += evaluator_.player_cost(i, reference);
     Eigen::VectorXd g(layout_.n(i));
@@ -282,7 +280,7 @@ void ConvexSubproblem::add_row_curvature() {
           if (j < 0 || j >= b.dim) continue;
           const auto u = static_cast<Eigen::Index>(layout_.n(i) + e.offset);
           own_block.block(u, u, e.size, e.size) -=
-              nu(j) * e.weight * exact_hessian(scaled_reference_controls(e), e.scale, e.eps);
+              nu(j) * e.weight * exact_hessian(exact_reference_[t].a, e.scale, e.eps);
         }
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }
@@ -341,9 +339,9 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
                    exact_terms_[exact[next]].player == p;
                  ++next) {
               const ExactTerm& t = exact_terms_[exact[next]];
-              du.segment(t.offset, t.size) +=
-                  t.weight * exact_remainder_gradient(scaled_controls(*x, t),
-                                                      scaled_reference_controls(t), t.scale, t.eps);
+              du.segment(t.offset, t.size) += t.weight * t.scale *
+                                              (exact_gradient(scaled_controls(*x, t), t.eps) -
+                                               exact_reference_[exact[next]].gradient);
             }
           }
           for (int c = 0; c < layout_.m(p); ++c) emit(row, u_var(p, k) + c, values ? du(c) : 0.0);
@@ -575,9 +573,13 @@ void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
       g(ineq_row_offset_ + blocks[b].first_row + j) = v;
     }
   }
-  for (const ExactTerm& t : exact_terms_)
+  for (std::size_t e = 0; e < exact_terms_.size(); ++e) {
+    const ExactTerm& t = exact_terms_[e];
+    const ExactReference& r = exact_reference_[e];
+    const Eigen::VectorXd a = scaled_controls(z, t);
     g(ineq_row_offset_ + t.row) +=
-        t.weight * exact_remainder(scaled_controls(z, t), scaled_reference_controls(t), t.eps);
+        t.weight * (smooth_norm(a, t.eps) - r.value - r.gradient.dot(a - r.a));
+  }
   for (std::size_t r = 0; r < convex_rows_.size(); ++r) {
     const ConvexRow& cr = convex_rows_[r];
     g(convex_row_offset_ + static_cast<int>(r)) =

@@ -134,8 +134,13 @@ class ConvexSubproblem final : public SparseNlp {
     int row, player, knot, offset, size;
     double scale, eps, weight;  // weight: the constraint's times dt
   };
+  // An exact term at the reference: abar = s ubar, phi(abar) and abar / Sbar
+  // (phi's gradient in a), set by linearize.
+  struct ExactReference {
+    Eigen::VectorXd a, gradient;
+    double value = 0.0;
+  };
   Eigen::VectorXd scaled_controls(const Vec& z, const ExactTerm& t) const;  // s u
-  Eigen::VectorXd scaled_reference_controls(const ExactTerm& t) const;      // s ubar
   void build_exact_terms();
 
   GameEvaluator& evaluator_;
@@ -152,6 +157,7 @@ class ConvexSubproblem final : public SparseNlp {
   std::vector<ExactTerm> exact_terms_;
   std::vector<std::vector<int>> exact_terms_of_row_;           // [row] -> terms, by knot, player
   std::vector<std::vector<std::vector<int>>> exact_terms_at_;  // [player][knot] -> terms
+  std::vector<ExactReference> exact_reference_;                // per exact term
 
   // Linearisation at the reference.
   GameTrajectory reference_;
