@@ -9,6 +9,7 @@
 
 #include "../support/finite_difference.hpp"
 #include "../support/weighted_hessian.hpp"
+#include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
 #include "wolf/games/keep_out/constraint.hpp"
 #include "wolf/tube/robust_constraints.hpp"
@@ -272,6 +273,43 @@ TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
   }
   EXPECT_LE(worst_covered, 1.0);
   EXPECT_GT(worst_at_rest, 1.0);
+}
+
+// The bounds' per-call storage holds TubeBounds::kMaxPairs sliding pairs: a
+// chain of double integrators with that many is bounded (its correction
+// grows with the layer), one more is refused by name.
+TEST(TubeBounds, AnAgentWithMorePairsThanTheStorageHoldsIsRefused) {
+  auto integrators = [](int pairs) {
+    const int n = 2 * pairs;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n), B = Eigen::MatrixXd::Zero(n, pairs);
+    A.topRightCorner(pairs, pairs).setIdentity();
+    B.bottomRows(pairs).setIdentity();
+    SlidingPairs p;
+    for (int j = 0; j < pairs; ++j) {
+      p.position.push_back(j);
+      p.velocity.push_back(pairs + j);
+    }
+    p.lambda = Eigen::VectorXd::Ones(pairs);
+    const LinearModel model(A, B);
+    return TubeBounds(model, p, {Eigen::VectorXd::Zero(n)}, 1.0, {{0, pairs, 1.0}}, 0.03);
+  };
+  const int most = TubeBounds::kMaxPairs;
+  const TubeBounds largest = integrators(most);
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(largest.tube_dim());
+  z.head(most).setConstant(0.1);
+  z(largest.tube_dim() - 1) = 0.5;  // alpha
+  Eigen::VectorXd du(most), D(most);
+  largest.correction(z, du);
+  largest.disturbance(z, Eigen::VectorXd::Constant(most, 0.01), D);
+  EXPECT_TRUE((du.array() > 0.0).all());
+  EXPECT_TRUE((D.array() > 0.0).all());
+  try {
+    integrators(most + 1);
+    ADD_FAILURE() << "a tube with " << most + 1 << " pairs was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most " + std::to_string(most)), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TubeBounds, DerivativesMatchCentralDifferences) {

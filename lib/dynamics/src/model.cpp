@@ -8,11 +8,11 @@ void DynamicsModel::weighted_hessian(double t, const VecRef& x, const VecRef& u,
                                      MatOut H) const {
   const int n = state_dim(), m = control_dim();
   Eigen::MatrixXd A(n, n), B(n, m);
-  auto weighted_jacobian = [&](const Eigen::VectorXd& w) -> Eigen::VectorXd {
+  auto weighted_jacobian = [&](const Eigen::VectorXd& w, Eigen::VectorXd& g) {
     jacobians(t, w.head(n), w.tail(m), A, B);
-    Eigen::VectorXd g(n + m);
-    g << A.transpose() * a, B.transpose() * a;
-    return g;
+    g.resize(n + m);
+    g.head(n).noalias() = A.transpose() * a;
+    g.tail(m).noalias() = B.transpose() * a;
   };
   Eigen::VectorXd w(n + m);
   w << x, u;

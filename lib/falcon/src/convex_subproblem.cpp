@@ -39,9 +39,9 @@ Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
                                      const std::vector<int>& columns) {
   Eigen::MatrixXd J(f.dim(), w.size());
   const Eigen::MatrixXd D = central_difference_columns(
-      [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+      [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
         f.jacobian(t, x, J);
-        return J.transpose() * nu;
+        g.noalias() = J.transpose() * nu;
       },
       w, columns);
   const Eigen::MatrixXd H = D(columns, Eigen::all);

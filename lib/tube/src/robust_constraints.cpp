@@ -41,8 +41,8 @@ void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
     const PlayerTube& p = tubes_[t];
     const TubeBounds& b = *p.bounds;
     const int n = b.state_dim(), m = b.control_dim(), nz = b.tube_dim();
-    const Eigen::VectorXd z = w.segment(p.tube_offset, nz);
-    const Eigen::VectorXd u_star = w.segment(p.u_offset, m);
+    const auto z = w.segment(p.tube_offset, nz);
+    const auto u_star = w.segment(p.u_offset, m);
     Eigen::VectorXd g(n + m);
     b.deviation(z, u_star, g);
     gamma.segment(p.x_offset, n) = g.head(n);

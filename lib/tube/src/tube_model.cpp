@@ -4,6 +4,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "wolf/core/finite_difference.hpp"
 #include "wolf/dynamics/spacecraft_model.hpp"
@@ -82,7 +83,7 @@ void TubeModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot
   core_->dynamics(t, x.head(n), u.head(m), xdot.head(n));
   const auto z = x.segment(n, nz);
   const double alpha = x(alpha_offset());
-  Eigen::VectorXd D(p);
+  TubeBounds::PairVector D(p);
   bounds_->disturbance(z, u.head(m), D);
   xdot.segment(n, p) = -alpha * z.head(p) + params_.model_error_bound + D + params_.eta;
   const std::vector<int>& kin = bounds_->kinematic_pairs();
@@ -92,7 +93,7 @@ void TubeModel::dynamics(double t, const VecRef& x, const VecRef& u, VecOut xdot
     xdot(row) = -lambda(kin[k]) * x(row) + z(kin[k]);
   }
   if (const int g = bounds_->attitude_bound_index(); g >= 0)
-    bounds_->attitude_bound_rate(x.head(n), z, xdot(n + g), nullptr, nullptr);
+    xdot(n + g) = bounds_->attitude_bound_rate(x.head(n), z);
   xdot(alpha_offset()) = u(v_offset());
 }
 
@@ -103,7 +104,7 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
   B.setZero();
   core_->jacobians(t, x.head(n), u.head(m), A.topLeftCorner(n, n), B.topLeftCorner(n, m));
   const double alpha = x(alpha_offset());
-  Eigen::MatrixXd dD(p, nz + m);
+  TubeBounds::PairJacobian dD(p, nz + m);
   bounds_->disturbance_jacobian(x.segment(n, nz), u.head(m), dD);
   A.block(n, n, p, nz) = dD.leftCols(nz);
   A.block(n, n, p, p).diagonal().array() -= alpha;
@@ -116,13 +117,9 @@ void TubeModel::jacobians(double t, const VecRef& x, const VecRef& u, MatOut A, 
     A(row, row) = -lambda(kin[k]);
     A(row, n + kin[k]) = 1.0;
   }
-  if (const int g = bounds_->attitude_bound_index(); g >= 0) {
-    double rate = 0.0;
-    Eigen::RowVectorXd d_x, d_z;
-    bounds_->attitude_bound_rate(x.head(n), x.segment(n, nz), rate, &d_x, &d_z);
-    A.block(n + g, 0, 1, n) = d_x;
-    A.block(n + g, n, 1, nz) = d_z;
-  }
+  if (const int g = bounds_->attitude_bound_index(); g >= 0)
+    bounds_->attitude_bound_gradient(x.head(n), x.segment(n, nz), A.row(n + g).head(n),
+                                     A.row(n + g).segment(n, nz));
   B(alpha_offset(), v_offset()) = 1.0;
 }
 
@@ -143,22 +140,20 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
   {
     Eigen::VectorXd v(nz + m);
     v << x.segment(n, nz), u.head(m);
-    Eigen::MatrixXd dD(p, nz + m);
-    auto gradient = [&](const Eigen::VectorXd& w) -> Eigen::VectorXd {
+    TubeBounds::PairJacobian dD(p, nz + m);
+    auto gradient = [&](const Eigen::VectorXd& w, Eigen::VectorXd& grad) {
       bounds_->disturbance_jacobian(w.head(nz), w.tail(m), dD);
-      return dD.transpose() * a_phi;
+      grad.noalias() = dD.transpose() * a_phi;
     };
     add_part_hessian(central_difference_jacobian(gradient, v), nz, m, N, n, 0, H);
   }
   // a_Gamma Gamma'(x*, z): [x*; z] is the state's head.
   if (const int g = bounds_->attitude_bound_index(); g >= 0 && a(n + g) != 0.0) {
-    auto gradient = [&](const Eigen::VectorXd& w) -> Eigen::VectorXd {
-      double rate = 0.0;
-      Eigen::RowVectorXd d_x, d_z;
-      bounds_->attitude_bound_rate(w.head(n), w.tail(nz), rate, &d_x, &d_z);
-      Eigen::VectorXd grad(n + nz);
-      grad << a(n + g) * d_x.transpose(), a(n + g) * d_z.transpose();
-      return grad;
+    auto gradient = [&](const Eigen::VectorXd& w, Eigen::VectorXd& grad) {
+      grad.resize(n + nz);
+      bounds_->attitude_bound_gradient(w.head(n), w.tail(nz), grad.head(n).transpose(),
+                                       grad.tail(nz).transpose());
+      grad *= a(n + g);
     };
     H.topLeftCorner(N, N) += central_difference_jacobian(gradient, x.head(N));
   }
@@ -176,6 +171,9 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
   const int p = pairs_.size();
   if (p != m_ || static_cast<int>(pairs_.velocity.size()) != p || pairs_.lambda.size() != p)
     throw std::invalid_argument("sliding control needs one pair per control");
+  if (p > kMaxPairs)
+    throw std::invalid_argument("a tube model supports at most " + std::to_string(kMaxPairs) +
+                                " sliding pairs");
   if (!(coupling_margin >= 1.0)) throw std::invalid_argument("coupling margin must be >= 1");
   if (!(fraction_ >= 0.0 && fraction_ < 1.0))
     throw std::invalid_argument("disturbance fraction must be in [0, 1)");
@@ -249,8 +247,8 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
     disturbance_gain_.col(block_of_[static_cast<std::size_t>(k)]) +=
         fraction_ * B_a.col(k).cwiseAbs();
   {
-    Eigen::VectorXd g_p, g_v;
-    Eigen::MatrixXd J_p, J_v;
+    PairVector g_p, g_v;
+    PairJacobian J_p, J_v;
     error_bounds(Eigen::VectorXd::Zero(tube_dim()), g_p, g_v, &J_p, &J_v);
     correction_jacobian_linear_ = B_inv_abs_ * (K_p * J_p + K_v * J_v);
   }
@@ -265,13 +263,13 @@ TubeBounds::TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
   }
 }
 
-void TubeBounds::error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
-                              Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const {
+void TubeBounds::error_bounds(const VecRef& z, PairVector& g_p, PairVector& g_v, PairJacobian* J_p,
+                              PairJacobian* J_v) const {
   const int p = pairs();
   g_p.resize(p);
   g_v.resize(p);
-  if (J_p) *J_p = Eigen::MatrixXd::Zero(p, tube_dim());
-  if (J_v) *J_v = Eigen::MatrixXd::Zero(p, tube_dim());
+  if (J_p) J_p->setZero(p, tube_dim());
+  if (J_v) J_v->setZero(p, tube_dim());
   for (int j = 0; j < p; ++j) {
     const int b = bound_of_[static_cast<std::size_t>(j)];
     const double lambda = pairs_.lambda(j);
@@ -296,36 +294,44 @@ void TubeBounds::error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::Vect
 // |sigma|^2, |B(sigma) - B(sigma*)| <= (2 + 3 (|sigma| + |sigma*|)) |e| and
 // |sigma| <= a + |e|, so d|e|/dt <= Gamma'(|e|) and |e| <= Gamma by the
 // comparison lemma (Gamma = 0 where the plan starts, at the measured state).
-void TubeBounds::attitude_bound_rate(const VecRef& x_star, const VecRef& z, double& rate,
-                                     Eigen::RowVectorXd* d_x, Eigen::RowVectorXd* d_z) const {
-  const int mrp = pairs_.mrp_offset;
-  const Eigen::Vector3d sigma = x_star.segment<3>(mrp);
-  Eigen::Vector3d omega, phi;
+TubeBounds::AttitudeTerms TubeBounds::attitude_terms(const VecRef& x_star, const VecRef& z) const {
+  AttitudeTerms t;
+  t.sigma = x_star.segment<3>(pairs_.mrp_offset);
   for (int c = 0; c < 3; ++c) {
-    omega(c) = x_star(pairs_.velocity[attitude_pairs_[c]]);
-    phi(c) = z(attitude_pairs_[c]);
+    t.omega(c) = x_star(pairs_.velocity[attitude_pairs_[c]]);
+    t.phi(c) = z(attitude_pairs_[c]);
   }
-  const double lambda = pairs_.lambda(attitude_pairs_[0]);
-  const double gamma = z(attitude_bound_);
-  const double a = smooth_magnitude(sigma, kMagnitudeSmoothing);
-  const double w = smooth_magnitude(omega, kMagnitudeSmoothing);
-  const double S = phi.norm();
-  const double r = a + gamma;
-  rate = -0.25 * lambda * (1.0 - r * r) * gamma + 0.25 * (1.0 + r * r) * S +
-         0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * w * gamma;
-  if (!d_x) return;
+  t.lambda = pairs_.lambda(attitude_pairs_[0]);
+  t.gamma = z(attitude_bound_);
+  t.a = smooth_magnitude(t.sigma, kMagnitudeSmoothing);
+  t.w = smooth_magnitude(t.omega, kMagnitudeSmoothing);
+  t.S = t.phi.norm();
+  t.r = t.a + t.gamma;
+  return t;
+}
+
+double TubeBounds::attitude_bound_rate(const VecRef& x_star, const VecRef& z) const {
+  const AttitudeTerms t = attitude_terms(x_star, z);
+  return -0.25 * t.lambda * (1.0 - t.r * t.r) * t.gamma + 0.25 * (1.0 + t.r * t.r) * t.S +
+         0.25 * (2.0 + 3.0 * (2.0 * t.a + t.gamma)) * t.w * t.gamma;
+}
+
+void TubeBounds::attitude_bound_gradient(const VecRef& x_star, const VecRef& z, RowOut d_x,
+                                         RowOut d_z) const {
+  const AttitudeTerms t = attitude_terms(x_star, z);
+  const double lambda = t.lambda, gamma = t.gamma, a = t.a, w = t.w, S = t.S, r = t.r;
   const double dr = 0.5 * lambda * r * gamma + 0.5 * r * S;  // d rate / d r (r's part)
   const double d_a = dr + 1.5 * w * gamma;
   const double d_w = 0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * gamma;
   const double d_gamma = dr - 0.25 * lambda * (1.0 - r * r) +
                          0.25 * (2.0 + 3.0 * (2.0 * a + gamma)) * w + 0.75 * w * gamma;
-  *d_x = Eigen::RowVectorXd::Zero(x_star.size());
-  d_x->segment<3>(mrp) = d_a * sigma.transpose() / a;
-  for (int c = 0; c < 3; ++c) (*d_x)(pairs_.velocity[attitude_pairs_[c]]) = d_w * omega(c) / w;
-  *d_z = Eigen::RowVectorXd::Zero(z.size());
+  d_x.setZero();
+  d_x.segment<3>(pairs_.mrp_offset) = d_a * t.sigma.transpose() / a;
+  for (int c = 0; c < 3; ++c) d_x(pairs_.velocity[attitude_pairs_[c]]) = d_w * t.omega(c) / w;
+  d_z.setZero();
   if (S > 0.0)
-    for (int c = 0; c < 3; ++c) (*d_z)(attitude_pairs_[c]) = 0.25 * (1.0 + r * r) * phi(c) / S;
-  (*d_z)(attitude_bound_) = d_gamma;
+    for (int c = 0; c < 3; ++c) d_z(attitude_pairs_[c]) = 0.25 * (1.0 + r * r) * t.phi(c) / S;
+  d_z(attitude_bound_) = d_gamma;
 }
 
 void TubeBounds::correction(const VecRef& z, VecOut du) const {
@@ -342,8 +348,8 @@ void TubeBounds::correction_jacobian(const VecRef& z, MatOut J) const {
   J.col(a).noalias() += B_inv_abs_ * z.head(p);
 }
 
-void TubeBounds::applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, const VecRef& u_star,
-                               Eigen::VectorXd& a, Eigen::MatrixXd* J) const {
+void TubeBounds::applied_norms(const VecRef& du, const PairJacobian* ddu, const VecRef& u_star,
+                               PairVector& a, PairJacobian* J) const {
   const int nz = tube_dim();
   if (J) J->setZero(static_cast<Eigen::Index>(blocks_.size()), nz + m_);
   a.resize(static_cast<Eigen::Index>(blocks_.size()));
@@ -351,7 +357,7 @@ void TubeBounds::applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, con
     const NormBound& block = blocks_[b];
     const auto row = static_cast<Eigen::Index>(b);
     const double eps = kSmoothing * block.max;
-    const Eigen::VectorXd u = u_star.segment(block.offset, block.size);
+    const PairVector u = u_star.segment(block.offset, block.size);
     const auto du_b = du.segment(block.offset, block.size);
     const double u_norm = smooth_magnitude(u, eps), du_norm = du_b.norm();
     a(row) = u_norm + du_norm;
@@ -359,22 +365,24 @@ void TubeBounds::applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, con
     J->block(row, nz + block.offset, 1, block.size) = u.transpose() / u_norm;
     // Coefficient-wise products: these are a few entries wide, below where
     // a blocked product pays.
-    if (du_norm > 0.0)
-      J->block(row, 0, 1, nz) =
-          (du_b.transpose() / du_norm).lazyProduct(ddu->middleRows(block.offset, block.size));
+    if (du_norm > 0.0) {
+      const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, kMaxPairs> unit =
+          du_b.transpose() / du_norm;
+      J->block(row, 0, 1, nz) = unit.lazyProduct(ddu->middleRows(block.offset, block.size));
+    }
   }
 }
 
 void TubeBounds::disturbance(const VecRef& z, const VecRef& u_star, VecOut D) const {
-  Eigen::VectorXd du(m_), a;
+  PairVector du(m_), a;
   correction(z, du);
   applied_norms(du, nullptr, u_star, a, nullptr);
   D.noalias() = disturbance_gain_ * a;
 }
 
 void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
-  Eigen::VectorXd du(m_), a;
-  Eigen::MatrixXd ddu(m_, tube_dim()), Ja;
+  PairVector du(m_), a;
+  PairJacobian ddu(m_, tube_dim()), Ja;
   correction(z, du);
   correction_jacobian(z, ddu);
   applied_norms(du, &ddu, u_star, a, &Ja);
@@ -382,7 +390,7 @@ void TubeBounds::disturbance_jacobian(const VecRef& z, const VecRef& u_star, Mat
 }
 
 void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) const {
-  Eigen::VectorXd g_p, g_v;
+  PairVector g_p, g_v;
   error_bounds(z, g_p, g_v, nullptr, nullptr);
   gamma.setZero();
   for (int j = 0; j < pairs(); ++j) {
@@ -390,23 +398,23 @@ void TubeBounds::deviation(const VecRef& z, const VecRef& u_star, VecOut gamma) 
     gamma(pairs_.velocity[j]) = g_v(j);
   }
   correction(z, gamma.tail(m_));
-  Eigen::VectorXd a;
+  PairVector a;
   applied_norms(gamma.tail(m_), nullptr, u_star, a, nullptr);
   for (int k = 0; k < m_; ++k) gamma(n_ + k) += fraction_ * a(block_of_[k]);
 }
 
 void TubeBounds::deviation_jacobian(const VecRef& z, const VecRef& u_star, MatOut J) const {
   const int nz = tube_dim();
-  Eigen::VectorXd g_p, g_v;
-  Eigen::MatrixXd J_p, J_v;
+  PairVector g_p, g_v;
+  PairJacobian J_p, J_v;
   error_bounds(z, g_p, g_v, &J_p, &J_v);
   J.setZero();
   for (int j = 0; j < pairs(); ++j) {
     J.block(pairs_.position[j], 0, 1, nz) = J_p.row(j);
     J.block(pairs_.velocity[j], 0, 1, nz) = J_v.row(j);
   }
-  Eigen::VectorXd du(m_), a;
-  Eigen::MatrixXd ddu(m_, nz), Ja;
+  PairVector du(m_), a;
+  PairJacobian ddu(m_, nz), Ja;
   correction(z, du);
   correction_jacobian(z, ddu);
   J.block(n_, 0, m_, nz) = ddu;

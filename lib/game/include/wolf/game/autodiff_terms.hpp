@@ -103,7 +103,7 @@ class AutoDiffStageCost final : public CostTerm {
     H.setZero();
     if (columns.empty()) return;
     const Eigen::MatrixXd D = central_difference_columns(
-        [&](const Eigen::VectorXd& x) { return seeded_gradient(t, x, columns); },
+        [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) { g = seeded_gradient(t, x, columns); },
         Eigen::VectorXd(w), columns);
     for (std::size_t a = 0; a < indices.size(); ++a)
       for (std::size_t b = 0; b < indices.size(); ++b)

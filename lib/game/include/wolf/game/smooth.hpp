@@ -54,8 +54,8 @@ T smooth_positive(const T& c, double eps) {
   return 0.25 * eps * eps / (0.5 * h - 0.5 * c);  // the same, without the cancellation
 }
 
-template <class T, int N>
-T smooth_norm(const Eigen::Matrix<T, N, 1>& v, double eps) {
+template <class T, int N, int Options, int MaxN>
+T smooth_norm(const Eigen::Matrix<T, N, 1, Options, MaxN, 1>& v, double eps) {
   using std::sqrt;
   double s = eps;
   for (Eigen::Index i = 0; i < v.size(); ++i) s = std::max(s, std::abs(value_of(v(i))));
@@ -66,8 +66,8 @@ T smooth_norm(const Eigen::Matrix<T, N, 1>& v, double eps) {
 }
 
 // sqrt(|v|^2 + eps^2) >= |v|, the smoothed magnitude (its gradient v / it).
-template <class T, int N>
-T smooth_magnitude(const Eigen::Matrix<T, N, 1>& v, double eps) {
+template <class T, int N, int Options, int MaxN>
+T smooth_magnitude(const Eigen::Matrix<T, N, 1, Options, MaxN, 1>& v, double eps) {
   return smooth_norm(v, eps) + eps;
 }
 

@@ -81,6 +81,20 @@ std::vector<Eigen::VectorXd> spacecraft_reference_states(const VecRef& x0, doubl
 // smooth |u| = sqrt(|u|^2 + eps_b^2), eps_b = 0.05 max_b (conservative: >= |u|).
 class TubeBounds {
  public:
+  // The per-call vectors and matrices of the bounds live on the stack (no
+  // allocation where the planner evaluates them at every knot of every SCP
+  // iteration); an agent may have up to kMaxPairs sliding pairs. Every
+  // maximum is at least 20, so that Eigen multiplies them with the same
+  // kernels as dynamic matrices.
+  static constexpr int kMaxPairs = 24;
+  static constexpr int kMaxTubeDim = 2 * kMaxPairs + 2;  // Phi, P, Gamma, alpha
+  // Per pair, control or control block.
+  using PairVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxPairs, 1>;
+  // Per pair, control or block, over [z; u*].
+  using PairJacobian =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxPairs, kMaxTubeDim + kMaxPairs>;
+  using RowOut = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+
   TubeBounds(const DynamicsModel& core, SlidingPairs pairs,
              const std::vector<Eigen::VectorXd>& reference_states, double coupling_margin,
              std::vector<NormBound> control_blocks, double disturbance_fraction);
@@ -103,10 +117,10 @@ class TubeBounds {
   int tube_dim() const {
     return pairs() + static_cast<int>(kinematic_.size()) + (attitude_bound_ >= 0 ? 1 : 0) + 1;
   }
-  // Gamma' at the nominal's core state x* and tube state z (with its
-  // gradients in x* and z when asked): attitude_bound_rate's comment.
-  void attitude_bound_rate(const VecRef& x_star, const VecRef& z, double& rate,
-                           Eigen::RowVectorXd* d_x, Eigen::RowVectorXd* d_z) const;
+  // Gamma' at the nominal's core state x* and tube state z, and its
+  // gradients in x* and z: attitude_bound_rate's comment.
+  double attitude_bound_rate(const VecRef& x_star, const VecRef& z) const;
+  void attitude_bound_gradient(const VecRef& x_star, const VecRef& z, RowOut d_x, RowOut d_z) const;
 
   // |du| <= correction: the ancillary controller's worst correction (m) and
   // its Jacobian in z (m x tube_dim).
@@ -123,13 +137,19 @@ class TubeBounds {
  private:
   // The position and velocity bounds g_p, g_v (pairs) and their Jacobians in
   // z (pairs x tube_dim).
-  void error_bounds(const VecRef& z, Eigen::VectorXd& g_p, Eigen::VectorXd& g_v,
-                    Eigen::MatrixXd* J_p, Eigen::MatrixXd* J_v) const;
+  void error_bounds(const VecRef& z, PairVector& g_p, PairVector& g_v, PairJacobian* J_p,
+                    PairJacobian* J_v) const;
   // Per block: |u*_b| (smooth) + |du_b| for the correction du, and, given
   // its Jacobian ddu in z, the Jacobian in [z; u*]. The callers compute du
   // (and ddu) once for this and their own use.
-  void applied_norms(const VecRef& du, const Eigen::MatrixXd* ddu, const VecRef& u_star,
-                     Eigen::VectorXd& a, Eigen::MatrixXd* J) const;
+  void applied_norms(const VecRef& du, const PairJacobian* ddu, const VecRef& u_star, PairVector& a,
+                     PairJacobian* J) const;
+  // The quantities Gamma' and its gradients share.
+  struct AttitudeTerms {
+    Eigen::Vector3d sigma, omega, phi;
+    double lambda, gamma, a, w, S, r;
+  };
+  AttitudeTerms attitude_terms(const VecRef& x_star, const VecRef& z) const;
 
   int n_, m_;
   SlidingPairs pairs_;
