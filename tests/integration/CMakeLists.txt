@@ -35,6 +35,10 @@ add_test(NAME regression_golden_files
 
 add_test(NAME plots COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plots.sh ${PROJECT_SOURCE_DIR})
 
+# The jamming metrics against their recomputation from the truth states.
+add_test(NAME jamming_metrics_check
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_metrics_check.sh ${PROJECT_SOURCE_DIR})
+
 add_test(NAME montecarlo_campaigns
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_montecarlo.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
@@ -44,7 +48,8 @@ add_test(NAME montecarlo_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(montecarlo_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
-set_tests_properties(cli_exit_codes plots montecarlo_campaigns PROPERTIES LABELS integration)
+set_tests_properties(cli_exit_codes plots jamming_metrics_check montecarlo_campaigns
+                     PROPERTIES LABELS integration)
 set_tests_properties(regression_golden_files montecarlo_slurm PROPERTIES LABELS slow)
 
 # The method's libraries name no game, and lib/io links no domain library.
