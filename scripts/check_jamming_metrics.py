@@ -18,11 +18,15 @@ truth's CVODE integral: the thruster term held over each sample interval,
 the RF term by the trapezoid rule; 3e-5 to 4e-4 on the shipped runs). Exit status 1 on a mismatch.
 """
 import argparse
+import os
 import sys
 
 import h5py
 import numpy as np
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_run import dcm_bn  # noqa: E402  (the MRP direction cosine matrix [BN])
 
 EARTH_RATE_RAD_S = 7.2921150e-5
 WGS84_A_M, WGS84_F = 6378137.0, 1.0 / 298.257223563
@@ -34,13 +38,6 @@ def hill_dcm(r, v):
     h = np.cross(r, v)
     o_h = h / np.linalg.norm(h)
     return np.vstack([o_r, np.cross(o_h, o_r), o_h])
-
-
-def mrp_dcm(s):
-    """[BN] of the MRP s: I + (8 S^2 - 4 (1 - |s|^2) S) / (1 + |s|^2)^2."""
-    S = np.array([[0.0, -s[2], s[1]], [s[2], 0.0, -s[0]], [-s[1], s[0], 0.0]])
-    s2 = s @ s
-    return np.eye(3) + (8.0 * S @ S - 4.0 * (1.0 - s2) * S) / (1.0 + s2) ** 2
 
 
 def station_n(t, st):
@@ -83,8 +80,8 @@ def recompute(f, scenario):
         to_g = H @ (station_n(t[k], game['ground_station']) - rC[k]) - r_T
         d_TJ = r_J - r_T
         d = np.linalg.norm(d_TJ)
-        b_T = H @ mrp_dcm(xT[k, 6:9]).T @ bT_B
-        b_J = H @ mrp_dcm(xJ[k, 6:9]).T @ bJ_B
+        b_T = H @ dcm_bn(xT[k, 6:9]).T @ bT_B
+        b_J = H @ dcm_bn(xJ[k, 6:9]).T @ bJ_B
         c_Tg, c_TJ, c_JT = b_T @ to_g / np.linalg.norm(to_g), b_T @ d_TJ / d, -(b_J @ d_TJ) / d
         g_Tg = gain(c_Tg, game['g_min'], game['target_beamwidth_deg'])
         g_TJ = gain(c_TJ, game['g_min'], game['target_beamwidth_deg'])
