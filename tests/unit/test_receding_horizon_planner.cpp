@@ -161,6 +161,44 @@ TEST(RecedingHorizonPlanner, StepGamesStartAtTheMeasurementWithPacedBudgets) {
   EXPECT_THROW(planner.step_game(0, at_rest(base, std::nullopt)), std::logic_error);
 }
 
+TEST(RecedingHorizonPlanner, ReusesOneStepGameWhileTheLookAheadLastsAndSetsEachStepsParameters) {
+  const Game base = budget_game(8, 3.0);
+  RecedingHorizonSettings settings{2, 4, FalconSettings{}};
+  settings.falcon.scvx.max_iterations = 200;
+  RecedingHorizonPlanner planner(base, settings);
+  EXPECT_THROW(planner.planned_game(), std::logic_error);
+  Measurement m = at_rest(base, 0.0);
+  m.controls_off[1] = 1;  // switched off at the first step, on again after it
+  const Game* first = nullptr;
+  for (const int k0 : planner.step_starts()) {
+    const PlannedStep step = planner.plan(k0, m);
+    const Game& g = planner.planned_game();
+    if (!first) first = &g;
+    // Built once for the 4-knot look-ahead; rebuilt only for the last step's
+    // 2 knots, where the game ends.
+    EXPECT_EQ(&g == first, k0 < 6) << "step at knot " << k0;
+    // Its parameters are the step's, as a freshly built step game has them.
+    const Game fresh = planner.step_game(k0, m);
+    EXPECT_EQ(g.intervals, fresh.intervals);
+    EXPECT_EQ(g.t0_s, fresh.t0_s);
+    EXPECT_EQ(g.constraints[0].integral_bound, fresh.constraints[0].integral_bound);
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_EQ(g.players[i].x0, fresh.players[i].x0);
+      EXPECT_EQ(g.players[i].u_lower, fresh.players[i].u_lower);
+      EXPECT_EQ(g.players[i].u_upper, fresh.players[i].u_upper);
+    }
+    EXPECT_EQ(g.players[1].u_upper(0) == 0.0, k0 == 0) << "step at knot " << k0;
+    ASSERT_FALSE(step.fallback) << step.result.message;
+    m.x0 = {step.flown.X[0].col(2), step.flown.X[1].col(2)};
+    m.controls_off[1] = 0;
+    *m.spent[0] += 0.2;
+  }
+  EXPECT_THROW(planner.plan(0, at_rest(base, std::nullopt)), std::logic_error);
+  Measurement wrong = at_rest(base, 0.0);
+  wrong.x0[0] = Eigen::Vector3d::Zero();
+  EXPECT_THROW(planner.plan(0, wrong), std::invalid_argument);
+}
+
 TEST(RecedingHorizonPlanner, FliesTheFallbackWhenTheSolveGivesNoPlan) {
   const Game base = budget_game(8, 0.05);
   RecedingHorizonSettings settings{2, 4, FalconSettings{}};
@@ -331,7 +369,8 @@ TEST(RecedingHorizonPlanner, CarriesTheMultipliersAndBorrowsAShareBelowWhatAnyPl
   ASSERT_EQ(first.result.status, FalconStatus::kConverged) << first.result.message;
   EXPECT_TRUE(first.borrowed);
   EXPECT_FALSE(first.fallback);
-  EXPECT_DOUBLE_EQ(first.game.constraints[0].integral_bound, 3.0);  // min(3 left, 2 x 1.5)
+  EXPECT_DOUBLE_EQ(borrowing.planned_game().constraints[0].integral_bound,
+                   3.0);  // min(3 left, 2 x 1.5)
   // Both solves are counted and logged.
   EXPECT_GT(first.scp_iterations, first.result.iterations);
   EXPECT_EQ(static_cast<int>(first.log.size()), first.scp_iterations);

@@ -95,40 +95,64 @@ std::vector<int> RecedingHorizonPlanner::step_starts() const {
   return starts;
 }
 
-Game RecedingHorizonPlanner::step_game(int k0, const Measurement& m, double borrow) const {
+int RecedingHorizonPlanner::look_ahead(int k0) const {
+  return std::min(settings_.horizon_intervals, base_.intervals - k0);
+}
+
+void RecedingHorizonPlanner::set_step_parameters(Game& game, int k0, const Measurement& m,
+                                                 double borrow) const {
   if (m.x0.size() != base_.players.size() || m.spent.size() != base_.constraints.size() ||
       m.controls_off.size() != base_.players.size())
     throw std::invalid_argument("a measurement of another game's size");
-  Game game = base_;
+  // Checked before anything is set: a refused measurement leaves the game as it was.
+  for (std::size_t i = 0; i < base_.players.size(); ++i)
+    if (m.x0[i].size() != base_.players[i].x0.size() || m.controls_off[i] < 0 ||
+        m.controls_off[i] > base_.players[i].u_lower.size())
+      throw std::invalid_argument(base_.players[i].name +
+                                  ": a measured state or switched-off control count of the "
+                                  "wrong size");
+  for (std::size_t j = 0; j < base_.constraints.size(); ++j)
+    if (base_.constraints[j].timing == Constraint::Timing::kIntegral && !m.spent[j])
+      throw std::logic_error("integral constraint " + base_.constraints[j].name +
+                             " has no truth state");
   game.t0_s = base_.time(k0);
-  game.intervals = std::min(settings_.horizon_intervals, base_.intervals - k0);
   for (std::size_t i = 0; i < game.players.size(); ++i) {
+    const Player& whole = base_.players[i];
     Player& p = game.players[i];
     p.x0 = m.x0[i];
+    p.u_lower = whole.u_lower;
+    p.u_upper = whole.u_upper;
     p.u_lower.head(m.controls_off[i]).setZero();
     p.u_upper.head(m.controls_off[i]).setZero();
   }
   for (std::size_t j = 0; j < game.constraints.size(); ++j) {
     Constraint& c = game.constraints[j];
     if (c.timing != Constraint::Timing::kIntegral) continue;
-    if (!m.spent[j])
-      throw std::logic_error("integral constraint " + c.name + " has no truth state");
-    const double left = c.integral_bound - *m.spent[j];
+    const double left = base_.constraints[j].integral_bound - *m.spent[j];
     c.integral_bound =
         std::min(left, borrow * paced_budget(left, game.t0_s, game.time(game.intervals),
                                              base_.time(base_.intervals)));
   }
+}
+
+Game RecedingHorizonPlanner::step_game(int k0, const Measurement& m, double borrow) const {
+  Game game = base_;
+  game.intervals = look_ahead(k0);
+  set_step_parameters(game, k0, m, borrow);
   game.finalize();
   return game;
 }
 
-RecedingHorizonPlanner::Attempt RecedingHorizonPlanner::solve(const Game& game,
-                                                              const GameTrajectory& guess,
-                                                              PlannedStep& step) const {
-  FalconSolver solver(game, settings_.falcon);
+const Game& RecedingHorizonPlanner::planned_game() const {
+  if (!game_) throw std::logic_error("no step has been planned yet");
+  return *game_;
+}
+
+FalconResult RecedingHorizonPlanner::solve(const GameTrajectory& guess, PlannedStep& step) {
+  const GameEvaluator& evaluator = solver_->evaluator();
   std::optional<PenaltyState> penalty;
   if (settings_.warm_multipliers && previous_penalty_) {
-    penalty = shifted_penalty(*previous_penalty_, previous_blocks_, solver.evaluator(),
+    penalty = shifted_penalty(*previous_penalty_, previous_blocks_, evaluator,
                               settings_.replan_intervals);
     penalty->weight =
         std::max(settings_.falcon.scvx.w_init, settings_.carried_weight_fraction * penalty->weight);
@@ -138,45 +162,53 @@ RecedingHorizonPlanner::Attempt RecedingHorizonPlanner::solve(const Game& game,
     carried =
         CarriedPoint{&previous_subproblem_, settings_.replan_intervals,
                      carried_rows(previous_blocks_, static_cast<int>(previous_penalty_->mu.size()),
-                                  solver.evaluator(), settings_.replan_intervals)};
-  Attempt a{solver.solve(guess, penalty ? &*penalty : nullptr, carried ? &*carried : nullptr),
-            solver.evaluator().blocks()};
-  step.scp_iterations += a.result.iterations;
-  step.ipopt_iterations += a.result.ipopt_iterations;
-  step.log.insert(step.log.end(), a.result.log.begin(), a.result.log.end());
-  return a;
+                                  evaluator, settings_.replan_intervals)};
+  FalconResult result =
+      solver_->solve(guess, penalty ? &*penalty : nullptr, carried ? &*carried : nullptr);
+  step.scp_iterations += result.iterations;
+  step.ipopt_iterations += result.ipopt_iterations;
+  step.log.insert(step.log.end(), result.log.begin(), result.log.end());
+  return result;
 }
 
 PlannedStep RecedingHorizonPlanner::plan(int k0, const Measurement& m) {
   const auto start = std::chrono::steady_clock::now();
+  if (!game_ || game_->intervals != look_ahead(k0)) {
+    solver_.reset();  // it refers to the game replaced here
+    game_ = std::make_unique<Game>(base_);
+    game_->intervals = look_ahead(k0);
+    game_->finalize();
+    solver_ = std::make_unique<FalconSolver>(*game_, settings_.falcon);
+  }
+  set_step_parameters(*game_, k0, m, 1.0);
   PlannedStep step;
-  step.game = step_game(k0, m);
   const GameTrajectory guess = previous_.X.empty()
-                                   ? zero_control_rollout(step.game)
-                                   : shifted_plan(previous_, settings_.replan_intervals, step.game);
-  Attempt attempt = solve(step.game, guess, step);
+                                   ? zero_control_rollout(*game_)
+                                   : shifted_plan(previous_, settings_.replan_intervals, *game_);
+  step.result = solve(guess, step);
   const double eps_feas = settings_.falcon.scvx.eps_feas;
-  if (attempt.result.status == FalconStatus::kInfeasible && settings_.borrow_factor > 1.0) {
-    Game wider = step_game(k0, m, settings_.borrow_factor);
+  if (step.result.status == FalconStatus::kInfeasible && settings_.borrow_factor > 1.0) {
+    std::vector<double> paced;
+    for (const Constraint& c : game_->constraints) paced.push_back(c.integral_bound);
+    set_step_parameters(*game_, k0, m, settings_.borrow_factor);
     bool widened = false;
-    for (std::size_t j = 0; j < wider.constraints.size(); ++j)
-      widened |= wider.constraints[j].integral_bound > step.game.constraints[j].integral_bound;
-    if (widened) {
-      Attempt again = solve(wider, guess, step);
-      if (plan_is_flyable(again.result, eps_feas)) {
-        step.game = std::move(wider);
-        attempt = std::move(again);
-        step.borrowed = true;
-      }
+    for (std::size_t j = 0; j < paced.size(); ++j)
+      widened |= game_->constraints[j].integral_bound > paced[j];
+    FalconResult again;
+    if (widened) again = solve(guess, step);
+    if (widened && plan_is_flyable(again, eps_feas)) {
+      step.result = std::move(again);
+      step.borrowed = true;
+    } else {
+      set_step_parameters(*game_, k0, m, 1.0);  // the paced shares the fallback flies under
     }
   }
-  step.result = std::move(attempt.result);
   step.fallback = !plan_is_flyable(step.result, eps_feas);
   // Only a converged step's multipliers estimate the next step's; an
   // iterate stopped at the limit carries a penalty still being learnt.
   if (step.result.status == FalconStatus::kConverged) {
     previous_penalty_ = step.result.penalty;
-    previous_blocks_ = std::move(attempt.blocks);
+    previous_blocks_ = solver_->evaluator().blocks();
     previous_subproblem_ = step.result.last_subproblem;
   } else {
     previous_penalty_.reset();
@@ -185,7 +217,7 @@ PlannedStep RecedingHorizonPlanner::plan(int k0, const Measurement& m) {
   step.flown = step.fallback ? guess : step.result.trajectory;
   step.solve_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  step.flown_intervals = std::min(settings_.replan_intervals, step.game.intervals);
+  step.flown_intervals = std::min(settings_.replan_intervals, game_->intervals);
   previous_ = step.flown;
   return step;
 }

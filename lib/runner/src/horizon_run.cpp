@@ -229,7 +229,7 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                                    ? truth_states.spent(c, coupled_values)
                                    : std::nullopt);
     const PlannedStep step = planner.plan(k0, measured);
-    const Game& game = step.game;
+    const Game& game = planner.planned_game();
     const FalconResult& result = step.result;
     const GameTrajectory& plan = step.flown;
     double nash_gap = std::numeric_limits<double>::quiet_NaN();

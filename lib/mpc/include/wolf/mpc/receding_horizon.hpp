@@ -7,6 +7,7 @@
 // budgets is solved once more on a wider share; when no solve gives a plan
 // to fly, the fallback flies. Planning only: measuring and flying are the
 // caller's.
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -88,7 +89,6 @@ std::vector<int> carried_rows(const std::vector<InequalityBlock>& previous_block
 bool plan_is_flyable(const FalconResult& result, double eps_feas);
 
 struct PlannedStep {
-  Game game;  // the step's game: start time, look-ahead, initial states, paced budgets
   FalconResult result;
   GameTrajectory flown;  // the plan, or the fallback
   bool fallback = false;
@@ -99,7 +99,7 @@ struct PlannedStep {
   // borrowed or tried to), and their iteration logs in order.
   int scp_iterations = 0, ipopt_iterations = 0;
   std::vector<IterationRecord> log;
-  double solve_time_s = 0.0;  // building the step's game, solving, deciding
+  double solve_time_s = 0.0;  // setting the step's game, solving, deciding
   int flown_intervals = 0;    // knots flown before the next step
 };
 
@@ -117,20 +117,33 @@ class RecedingHorizonPlanner {
   // Solves the step at knot k0, warm-started from the last step's flown plan,
   // and keeps its flown plan for the next step.
   PlannedStep plan(int k0, const Measurement& measurement);
+  // The game the last plan() solved (start time, look-ahead, initial states,
+  // the budget shares its plan was found with), as step_game gives it;
+  // valid until the next plan().
+  const Game& planned_game() const;
 
   const Game& base() const { return base_; }
   const RecedingHorizonSettings& settings() const { return settings_; }
 
  private:
+  int look_ahead(int k0) const;
+  // Sets the parameters of the step at knot k0 on `game` (a copy of the base
+  // with the step's look-ahead): start time, initial states, switched-off
+  // controls and budget shares.
+  void set_step_parameters(Game& game, int k0, const Measurement& measurement, double borrow) const;
+  // One solve of the step game from `guess`, with the carried multipliers
+  // when there are any; counts its iterations in `step`.
+  FalconResult solve(const GameTrajectory& guess, PlannedStep& step);
+
   Game base_;
   RecedingHorizonSettings settings_;
-  struct Attempt {
-    FalconResult result;
-    std::vector<InequalityBlock> blocks;  // of its inequality rows
-  };
-  // One solve of a step's game from `guess`, with the carried multipliers
-  // when there are any; counts its iterations in `step`.
-  Attempt solve(const Game& game, const GameTrajectory& guess, PlannedStep& step) const;
+  // The step game and its solver (evaluator, convex subproblem, Ipopt
+  // problem, sparsity patterns and workspaces), built for one look-ahead
+  // length and reused while it lasts: rebuilt only where the game's end
+  // shortens the look-ahead. game_ sits behind a pointer because solver_
+  // refers to it.
+  std::unique_ptr<Game> game_;
+  std::unique_ptr<FalconSolver> solver_;
 
   GameTrajectory previous_;  // the last flown plan; empty before the first step
   // The last step's augmented Lagrangian and its rows when it converged;
