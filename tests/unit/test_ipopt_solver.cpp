@@ -2,12 +2,15 @@
 // inequality-constrained QP (KKT point and multiplier signs), a warm start,
 // an infeasible QP, a rank-deficient one, each with both linear solvers
 // (MUMPS and the sparse LDL'), a larger QP on which the two take the same
-// iterates, an unknown option, and an exception inside a callback.
+// iterates, an unknown option, an exception inside a callback, and the time
+// limit on wall time.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <thread>
 
 #include "wolf/nlp/ipopt_solver.hpp"
 
@@ -347,6 +350,30 @@ TEST(IpoptSolver, ExceptionInACallbackBecomesAStatus) {
   const NlpResult r = solver.solve(qp);
   EXPECT_EQ(r.status, NlpStatus::kEvaluationError);
   EXPECT_EQ(r.message, "model exploded");
+}
+
+// SmallQp whose objective takes 20 ms of wall time and no CPU time.
+class SleepingQp final : public SmallQp {
+ public:
+  SleepingQp() : SmallQp(Eigen::Vector2d(2.0, 0.0), 0.5) {}
+  double objective(const Vec& x) override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return SmallQp::objective(x);
+  }
+};
+
+// Ipopt reads its clock through WOLF's Ipopt::CpuTime (the monotonic clock,
+// ipopt_solver.cpp), not getrusage: a solve whose evaluations wait stops at
+// the time limit although it uses almost no CPU time. With libipopt's own
+// CpuTime it would solve.
+TEST(IpoptSolver, TheTimeLimitIsOnWallTime) {
+  SleepingQp qp;
+  IpoptOptions options;
+  options.max_wall_time_s = 0.01;
+  IpoptSolver limited(options);
+  EXPECT_EQ(limited.solve(qp).status, NlpStatus::kMaxCpuTime);
+  IpoptSolver unlimited({});
+  EXPECT_EQ(unlimited.solve(qp).status, NlpStatus::kSolved);
 }
 
 }  // namespace

@@ -5,12 +5,34 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpUtils.hpp>
+#include <chrono>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
 
 #include "ma27_ldl.hpp"
+
+// Ipopt times each of its tasks (two clock readings at every start and stop,
+// about 110 per iteration) with Ipopt::CpuTime and Ipopt::SysTime, which
+// call getrusage: a system call, which on a virtual machine costs more than
+// the rest of the reading (7.7 % of a convex subproblem's time in perf), and
+// Ipopt 3.11 has no option to stop it. These definitions take the place of
+// libipopt's (it calls them through its procedure linkage table, so the
+// executable's definition binds first): the process's monotonic clock, read
+// without a system call, as the "CPU" time, and no system time. Only
+// Ipopt's timing statistics and its max_cpu_time test read them, so that
+// limit becomes one on the solve's wall time (which bounds its CPU time);
+// the iterates do not depend on them.
+namespace Ipopt {
+Number CpuTime() {
+  return std::chrono::duration<Number>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+Number SysTime() {
+  return 0.0;
+}
+}  // namespace Ipopt
 
 namespace wolf {
 
@@ -242,7 +264,7 @@ IpoptSolver::IpoptSolver(const IpoptOptions& options) : impl_(std::make_unique<I
   require(opts.SetIntegerValue("print_level", options.print_level), "print_level");
   require(opts.SetNumericValue("tol", options.tol), "tol");
   require(opts.SetIntegerValue("max_iter", options.max_iter), "max_iter");
-  require(opts.SetNumericValue("max_cpu_time", options.max_cpu_time_s), "max_cpu_time");
+  require(opts.SetNumericValue("max_cpu_time", options.max_wall_time_s), "max_cpu_time");
   if (options.mehrotra)
     require(opts.SetStringValue("mehrotra_algorithm", "yes"), "mehrotra_algorithm");
   if (options.linear_solver == LinearSolver::kLdl) {

@@ -60,7 +60,10 @@ struct IpoptOptions {
   double tol = 1e-8;
   LinearSolver linear_solver = LinearSolver::kMumps;
   int max_iter = 500;
-  double max_cpu_time_s = 1e6;
+  // Ipopt's max_cpu_time, on the solve's wall time (see ipopt_solver.cpp:
+  // WOLF's Ipopt::CpuTime reads the monotonic clock); reaching it gives
+  // NlpStatus::kMaxCpuTime.
+  double max_wall_time_s = 1e6;
   bool mehrotra = false;  // Mehrotra predictor-corrector (for convex problems)
   bool linear_constraints_constant = false;
   int print_level = 0;
