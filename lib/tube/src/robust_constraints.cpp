@@ -10,9 +10,10 @@ namespace {
 
 // The smoothed magnitudes S_j = sqrt(g_j^2 + (kappa h_j gamma_j)^2) >= |g_j|
 // of a row's gradient.
-Eigen::RowVectorXd smoothed_magnitude(const Eigen::RowVectorXd& g, const Eigen::VectorXd& h,
-                                      const Eigen::VectorXd& gamma, double kappa) {
-  return (g.array().square() + (kappa * h).cwiseProduct(gamma).transpose().array().square()).sqrt();
+void smoothed_magnitude(const Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>& g,
+                        const Eigen::VectorXd& h, const Eigen::VectorXd& gamma, double kappa,
+                        Eigen::RowVectorXd& S) {
+  S = (g.array().square() + (kappa * h).cwiseProduct(gamma).transpose().array().square()).sqrt();
 }
 
 }  // namespace
@@ -35,7 +36,7 @@ TightenedConstraint::TightenedConstraint(std::shared_ptr<const ConstraintFunctio
 
 void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
                                     std::vector<Eigen::MatrixXd>* dgamma) const {
-  gamma = Eigen::VectorXd::Zero(w.size());
+  gamma.setZero(w.size());
   if (dgamma) dgamma->resize(tubes_.size());
   for (std::size_t t = 0; t < tubes_.size(); ++t) {
     const PlayerTube& p = tubes_[t];
@@ -43,7 +44,8 @@ void TightenedConstraint::deviation(const VecRef& w, Eigen::VectorXd& gamma,
     const int n = b.state_dim(), m = b.control_dim(), nz = b.tube_dim();
     const auto z = w.segment(p.tube_offset, nz);
     const auto u_star = w.segment(p.u_offset, m);
-    Eigen::VectorXd g(n + m);
+    Eigen::VectorXd& g = ws_.deviation;
+    g.resize(n + m);
     b.deviation(z, u_star, g);
     gamma.segment(p.x_offset, n) = g.head(n);
     gamma.segment(p.u_offset, m) = g.tail(m);
@@ -83,46 +85,48 @@ void TightenedConstraint::value_and_jacobian(double t, const VecRef& w, VecOut c
 void TightenedConstraint::evaluate(double t, const VecRef& w, VecOut* c, MatOut* J) const {
   const int d = dim();
   const Eigen::Index nw = w.size();
-  Eigen::MatrixXd J_inner(d, nw);
-  Eigen::VectorXd gamma;
-  std::vector<Eigen::MatrixXd> dgamma;
+  Eigen::MatrixXd& J_inner = ws_.J_inner;
+  Eigen::VectorXd& gamma = ws_.gamma;
+  Eigen::RowVectorXd& S = ws_.S;
+  J_inner.resize(d, nw);
   inner_->jacobian(t, w, J_inner);
-  deviation(w, gamma, J ? &dgamma : nullptr);
+  deviation(w, gamma, J ? &ws_.dgamma : nullptr);
   if (c) {
     inner_->value(t, w, *c);
-    for (int r = 0; r < d; ++r)
-      (*c)(r) +=
-          smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_).dot(gamma) +
-          0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
+    for (int r = 0; r < d; ++r) {
+      smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_, S);
+      (*c)(r) += S.dot(gamma) + 0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
+    }
   }
   if (!J) return;
-  Eigen::MatrixXd J_plus(d, nw), J_minus(d, nw);
-  const Eigen::RowVectorXd h_gamma_sq =
-      (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
-  const Eigen::RowVectorXd h_gamma = hessian_diagonal_.cwiseProduct(gamma).transpose();
+  Eigen::MatrixXd &J_plus = ws_.J_plus, &J_minus = ws_.J_minus;
+  J_plus.resize(d, nw);
+  J_minus.resize(d, nw);
+  ws_.h_gamma_sq = (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
+  ws_.h_gamma = hessian_diagonal_.cwiseProduct(gamma).transpose();
   for (int r = 0; r < d; ++r) {
     // d S_j / d g_j = g_j / S_j and d (S_j gamma_j) / d gamma_j = S_j + (h_j
     // gamma_j)^2 / S_j; both vanish with S_j.
-    const Eigen::RowVectorXd S =
-        smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_);
-    const Eigen::RowVectorXd inv_S = (S.array() > 0.0).select(S.cwiseInverse(), 0.0);
-    const Eigen::VectorXd direction =
-        J_inner.row(r).cwiseProduct(inv_S).transpose().cwiseProduct(gamma);
+    smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_, S);
+    ws_.inv_S = (S.array() > 0.0).select(S.cwiseInverse(), 0.0);
+    ws_.direction = J_inner.row(r).cwiseProduct(ws_.inv_S).transpose().cwiseProduct(gamma);
     auto row = J->row(r);
     row = J_inner.row(r);
-    const double size = direction.lpNorm<Eigen::Infinity>();
+    const double size = ws_.direction.lpNorm<Eigen::Infinity>();
     if (size > 0.0) {
       // Central difference of grad c_r along the direction; the step moves w
       // by ~1e-6 of its scale.
       const double h = 1e-6 * std::max(1.0, w.lpNorm<Eigen::Infinity>()) / size;
-      inner_->jacobian(t, w + h * direction, J_plus);
-      inner_->jacobian(t, w - h * direction, J_minus);
+      ws_.shifted = w + h * ws_.direction;
+      inner_->jacobian(t, ws_.shifted, J_plus);
+      ws_.shifted = w - h * ws_.direction;
+      inner_->jacobian(t, ws_.shifted, J_minus);
       row += (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
     }
-    Eigen::RowVectorXd through = S + h_gamma_sq.cwiseProduct(inv_S) + h_gamma;
-    Eigen::RowVectorXd added = Eigen::RowVectorXd::Zero(nw);
-    add_through_deviation(through, dgamma, added);
-    row += added;
+    ws_.through = S + ws_.h_gamma_sq.cwiseProduct(ws_.inv_S) + ws_.h_gamma;
+    ws_.added.setZero(nw);
+    add_through_deviation(ws_.through, ws_.dgamma, ws_.added);
+    row += ws_.added;
   }
 }
 
@@ -138,12 +142,13 @@ AncillaryAuthority::AncillaryAuthority(PlayerTube tube, std::vector<NormBound> c
 
 void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
   const TubeBounds& tb = *tube_.bounds;
-  Eigen::VectorXd du(tb.control_dim());
+  Eigen::VectorXd &du = ws_.du, &u = ws_.u;
+  du.resize(tb.control_dim());
   tb.correction(w.segment(tube_.tube_offset, tb.tube_dim()), du);
   for (std::size_t r = 0; r < bounds_.size(); ++r) {
     const NormBound& b = bounds_[r];
     const double eps = 1e-3 * b.max;
-    const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
+    u = w.segment(tube_.u_offset + b.offset, b.size);
     c(static_cast<Eigen::Index>(r)) =
         (1.0 + fraction_) * (smooth_magnitude(u, eps) + du.segment(b.offset, b.size).norm()) -
         b.max;
@@ -153,9 +158,11 @@ void AncillaryAuthority::value(double, const VecRef& w, VecOut c) const {
 void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
   const TubeBounds& tb = *tube_.bounds;
   const int nz = tb.tube_dim();
-  const Eigen::VectorXd z = w.segment(tube_.tube_offset, nz);
-  Eigen::VectorXd du(tb.control_dim());
-  Eigen::MatrixXd ddu(tb.control_dim(), nz);
+  Eigen::VectorXd &z = ws_.z, &du = ws_.du, &u = ws_.u, &du_b = ws_.du_b;
+  Eigen::MatrixXd& ddu = ws_.ddu;
+  z = w.segment(tube_.tube_offset, nz);
+  du.resize(tb.control_dim());
+  ddu.resize(tb.control_dim(), nz);
   tb.correction(z, du);
   tb.correction_jacobian(z, ddu);
   J.setZero();
@@ -163,14 +170,15 @@ void AncillaryAuthority::jacobian(double, const VecRef& w, MatOut J) const {
     const NormBound& b = bounds_[r];
     const auto row = static_cast<Eigen::Index>(r);
     const double eps = 1e-3 * b.max;
-    const Eigen::VectorXd u = w.segment(tube_.u_offset + b.offset, b.size);
+    u = w.segment(tube_.u_offset + b.offset, b.size);
     J.block(row, tube_.u_offset + b.offset, 1, b.size) =
         (1.0 + fraction_) * u.transpose() / smooth_magnitude(u, eps);
-    const Eigen::VectorXd du_b = du.segment(b.offset, b.size);
+    du_b = du.segment(b.offset, b.size);
     const double norm = du_b.norm();
     if (norm == 0.0) continue;
-    const Eigen::RowVectorXd d_norm = du_b.transpose() * ddu.middleRows(b.offset, b.size) / norm;
-    J.block(row, tube_.tube_offset, 1, nz) = (1.0 + fraction_) * d_norm;
+    ws_.d_norm.noalias() = du_b.transpose() * ddu.middleRows(b.offset, b.size);
+    ws_.d_norm /= norm;
+    J.block(row, tube_.tube_offset, 1, nz) = (1.0 + fraction_) * ws_.d_norm;
   }
 }
 

@@ -34,7 +34,8 @@ void KeepOutConstraint::value(double, const VecRef& w, VecOut c) const {
 }
 
 void KeepOutConstraint::jacobian(double, const VecRef& w, MatOut J) const {
-  const Eigen::VectorXd d = w.segment(index_a_, dim_) - w.segment(index_b_, dim_);
+  Eigen::VectorXd& d = d_;
+  d = w.segment(index_a_, dim_) - w.segment(index_b_, dim_);
   const double r = std::max(d.stableNorm(), 1e-12);
   J.setZero();
   J.block(0, index_a_, 1, dim_) = -d.transpose() / r;

@@ -8,15 +8,24 @@
 
 namespace wolf {
 
-// Columns `columns` of dg/dw at w (g: R^n -> R^r) by central differences
-// with steps 1e-6 max(1, |w_j|): r x columns.size(). `g(x, out)` writes g(x)
-// into `out`, an Eigen::VectorXd that keeps its storage from one call to the
-// next (g sizes it on the first), so no column allocates.
-template <class G>
-Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
-                                           const std::vector<int>& columns) {
+// The vectors and the matrix of central_difference_columns, kept by a caller
+// that differences at every knot of every iteration: they keep their storage
+// from one call to the next, so that only the first call allocates.
+struct CentralDifferenceWorkspace {
+  Eigen::VectorXd x, plus, minus;
   Eigen::MatrixXd D;
-  Eigen::VectorXd x = w, plus, minus;
+};
+
+// Columns `columns` of dg/dw at w (g: R^n -> R^r) by central differences
+// with steps 1e-6 max(1, |w_j|): r x columns.size(), in ws.D. `g(x, out)`
+// writes g(x) into `out`, an Eigen::VectorXd that keeps its storage from one
+// call to the next (g sizes it on the first), so no column allocates.
+template <class G>
+const Eigen::MatrixXd& central_difference_columns(const G& g, const Eigen::VectorXd& w,
+                                                  const std::vector<int>& columns,
+                                                  CentralDifferenceWorkspace& ws) {
+  Eigen::VectorXd &x = ws.x, &plus = ws.plus, &minus = ws.minus;
+  x = w;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     const int j = columns[c];
     const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
@@ -25,10 +34,19 @@ Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
     x(j) = w(j) - h;
     g(x, minus);
     x(j) = w(j);
-    if (D.size() == 0) D.resize(plus.size(), static_cast<Eigen::Index>(columns.size()));
-    D.col(static_cast<Eigen::Index>(c)) = (plus - minus) / (2.0 * h);
+    if (c == 0) ws.D.resize(plus.size(), static_cast<Eigen::Index>(columns.size()));
+    ws.D.col(static_cast<Eigen::Index>(c)) = (plus - minus) / (2.0 * h);
   }
-  return D;
+  if (columns.empty()) ws.D.resize(0, 0);
+  return ws.D;
+}
+
+// The same with a workspace of its own.
+template <class G>
+Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
+                                           const std::vector<int>& columns) {
+  CentralDifferenceWorkspace ws;
+  return central_difference_columns(g, w, columns, ws);
 }
 
 // Every column of dg/dw, as above.

@@ -36,21 +36,18 @@ using AdScalar = Eigen::AutoDiffScalar<AdDerivatives>;
 using AdVector = Eigen::Matrix<AdScalar, Eigen::Dynamic, 1>;
 
 // w with derivatives seeded on `seeds` (derivative j for w(seeds[j])), a
-// subset of `inputs`; the other inputs carry zero derivative vectors of the
-// same size, not empty ones: Eigen's AutoDiffScalar cannot add an empty
-// derivative expression to a sized one (e.g. (x * 2) + y: an assertion in
-// debug builds, wrong derivatives in optimised ones).
-inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs,
-                        const std::vector<int>& seeds) {
+// subset of `inputs`, written into `a`; the other inputs carry zero
+// derivative vectors of the same size, not empty ones: Eigen's
+// AutoDiffScalar cannot add an empty derivative expression to a sized one
+// (e.g. (x * 2) + y: an assertion in debug builds, wrong derivatives in
+// optimised ones).
+inline void seed_ad(const VecRef& w, const std::vector<int>& inputs, const std::vector<int>& seeds,
+                    AdVector& a) {
   const auto k = static_cast<Eigen::Index>(seeds.size());
-  AdVector a(w.size());
+  a.resize(w.size());
   for (Eigen::Index i = 0; i < w.size(); ++i) a(i) = AdScalar(w(i));
   for (int i : inputs) a(i) = AdScalar(w(i), AdDerivatives::Zero(k));
   for (Eigen::Index j = 0; j < k; ++j) a(seeds[j]) = AdScalar(w(seeds[j]), k, j);
-  return a;
-}
-inline AdVector make_ad(const VecRef& w, const std::vector<int>& inputs) {
-  return make_ad(w, inputs, inputs);
 }
 
 // The inputs of F, checked against kMaxAdDim.
@@ -62,12 +59,21 @@ std::vector<int> checked_inputs(const F& f) {
   return inputs;
 }
 
-// Derivatives of a value over its inputs (empty when it does not depend on
-// them), as a dense vector over the inputs.
-inline Eigen::VectorXd input_derivatives(const AdScalar& v, std::size_t inputs) {
-  if (v.derivatives().size() == 0) return Eigen::VectorXd::Zero(static_cast<Eigen::Index>(inputs));
-  return v.derivatives();
+// Derivatives of a value over its `inputs` first inputs (none stored when it
+// does not depend on them: zero).
+inline double input_derivative(const AdScalar& v, Eigen::Index j) {
+  return v.derivatives().size() == 0 ? 0.0 : v.derivatives()(j);
 }
+
+// The terms' vectors, sized at their first evaluation and kept: the terms are
+// evaluated at every knot of every SCP iteration and allocate nothing after
+// that. A game (and so a term) is evaluated by one thread at a time.
+struct AutoDiffWorkspace {
+  Eigen::VectorXd w, value, gradient;
+  AdVector ad_w, ad_value;
+  std::vector<int> column_of, columns;
+  CentralDifferenceWorkspace differences;
+};
 
 // Stage cost weight * F(t, w); no terminal part.
 template <class F>
@@ -77,13 +83,14 @@ class AutoDiffStageCost final : public CostTerm {
       : f_(std::move(f)), weight_(weight), inputs_(checked_inputs(f_)) {}
 
   double stage_value(double t, const VecRef& w) const override {
-    return weight_ * f_(t, Eigen::VectorXd(w));
+    ws_.w = w;
+    return weight_ * f_(t, ws_.w);
   }
   void stage_gradient(double t, const VecRef& w, VecOut g) const override {
-    const Eigen::VectorXd d = seeded_gradient(t, w, inputs_);
+    seeded_gradient(t, w, inputs_, ws_.gradient);
     g.setZero();
     for (std::size_t j = 0; j < inputs_.size(); ++j)
-      g(inputs_[j]) = d(static_cast<Eigen::Index>(j));
+      g(inputs_[j]) = ws_.gradient(static_cast<Eigen::Index>(j));
   }
   // Central differences of the exact gradient in the requested inputs (the
   // block's columns); zero where an index is not an input. The gradient is
@@ -94,7 +101,9 @@ class AutoDiffStageCost final : public CostTerm {
                      MatOut H) const override {
     // Each requested index's position among the differenced columns (-1:
     // not an input).
-    std::vector<int> column_of(indices.size(), -1), columns;
+    std::vector<int>&column_of = ws_.column_of, &columns = ws_.columns;
+    column_of.assign(indices.size(), -1);
+    columns.clear();
     for (std::size_t a = 0; a < indices.size(); ++a) {
       if (std::find(inputs_.begin(), inputs_.end(), indices[a]) == inputs_.end()) continue;
       column_of[a] = static_cast<int>(columns.size());
@@ -102,9 +111,10 @@ class AutoDiffStageCost final : public CostTerm {
     }
     H.setZero();
     if (columns.empty()) return;
-    const Eigen::MatrixXd D = central_difference_columns(
-        [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) { g = seeded_gradient(t, x, columns); },
-        Eigen::VectorXd(w), columns);
+    ws_.w = w;
+    const Eigen::MatrixXd& D = central_difference_columns(
+        [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) { seeded_gradient(t, x, columns, g); },
+        ws_.w, columns, ws_.differences);
     for (std::size_t a = 0; a < indices.size(); ++a)
       for (std::size_t b = 0; b < indices.size(); ++b)
         if (column_of[a] >= 0 && column_of[b] >= 0)
@@ -118,14 +128,19 @@ class AutoDiffStageCost final : public CostTerm {
   const F& function() const { return f_; }
 
  private:
-  // weight * dF / dw(seeds), seeds a subset of the inputs.
-  Eigen::VectorXd seeded_gradient(double t, const VecRef& w, const std::vector<int>& seeds) const {
-    return weight_ * input_derivatives(f_(t, make_ad(w, inputs_, seeds)), seeds.size());
+  // weight * dF / dw(seeds) into g, seeds a subset of the inputs.
+  void seeded_gradient(double t, const VecRef& w, const std::vector<int>& seeds,
+                       Eigen::VectorXd& g) const {
+    seed_ad(w, inputs_, seeds, ws_.ad_w);
+    const AdScalar v = f_(t, ws_.ad_w);
+    g.resize(static_cast<Eigen::Index>(seeds.size()));
+    for (Eigen::Index j = 0; j < g.size(); ++j) g(j) = weight_ * input_derivative(v, j);
   }
 
   F f_;
   double weight_;
   std::vector<int> inputs_;
+  mutable AutoDiffWorkspace ws_;
 };
 
 template <class F>
@@ -134,24 +149,25 @@ class AutoDiffConstraint final : public ConstraintFunction {
   explicit AutoDiffConstraint(F f) : f_(std::move(f)), inputs_(checked_inputs(f_)) {}
   int dim() const override { return F::kDim; }
   void value(double t, const VecRef& w, VecOut c) const override {
-    Eigen::VectorXd out(F::kDim);
-    f_(t, Eigen::VectorXd(w), out);
-    c = out;
+    ws_.w = w;
+    ws_.value.resize(F::kDim);
+    f_(t, ws_.w, ws_.value);
+    c = ws_.value;
   }
   void jacobian(double t, const VecRef& w, MatOut J) const override {
-    AdVector out(F::kDim);
-    f_(t, make_ad(w, inputs_), out);
+    seed_ad(w, inputs_, inputs_, ws_.ad_w);
+    ws_.ad_value.resize(F::kDim);
+    f_(t, ws_.ad_w, ws_.ad_value);
     J.setZero();
-    for (int r = 0; r < F::kDim; ++r) {
-      const Eigen::VectorXd d = input_derivatives(out(r), inputs_.size());
+    for (int r = 0; r < F::kDim; ++r)
       for (std::size_t j = 0; j < inputs_.size(); ++j)
-        J(r, inputs_[j]) = d(static_cast<Eigen::Index>(j));
-    }
+        J(r, inputs_[j]) = input_derivative(ws_.ad_value(r), static_cast<Eigen::Index>(j));
   }
 
  private:
   F f_;
   std::vector<int> inputs_;
+  mutable AutoDiffWorkspace ws_;
 };
 
 }  // namespace wolf

@@ -55,6 +55,7 @@ class TightenedConstraint final : public ConstraintFunction {
 
   // gamma over w (zero outside the core blocks) and, when asked, each tube's
   // d[gamma_x; gamma_u] / d[z; u*] ((n + m) x (tube_dim + m), in tubes' order).
+  // Resizes its outputs only when their sizes differ.
   void deviation(const VecRef& w, Eigen::VectorXd& gamma,
                  std::vector<Eigen::MatrixXd>* dgamma) const;
 
@@ -71,6 +72,17 @@ class TightenedConstraint final : public ConstraintFunction {
   Eigen::VectorXd hessian_diagonal_;  // h over w (zero where gamma is zero)
   double smoothing_;                  // kappa
   double margin_;
+  // evaluate's vectors and matrices, sized at the first call: the row is
+  // evaluated at every RK4 stage of every knot in every SCP iteration, and
+  // allocates nothing after that. A game (and so this row) is evaluated by
+  // one thread at a time.
+  struct Workspace {
+    Eigen::MatrixXd J_inner, J_plus, J_minus;  // dim x nw
+    Eigen::VectorXd gamma, direction, shifted, deviation;
+    Eigen::RowVectorXd S, inv_S, h_gamma_sq, h_gamma, through, added;
+    std::vector<Eigen::MatrixXd> dgamma;
+  };
+  mutable Workspace ws_;
 };
 
 // Rows, one per control norm bound |u_b| <= max_b of the player:
@@ -92,6 +104,14 @@ class AncillaryAuthority final : public ConstraintFunction {
   PlayerTube tube_;
   std::vector<NormBound> bounds_;  // offsets within the player's core control
   double fraction_;                // f
+  // value's and jacobian's vectors and matrices, sized at the first call
+  // (see TightenedConstraint::Workspace).
+  struct Workspace {
+    Eigen::VectorXd z, du, u, du_b;
+    Eigen::MatrixXd ddu;
+    Eigen::RowVectorXd d_norm;
+  };
+  mutable Workspace ws_;
 };
 
 }  // namespace wolf

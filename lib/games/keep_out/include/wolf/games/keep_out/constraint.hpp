@@ -40,6 +40,7 @@ class KeepOutConstraint final : public ConstraintFunction {
   int player_a_, player_b_;
   int index_a_, index_b_, dim_;
   double radius_m_;
+  mutable Eigen::VectorXd d_;  // jacobian's a - b, sized at the first call (no allocation after)
 };
 
 }  // namespace wolf
