@@ -7,16 +7,18 @@ namespace wolf {
 void DynamicsModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, const VecRef& a,
                                      MatOut H) const {
   const int n = state_dim(), m = control_dim();
-  Eigen::MatrixXd A(n, n), B(n, m);
+  HessianWorkspace& ws = hessian_ws_;
+  ws.A.resize(n, n);
+  ws.B.resize(n, m);
   auto weighted_jacobian = [&](const Eigen::VectorXd& w, Eigen::VectorXd& g) {
-    jacobians(t, w.head(n), w.tail(m), A, B);
+    jacobians(t, w.head(n), w.tail(m), ws.A, ws.B);
     g.resize(n + m);
-    g.head(n).noalias() = A.transpose() * a;
-    g.tail(m).noalias() = B.transpose() * a;
+    g.head(n).noalias() = ws.A.transpose() * a;
+    g.tail(m).noalias() = ws.B.transpose() * a;
   };
-  Eigen::VectorXd w(n + m);
-  w << x, u;
-  H = central_difference_jacobian(weighted_jacobian, w);
+  ws.w.resize(n + m);
+  ws.w << x, u;
+  H = central_difference_jacobian(weighted_jacobian, ws.w, ws.differences);
 }
 
 void add_part_hessian(const Eigen::MatrixXd& H_part, int n, int m, int N, int x_offset,

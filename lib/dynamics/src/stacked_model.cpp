@@ -41,11 +41,13 @@ void StackedModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, 
                                     MatOut H) const {
   H.setZero();
   const int N = state_dim();
+  part_hessians_.resize(parts_.size());
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const auto& p = *parts_[i];
     const Offsets& o = offsets_[i];
     const int n = p.state_dim(), m = p.control_dim();
-    Eigen::MatrixXd Hp(n + m, n + m);
+    Eigen::MatrixXd& Hp = part_hessians_[i];
+    Hp.resize(n + m, n + m);
     p.weighted_hessian(t, x.segment(o.state, n), u.segment(o.control, m), a.segment(o.state, n),
                        Hp);
     add_part_hessian(Hp, n, m, N, o.state, o.control, H);

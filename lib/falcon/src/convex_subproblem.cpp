@@ -52,15 +52,18 @@ Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
 // gradient a / S in a and Hessian (s^2 / S) (I - a a' / S^2) in u, S =
 // sqrt(|a|^2 + eps^2). A row holds the remainder phi(a) - phi(abar) -
 // grad phi(abar)' (a - abar) over the linearisation at the reference abar.
-Eigen::VectorXd exact_gradient(const Eigen::VectorXd& a, double eps) {
-  return a / smooth_magnitude(a, eps);
+void exact_gradient(const Eigen::VectorXd& a, double eps, Eigen::VectorXd& gradient) {
+  gradient = a / smooth_magnitude(a, eps);
 }
 
-Eigen::MatrixXd exact_hessian(const Eigen::VectorXd& a, double s, double eps) {
+// Into H, with `unit` a's direction a / S (both kept by the caller).
+void exact_hessian(const Eigen::VectorXd& a, double s, double eps, Eigen::VectorXd& unit,
+                   Eigen::MatrixXd& H) {
   const double S = smooth_magnitude(a, eps);
-  Eigen::MatrixXd H = -(a / S) * (a / S).transpose();
+  unit = a / S;
+  H.noalias() = -unit * unit.transpose();
   H.diagonal().array() += 1.0;
-  return (s * s / S) * H;
+  H *= s * s / S;
 }
 
 }  // namespace
@@ -161,8 +164,9 @@ void ConvexSubproblem::build_exact_terms() {
   }
 }
 
-Eigen::VectorXd ConvexSubproblem::scaled_controls(const Vec& z, const ExactTerm& t) const {
-  return t.scale * z.segment(u_var(t.player, t.knot) + t.offset, t.size);
+const Eigen::VectorXd& ConvexSubproblem::scaled_controls(const Vec& z, const ExactTerm& t) const {
+  scratch_.a = t.scale * z.segment(u_var(t.player, t.knot) + t.offset, t.size);
+  return scratch_.a;
 }
 
 bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
@@ -175,7 +179,7 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     ExactReference& r = exact_reference_[e];
     r.a = t.scale * reference.U[t.player].col(t.knot).segment(t.offset, t.size);
     r.value = smooth_norm(r.a, t.eps);
-    r.gradient = exact_gradient(r.a, t.eps);
+    exact_gradient(r.a, t.eps, r.gradient);
   }
   for (int i = 0; i < layout_.players(); ++i) {
     cost_sum_ += evaluator_.player_cost(i, reference);
@@ -210,7 +214,7 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     evaluator_.block_jacobian(blocks[b], reference, c, Jc_[b]);
     // A private row is linearised in its owner's variables only: the other
     // players' columns are dropped (their variables stay at the reference).
-    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
+    const std::vector<int>& knots = evaluator_.block_knots(blocks[b]);
     for (std::size_t q = 0; q < knots.size(); ++q) {
       const auto off = static_cast<Eigen::Index>(q) * layout_.nw();
       for (int p = 0; p < layout_.players(); ++p) {
@@ -279,8 +283,8 @@ void ConvexSubproblem::add_row_curvature() {
           const int j = e.row - b.first_row;
           if (j < 0 || j >= b.dim) continue;
           const auto u = static_cast<Eigen::Index>(layout_.n(i) + e.offset);
-          own_block.block(u, u, e.size, e.size) -=
-              nu(j) * e.weight * exact_hessian(exact_reference_[t].a, e.scale, e.eps);
+          exact_hessian(exact_reference_[t].a, e.scale, e.eps, scratch_.unit, scratch_.exact);
+          own_block.block(u, u, e.size, e.size) -= nu(j) * e.weight * scratch_.exact;
         }
         if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
       }
@@ -317,9 +321,9 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
     }
   }
   const auto& blocks = evaluator_.blocks();
-  Eigen::VectorXd du;  // a row's derivatives in one player's controls at one knot
+  Eigen::VectorXd& du = scratch_.du;  // a row's derivatives in one player's controls at one knot
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
+    const std::vector<int>& knots = evaluator_.block_knots(blocks[b]);
     for (int j = 0; j < blocks[b].dim; ++j) {
       const int row = ineq_row_offset_ + blocks[b].first_row + j;
       // The row's exact terms, in the order of the knots and players below.
@@ -339,9 +343,9 @@ void ConvexSubproblem::walk_jacobian(const Vec* x, Emit&& emit) const {
                    exact_terms_[exact[next]].player == p;
                  ++next) {
               const ExactTerm& t = exact_terms_[exact[next]];
-              du.segment(t.offset, t.size) += t.weight * t.scale *
-                                              (exact_gradient(scaled_controls(*x, t), t.eps) -
-                                               exact_reference_[exact[next]].gradient);
+              exact_gradient(scaled_controls(*x, t), t.eps, scratch_.unit);
+              du.segment(t.offset, t.size) +=
+                  t.weight * t.scale * (scratch_.unit - exact_reference_[exact[next]].gradient);
             }
           }
           for (int c = 0; c < layout_.m(p); ++c) emit(row, u_var(p, k) + c, values ? du(c) : 0.0);
@@ -364,10 +368,13 @@ void ConvexSubproblem::walk_hessian(const Vec* z, double obj_factor, const Vec* 
                                     Emit&& emit) const {
   const bool values = lambda != nullptr;
   const double w = penalty_ ? penalty_->weight : 0.0;
-  Eigen::MatrixXd M;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
       const int size = block_size(i, k), first = x_var(i, k);
+      // A view of the largest block's buffer: the blocks' sizes alternate.
+      Eigen::MatrixXd& buffer = scratch_.M;
+      if (buffer.rows() < size) buffer.resize(block_size(i, 0), block_size(i, 0));
+      auto M = buffer.topLeftCorner(size, size);
       if (values) {
         M = obj_factor * H_[i][k];
         for (int r : convex_rows_at_[i][k]) {
@@ -378,8 +385,9 @@ void ConvexSubproblem::walk_hessian(const Vec* z, double obj_factor, const Vec* 
         for (int t : exact_terms_at_[i][k]) {
           const ExactTerm& e = exact_terms_[t];
           const auto u = static_cast<Eigen::Index>(layout_.n(i) + e.offset);
-          M.block(u, u, e.size, e.size) += (*lambda)(ineq_row_offset_ + e.row) * e.weight *
-                                           exact_hessian(scaled_controls(*z, e), e.scale, e.eps);
+          exact_hessian(scaled_controls(*z, e), e.scale, e.eps, scratch_.unit, scratch_.exact);
+          M.block(u, u, e.size, e.size) +=
+              (*lambda)(ineq_row_offset_ + e.row) * e.weight * scratch_.exact;
         }
       }
       for (int a = 0; a < size; ++a)
@@ -500,8 +508,16 @@ double ConvexSubproblem::objective(const Vec& z) {
   return model_increment(z);
 }
 
-Eigen::VectorXd ConvexSubproblem::step(const Vec& z, int i, int k) const {
-  Eigen::VectorXd d(block_size(i, k));
+Eigen::VectorXd& ConvexSubproblem::block_buffer(std::vector<Eigen::VectorXd>& buffers, int i,
+                                                int k) const {
+  buffers.resize(static_cast<std::size_t>(2 * layout_.players()));
+  Eigen::VectorXd& v = buffers[static_cast<std::size_t>(2 * i + (k == K_ ? 1 : 0))];
+  v.resize(block_size(i, k));
+  return v;
+}
+
+const Eigen::VectorXd& ConvexSubproblem::step(const Vec& z, int i, int k) const {
+  Eigen::VectorXd& d = block_buffer(scratch_.d, i, k);
   d.head(layout_.n(i)) = z.segment(x_var(i, k), layout_.n(i)) - reference_.X[i].col(k);
   if (k < K_) d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
   return d;
@@ -512,8 +528,10 @@ double ConvexSubproblem::model_increment(const Vec& z) const {
   double f = 0.0;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      const Eigen::VectorXd d = step(z, i, k);
-      f += grad_[i][k].dot(d) + 0.5 * d.dot(H_[i][k] * d);
+      const Eigen::VectorXd& d = step(z, i, k);
+      Eigen::VectorXd& Hd = block_buffer(scratch_.Hd, i, k);
+      Hd.noalias() = H_[i][k] * d;
+      f += grad_[i][k].dot(d) + 0.5 * d.dot(Hd);
       if (k < K_) {
         const auto xi = z.segment(xi_var(i, k), layout_.n(i));
         f += penalty_->lambda[i].col(k).dot(xi) + 0.5 * w * xi.squaredNorm();
@@ -529,7 +547,10 @@ void ConvexSubproblem::gradient(const Vec& z, VecOut grad) {
   const double w = penalty_->weight;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      grad.segment(x_var(i, k), block_size(i, k)) = grad_[i][k] + H_[i][k] * step(z, i, k);
+      const Eigen::VectorXd& d = step(z, i, k);
+      Eigen::VectorXd& Hd = block_buffer(scratch_.Hd, i, k);
+      Hd.noalias() = H_[i][k] * d;
+      grad.segment(x_var(i, k), block_size(i, k)) = grad_[i][k] + Hd;
       if (k < K_)
         grad.segment(xi_var(i, k), layout_.n(i)) =
             penalty_->lambda[i].col(k) + w * z.segment(xi_var(i, k), layout_.n(i));
@@ -545,14 +566,16 @@ void ConvexSubproblem::constraints(const Vec& z, VecOut g) {
 void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
   for (int i = 0; i < layout_.players(); ++i) {
     const int n = layout_.n(i), m = layout_.m(i);
-    for (int k = 0; k < K_; ++k)
+    for (int k = 0; k < K_; ++k) {
+      scratch_.Ax.noalias() = A_[i][k] * z.segment(x_var(i, k), n);
+      scratch_.Bu.noalias() = B_[i][k] * z.segment(u_var(i, k), m);
       g.segment(dyn_row_offset_[i] + k * n, n) =
-          z.segment(x_var(i, k + 1), n) - A_[i][k] * z.segment(x_var(i, k), n) -
-          B_[i][k] * z.segment(u_var(i, k), m) - z.segment(xi_var(i, k), n);
+          z.segment(x_var(i, k + 1), n) - scratch_.Ax - scratch_.Bu - z.segment(xi_var(i, k), n);
+    }
   }
   const auto& blocks = evaluator_.blocks();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const std::vector<int> knots = evaluator_.block_knots(blocks[b]);
+    const std::vector<int>& knots = evaluator_.block_knots(blocks[b]);
     for (int j = 0; j < blocks[b].dim; ++j) {
       double v = -z(zeta_var(blocks[b].first_row + j));
       for (std::size_t q = 0; q < knots.size(); ++q) {
@@ -576,7 +599,7 @@ void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
   for (std::size_t e = 0; e < exact_terms_.size(); ++e) {
     const ExactTerm& t = exact_terms_[e];
     const ExactReference& r = exact_reference_[e];
-    const Eigen::VectorXd a = scaled_controls(z, t);
+    const Eigen::VectorXd& a = scaled_controls(z, t);
     g(ineq_row_offset_ + t.row) +=
         t.weight * (smooth_norm(a, t.eps) - r.value - r.gradient.dot(a - r.a));
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <optional>
 
 #include "wolf/falcon/scvx.hpp"
@@ -57,6 +58,9 @@ GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality
     for (int j = 0; j < n; ++j) own.push_back(L.x_offset(i) + j);
     for (int j = 0; j < m; ++j) own.push_back(L.w_u_offset(i) + j);
   }
+  for (int k = 0; k <= game.intervals; ++k) single_knots_.push_back({k});
+  every_knot_.resize(static_cast<std::size_t>(game.intervals));
+  std::iota(every_knot_.begin(), every_knot_.end(), 0);
   w_.resize(L.nw());
   g_.resize(L.nw());
   row_.resize(L.nw());
@@ -81,10 +85,10 @@ double GameEvaluator::player_cost(int i, const GameTrajectory& z) {
 
 double GameEvaluator::unilateral_cost(int i, const GameTrajectory& own,
                                       const GameTrajectory& others) {
-  GameTrajectory mixed = others;
-  mixed.X[i] = own.X[i];
-  mixed.U[i] = own.U[i];
-  return player_cost(i, mixed);
+  mixed_ = others;
+  mixed_.X[i] = own.X[i];
+  mixed_.U[i] = own.U[i];
+  return player_cost(i, mixed_);
 }
 
 void GameEvaluator::player_cost_derivatives(int i, const GameTrajectory& z, int k, VecOut g,
@@ -135,11 +139,10 @@ Eigen::MatrixXd GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajec
   return 0.5 * (H + H.transpose());
 }
 
-std::vector<int> GameEvaluator::block_knots(const InequalityBlock& b) const {
-  if (b.kind != InequalityBlock::Kind::kIntegral) return {b.knot};
-  std::vector<int> knots(game_.intervals);
-  for (int k = 0; k < game_.intervals; ++k) knots[k] = k;
-  return knots;
+const std::vector<int>& GameEvaluator::block_knots(const InequalityBlock& b) const {
+  return b.kind == InequalityBlock::Kind::kIntegral
+             ? every_knot_
+             : single_knots_[static_cast<std::size_t>(b.knot)];
 }
 
 // sum over the intervals of the integral of c, minus the bound: the same
@@ -281,11 +284,7 @@ void GameEvaluator::residuals(const GameTrajectory& z, std::vector<Eigen::Matrix
   defects.resize(game_.players.size());
   for (int i = 0; i < game_.layout.players(); ++i) {
     defects[i].resize(game_.layout.n(i), game_.intervals);
-    Eigen::VectorXd g(game_.layout.n(i));
-    for (int k = 0; k < game_.intervals; ++k) {
-      defect(i, z, k, g);
-      defects[i].col(k) = g;
-    }
+    for (int k = 0; k < game_.intervals; ++k) defect(i, z, k, defects[i].col(k));
   }
   h.resize(rows_);
   for (const auto& b : blocks_) block_value(b, z, h.segment(b.first_row, b.dim));
@@ -293,17 +292,18 @@ void GameEvaluator::residuals(const GameTrajectory& z, std::vector<Eigen::Matrix
 
 void GameEvaluator::unilateral_private_rows(const GameTrajectory& candidate,
                                             const GameTrajectory& reference, Eigen::VectorXd& h) {
-  GameTrajectory mixed;
+  bool mixed = false;
   for (const auto& b : blocks_) {
     const std::optional<int>& owner = game_.constraints[b.constraint].owner;
     if (!owner) continue;
-    if (mixed.X.empty()) mixed = reference;
+    if (!mixed) mixed_ = reference;
+    mixed = true;
     const auto i = static_cast<std::size_t>(*owner);
-    mixed.X[i] = candidate.X[i];
-    mixed.U[i] = candidate.U[i];
-    block_value(b, mixed, h.segment(b.first_row, b.dim));
-    mixed.X[i] = reference.X[i];
-    mixed.U[i] = reference.U[i];
+    mixed_.X[i] = candidate.X[i];
+    mixed_.U[i] = candidate.U[i];
+    block_value(b, mixed_, h.segment(b.first_row, b.dim));
+    mixed_.X[i] = reference.X[i];
+    mixed_.U[i] = reference.U[i];
   }
 }
 

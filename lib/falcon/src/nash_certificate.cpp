@@ -171,7 +171,7 @@ void PlayerProblem::walk_jacobian(const Vec* z, Emit&& emit) {
   Eigen::VectorXd cv;
   Eigen::MatrixXd J;
   for (const auto& b : blocks_) {
-    const std::vector<int> knots = evaluator_.block_knots(b);
+    const std::vector<int>& knots = evaluator_.block_knots(b);
     if (values) {
       cv.resize(b.dim);
       J.resize(b.dim, L.nw() * static_cast<int>(knots.size()));

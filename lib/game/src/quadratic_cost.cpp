@@ -19,15 +19,18 @@ QuadraticCost::QuadraticCost(const JointLayout& layout, int player, Eigen::Matri
 }
 
 double QuadraticCost::stage_value(double, const VecRef& w) const {
-  const Eigen::VectorXd dx = w.head(nx_) - x_ref_;
+  dx_ = w.head(nx_) - x_ref_;
   const auto u = w.segment(u_offset_, m_);
-  return 0.5 * dx.dot(Q_ * dx) + 0.5 * u.dot(R_ * u);
+  Q_dx_.noalias() = Q_ * dx_;
+  R_u_.noalias() = R_ * u;
+  return 0.5 * dx_.dot(Q_dx_) + 0.5 * u.dot(R_u_);
 }
 
 void QuadraticCost::stage_gradient(double, const VecRef& w, VecOut g) const {
   g.setZero();
-  g.head(nx_) = Q_ * (w.head(nx_) - x_ref_);
-  g.segment(u_offset_, m_) = R_ * w.segment(u_offset_, m_);
+  dx_ = w.head(nx_) - x_ref_;
+  g.head(nx_).noalias() = Q_ * dx_;
+  g.segment(u_offset_, m_).noalias() = R_ * w.segment(u_offset_, m_);
 }
 
 void QuadraticCost::stage_hessian(double, const VecRef&, const std::vector<int>& indices,
@@ -45,12 +48,14 @@ void QuadraticCost::stage_hessian(double, const VecRef&, const std::vector<int>&
 }
 
 double QuadraticCost::terminal_value(const VecRef& x) const {
-  const Eigen::VectorXd dx = x - x_ref_;
-  return 0.5 * dx.dot(Qf_ * dx);
+  dx_ = x - x_ref_;
+  Q_dx_.noalias() = Qf_ * dx_;
+  return 0.5 * dx_.dot(Q_dx_);
 }
 
 void QuadraticCost::terminal_gradient(const VecRef& x, VecOut g) const {
-  g = Qf_ * (x - x_ref_);
+  dx_ = x - x_ref_;
+  g.noalias() = Qf_ * dx_;
 }
 
 void QuadraticCost::terminal_hessian(const VecRef&, MatOut H) const {

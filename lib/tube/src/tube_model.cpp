@@ -128,7 +128,8 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
   const int n = core_->state_dim(), m = core_->control_dim(), p = pairs();
   const int nz = bounds_->tube_dim(), N = state_dim();
   H.setZero();
-  Eigen::MatrixXd H_core(n + m, n + m);
+  Eigen::MatrixXd& H_core = ws_.H_core;
+  H_core.resize(n + m, n + m);
   core_->weighted_hessian(t, x.head(n), u.head(m), a.head(n), H_core);
   add_part_hessian(H_core, n, m, N, 0, 0, H);
   const auto a_phi = a.segment(n, p);
@@ -138,14 +139,15 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
   }
   // a_Phi' D(z, u*) in v = [z; u*]: z at n, u* at N in (x, u).
   {
-    Eigen::VectorXd v(nz + m);
+    Eigen::VectorXd& v = ws_.v;
+    v.resize(nz + m);
     v << x.segment(n, nz), u.head(m);
     TubeBounds::PairJacobian dD(p, nz + m);
     auto gradient = [&](const Eigen::VectorXd& w, Eigen::VectorXd& grad) {
       bounds_->disturbance_jacobian(w.head(nz), w.tail(m), dD);
       grad.noalias() = dD.transpose() * a_phi;
     };
-    add_part_hessian(central_difference_jacobian(gradient, v), nz, m, N, n, 0, H);
+    add_part_hessian(central_difference_jacobian(gradient, v, ws_.disturbance), nz, m, N, n, 0, H);
   }
   // a_Gamma Gamma'(x*, z): [x*; z] is the state's head.
   if (const int g = bounds_->attitude_bound_index(); g >= 0 && a(n + g) != 0.0) {
@@ -155,7 +157,8 @@ void TubeModel::weighted_hessian(double t, const VecRef& x, const VecRef& u, con
                                        grad.tail(nz).transpose());
       grad *= a(n + g);
     };
-    H.topLeftCorner(N, N) += central_difference_jacobian(gradient, x.head(N));
+    ws_.x = x.head(N);
+    H.topLeftCorner(N, N) += central_difference_jacobian(gradient, ws_.x, ws_.attitude);
   }
 }
 

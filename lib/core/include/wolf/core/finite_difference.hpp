@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 namespace wolf {
@@ -14,6 +15,7 @@ namespace wolf {
 struct CentralDifferenceWorkspace {
   Eigen::VectorXd x, plus, minus;
   Eigen::MatrixXd D;
+  std::vector<int> every_column;  // central_difference_jacobian's 0, 1, ..., n - 1
 };
 
 // Columns `columns` of dg/dw at w (g: R^n -> R^r) by central differences
@@ -51,10 +53,18 @@ Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
 
 // Every column of dg/dw, as above.
 template <class G>
+const Eigen::MatrixXd& central_difference_jacobian(const G& g, const Eigen::VectorXd& w,
+                                                   CentralDifferenceWorkspace& ws) {
+  if (ws.every_column.size() != static_cast<std::size_t>(w.size())) {
+    ws.every_column.resize(static_cast<std::size_t>(w.size()));
+    std::iota(ws.every_column.begin(), ws.every_column.end(), 0);
+  }
+  return central_difference_columns(g, w, ws.every_column, ws);
+}
+template <class G>
 Eigen::MatrixXd central_difference_jacobian(const G& g, const Eigen::VectorXd& w) {
-  std::vector<int> all(static_cast<std::size_t>(w.size()));
-  for (std::size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
-  return central_difference_columns(g, w, all);
+  CentralDifferenceWorkspace ws;
+  return central_difference_jacobian(g, w, ws);
 }
 
 }  // namespace wolf

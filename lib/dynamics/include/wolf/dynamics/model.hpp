@@ -3,11 +3,14 @@
 // Jacobians A = df/dx and B = df/du.
 //
 // Models are immutable after construction and allocate nothing in their hot
-// methods, so one instance can serve the planner and the truth simulation.
+// methods (buffers a hot method needs are members sized at its first call),
+// so one instance can serve the planner and the truth simulation; a model is
+// used by one thread at a time.
 // Time enters explicitly: the relative-orbit model is time-varying on an
 // elliptic chief orbit.
 #include <Eigen/Core>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/dynamics/layout.hpp"
 
 namespace wolf {
@@ -46,6 +49,15 @@ class DynamicsModel {
   virtual void event_functions(const VecRef& /*x*/, VecOut /*g*/) const {}
   // Applies the switch of event `index` to the state in place.
   virtual void apply_event(int /*index*/, VecOut /*x*/) const {}
+
+ private:
+  // The default weighted_hessian's buffers.
+  struct HessianWorkspace {
+    Eigen::MatrixXd A, B;
+    Eigen::VectorXd w;
+    CentralDifferenceWorkspace differences;
+  };
+  mutable HessianWorkspace hessian_ws_;
 };
 
 // Adds a part's Hessian H_part, in the part's own (x, u) (n states, m

@@ -38,6 +38,7 @@ class StackedModel final : public DynamicsModel {
   VectorLayout state_layout_;
   VectorLayout control_layout_;
   int event_count_ = 0;
+  mutable std::vector<Eigen::MatrixXd> part_hessians_;  // weighted_hessian's, per part
 };
 
 }  // namespace wolf

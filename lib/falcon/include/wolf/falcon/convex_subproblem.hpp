@@ -113,8 +113,8 @@ class ConvexSubproblem final : public SparseNlp {
   void constraint_values(const Vec& z, VecOut g) const;
   void trust_box(const Vec& center, const Vec& scale, const Vec& lower, const Vec& upper, VecOut lo,
                  VecOut hi) const;
-  // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K).
-  Eigen::VectorXd step(const Vec& z, int i, int k) const;
+  // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K), in scratch_.d.
+  const Eigen::VectorXd& step(const Vec& z, int i, int k) const;
   int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
   // Whether inequality block b is linearised in player p's variables (every
   // player for a shared constraint, the owner only for a private one).
@@ -140,7 +140,8 @@ class ConvexSubproblem final : public SparseNlp {
     Eigen::VectorXd a, gradient;
     double value = 0.0;
   };
-  Eigen::VectorXd scaled_controls(const Vec& z, const ExactTerm& t) const;  // s u
+  const Eigen::VectorXd& scaled_controls(const Vec& z,
+                                         const ExactTerm& t) const;  // s u, in scratch_.a
   void build_exact_terms();
 
   GameEvaluator& evaluator_;
@@ -173,6 +174,18 @@ class ConvexSubproblem final : public SparseNlp {
   double proximal_weight_ = 0.0;
   bool row_curvature_ = true;
   bool dynamics_curvature_ = false;
+  // The callbacks' vectors and matrices, sized at their first use: Ipopt
+  // calls them at every iteration of every subproblem, and they allocate
+  // nothing after that.
+  struct Scratch {
+    std::vector<Eigen::VectorXd> d, Hd;  // per player: a knot's step and H times it, K's
+    Eigen::VectorXd Ax, Bu, a, du, unit;
+    Eigen::MatrixXd M, exact;
+  };
+  mutable Scratch scratch_;
+  // Player i's buffer in `buffers` for a block at knot k, sized as the block
+  // (one for the knots before K, one for K: their sizes differ).
+  Eigen::VectorXd& block_buffer(std::vector<Eigen::VectorXd>& buffers, int i, int k) const;
 };
 
 }  // namespace wolf

@@ -56,7 +56,7 @@ class GameEvaluator {
 
   // Knots whose stage vectors block b reads; its Jacobian has nw columns per
   // knot, in this order.
-  std::vector<int> block_knots(const InequalityBlock& b) const;
+  const std::vector<int>& block_knots(const InequalityBlock& b) const;
   // Player i's own indices in the stage vector: its states, then its controls.
   const std::vector<int>& own_stage_indices(int i) const {
     return own_stage_[static_cast<std::size_t>(i)];
@@ -97,7 +97,10 @@ class GameEvaluator {
   int rows_ = 0;
   std::vector<Rk4Discretization> rk4_;
   std::vector<std::vector<int>> own_stage_;  // each player's stage indices: states, then controls
+  std::vector<std::vector<int>> single_knots_;  // block_knots of a block at knot k: {k}
+  std::vector<int> every_knot_;                 // of an integral block: 0, ..., K - 1
   // scratch
+  GameTrajectory mixed_;  // one player's trajectory with the others' (unilateral readings)
   Eigen::VectorXd w_, g_, c_;
   Eigen::RowVectorXd row_;  // a constraint row through a stage's sensitivity
   Eigen::MatrixXd H_, Jc_;

@@ -25,6 +25,9 @@ class QuadraticCost final : public CostTerm {
   int nx_, u_offset_, m_;
   Eigen::MatrixXd Q_, R_, Qf_;
   Eigen::VectorXd x_ref_;
+  // x - x_ref and the products with it, sized at the first evaluation (no
+  // allocation after it; a game is evaluated by one thread at a time).
+  mutable Eigen::VectorXd dx_, Q_dx_, R_u_;
 };
 
 }  // namespace wolf

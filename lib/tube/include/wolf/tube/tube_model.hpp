@@ -213,6 +213,14 @@ class TubeModel final : public DynamicsModel {
   std::shared_ptr<const TubeBounds> bounds_;
   TubeParameters params_;
   VectorLayout state_layout_, control_layout_;
+  // weighted_hessian's buffers: the core's Hessian, [z; u*] and the state's
+  // head, and the differences of the disturbance and attitude bounds.
+  struct HessianWorkspace {
+    Eigen::MatrixXd H_core;
+    Eigen::VectorXd v, x;
+    CentralDifferenceWorkspace disturbance, attitude;
+  };
+  mutable HessianWorkspace ws_;
 };
 
 }  // namespace wolf
