@@ -13,6 +13,10 @@ wolf_integration_test(test_falcon_run)
 wolf_integration_test(test_space_game_runs SLOW
                       JammingGame.DetectionBoundIsActiveInTheFalconSolution)
 wolf_integration_test(test_receding_horizon)
+# It replaces malloc, as the sanitizers do.
+if(NOT WOLF_SANITIZE)
+  wolf_integration_test(test_allocation_free)
+endif()
 wolf_integration_test(test_hostile_inputs SLOW
                       ShippedInputs/HostileInputs.AreAcceptedOrRefusedWithLocatedErrors/*)
 wolf_integration_test(test_wolf_run SLOW

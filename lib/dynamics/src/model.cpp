@@ -21,8 +21,8 @@ void DynamicsModel::weighted_hessian(double t, const VecRef& x, const VecRef& u,
   H = central_difference_jacobian(weighted_jacobian, ws.w, ws.differences);
 }
 
-void add_part_hessian(const Eigen::MatrixXd& H_part, int n, int m, int N, int x_offset,
-                      int u_offset, MatOut H) {
+void add_part_hessian(const Eigen::Ref<const Eigen::MatrixXd>& H_part, int n, int m, int N,
+                      int x_offset, int u_offset, MatOut H) {
   H.block(x_offset, x_offset, n, n) += H_part.topLeftCorner(n, n);
   H.block(x_offset, N + u_offset, n, m) += H_part.topRightCorner(n, m);
   H.block(N + u_offset, x_offset, m, n) += H_part.bottomLeftCorner(m, n);

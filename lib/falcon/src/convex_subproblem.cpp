@@ -16,36 +16,83 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Adds max(-lambda_min, 0) I so the block is positive semidefinite.
-void make_psd(Eigen::MatrixXd& H) {
+// A rows x cols (or size) view of `buffer`, grown when too small: scratch
+// whose shape changes from call to call (players and rows of different
+// sizes), allocating nothing once it has held the largest.
+Eigen::Map<Eigen::MatrixXd> view(Eigen::VectorXd& buffer, Eigen::Index rows, Eigen::Index cols) {
+  if (buffer.size() < rows * cols) buffer.resize(rows * cols);
+  return {buffer.data(), rows, cols};
+}
+Eigen::Map<Eigen::VectorXd> view(Eigen::VectorXd& buffer, Eigen::Index size) {
+  if (buffer.size() < size) buffer.resize(size);
+  return {buffer.data(), size};
+}
+
+}  // namespace
+
+// Adds max(-lambda_min, 0) I so the block is positive semidefinite. Eigen's
+// symmetric eigensolver allocates its workspaces unless its matrix type has a
+// fixed maximum size: blocks of up to Scratch::kSmallBlock rows (every
+// player's own block of the shipped games) are decomposed with such a solver
+// kept between calls, larger ones with a dynamic one (so in add_psd_part).
+void ConvexSubproblem::make_psd(Eigen::MatrixXd& H) const {
   H = 0.5 * (H + H.transpose());
-  const double lambda_min =
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  double lambda_min = 0.0;
+  if (H.rows() <= Scratch::kSmallBlock) {
+    scratch_.small = H;
+    lambda_min = scratch_.eigen.compute(scratch_.small, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  } else {
+    lambda_min =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(H, Eigen::EigenvaluesOnly).eigenvalues()(0);
+  }
   if (lambda_min < 0.0) H.diagonal().array() -= lambda_min;
 }
 
-// The positive semidefinite part of a symmetric matrix (negative eigenvalues
-// clipped to zero).
-Eigen::MatrixXd psd_part(const Eigen::MatrixXd& H) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
-  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
-         eig.eigenvectors().transpose();
+// Adds to `sum` the positive semidefinite part of the symmetric part of H
+// (negative eigenvalues clipped to zero): V max(Lambda, 0) V'. The product is
+// taken on dynamic matrices (views of buffers that only grow) for small
+// blocks too, as Eigen's kernels for fixed-maximum matrices round it
+// differently.
+void ConvexSubproblem::add_psd_part(const Eigen::Ref<const Eigen::MatrixXd>& H, MatOut sum) const {
+  const Eigen::Index n = H.rows();
+  if (n > Scratch::kSmallBlock) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(0.5 * (H + H.transpose()));
+    const Eigen::MatrixXd part = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() *
+                                 eig.eigenvectors().transpose();
+    sum += part;
+    return;
+  }
+  scratch_.small = 0.5 * (H + H.transpose());
+  scratch_.eigen.compute(scratch_.small);
+  auto V = view(scratch_.eigenvectors, n, n), VD = view(scratch_.scaled, n, n),
+       part = view(scratch_.part, n, n);
+  V = scratch_.eigen.eigenvectors();
+  VD = V * scratch_.eigen.eigenvalues().cwiseMax(0.0).asDiagonal();
+  part.noalias() = VD * V.transpose();
+  sum += part;
 }
 
+namespace {
+
 // Hessian of nu' c(t, w) in the stage variables `columns` (a principal
-// block: columns x columns) by central differences of the exact Jacobian.
-Eigen::MatrixXd weighted_row_hessian(const ConstraintFunction& f, double t,
-                                     const Eigen::VectorXd& w, const Eigen::VectorXd& nu,
-                                     const std::vector<int>& columns) {
-  Eigen::MatrixXd J(f.dim(), w.size());
-  const Eigen::MatrixXd D = central_difference_columns(
+// block: columns x columns) by central differences of the exact Jacobian,
+// into H (the row's Jacobian J and the differences' workspace kept by the
+// caller).
+void weighted_row_hessian(const ConstraintFunction& f, double t, const Eigen::VectorXd& w,
+                          const VecRef& nu, const std::vector<int>& columns, MatOut J,
+                          CentralDifferenceWorkspace& differences, Eigen::VectorXd& principal,
+                          MatOut H) {
+  const auto D = central_difference_columns(
       [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
         f.jacobian(t, x, J);
         g.noalias() = J.transpose() * nu;
       },
-      w, columns);
-  const Eigen::MatrixXd H = D(columns, Eigen::all);
-  return 0.5 * (H + H.transpose());
+      w, columns, differences);
+  const auto size = static_cast<Eigen::Index>(columns.size());
+  auto P = view(principal, size, size);  // D's rows `columns` (an IndexedView would copy them)
+  for (Eigen::Index c = 0; c < size; ++c)
+    for (Eigen::Index r = 0; r < size; ++r) P(r, c) = D(columns[static_cast<std::size_t>(r)], c);
+  H = 0.5 * (P + P.transpose());
 }
 
 // The exact terms' phi(a) = sqrt(|a|^2 + eps^2) - eps at a = s u, its
@@ -183,13 +230,14 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
   }
   for (int i = 0; i < layout_.players(); ++i) {
     cost_sum_ += evaluator_.player_cost(i, reference);
-    Eigen::VectorXd g(layout_.n(i));
     for (int k = 0; k < K_; ++k) {
+      const auto g = defects_[i].col(k);
       evaluator_.defect_with_jacobians(i, reference, k, g, A_[i][k], B_[i][k]);
-      defects_[i].col(k) = g;
       // F(xbar, ubar) = xbar_{k+1} - g
-      rhs_[i][k] = reference.X[i].col(k + 1) - g - A_[i][k] * reference.X[i].col(k) -
-                   B_[i][k] * reference.U[i].col(k);
+      auto Ax = view(scratch_.Ax, layout_.n(i)), Bu = view(scratch_.Bu, layout_.n(i));
+      Ax.noalias() = A_[i][k] * reference.X[i].col(k);
+      Bu.noalias() = B_[i][k] * reference.U[i].col(k);
+      rhs_[i][k] = reference.X[i].col(k + 1) - g - Ax - Bu;
       finite = finite && A_[i][k].allFinite() && B_[i][k].allFinite() && rhs_[i][k].allFinite();
     }
     for (int k = 0; k <= K_; ++k) {
@@ -208,7 +256,8 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     }
   }
   const auto& blocks = evaluator_.blocks();
-  Eigen::VectorXd wbar(layout_.nw());
+  Eigen::VectorXd& wbar = scratch_.w_stage;
+  wbar.resize(layout_.nw());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const auto c = cbar_.segment(blocks[b].first_row, blocks[b].dim);
     evaluator_.block_jacobian(blocks[b], reference, c, Jc_[b]);
@@ -229,7 +278,10 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
     upper = -c;
     for (std::size_t q = 0; q < knots.size(); ++q) {
       reference_.stage_vector(layout_, knots[q], wbar);
-      upper += Jc_[b].middleCols(static_cast<Eigen::Index>(q) * layout_.nw(), layout_.nw()) * wbar;
+      auto Jw = view(scratch_.Jw, blocks[b].dim);
+      Jw.noalias() =
+          Jc_[b].middleCols(static_cast<Eigen::Index>(q) * layout_.nw(), layout_.nw()) * wbar;
+      upper += Jw;
     }
   }
   finite = finite && cbar_.allFinite() && std::isfinite(cost_sum_);
@@ -251,12 +303,16 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 // The added terms vanish at a fixed point: the equilibrium does not move.
 void ConvexSubproblem::add_row_curvature() {
   const auto& blocks = evaluator_.blocks();
-  Eigen::VectorXd w_stage(layout_.nw());
+  Eigen::VectorXd& w_stage = scratch_.w_stage;
+  w_stage.resize(layout_.nw());
+  std::vector<int>& columns = scratch_.columns;
+  auto& own_blocks = scratch_.own_blocks;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const InequalityBlock& b = blocks[bi];
     if (b.kind == InequalityBlock::Kind::kAccumulator) continue;
-    const Eigen::VectorXd nu = penalty_->mu.segment(b.first_row, b.dim) +
-                               penalty_->weight * cbar_.segment(b.first_row, b.dim).cwiseMax(0.0);
+    auto nu = view(scratch_.nu, b.dim);
+    nu = penalty_->mu.segment(b.first_row, b.dim) +
+         penalty_->weight * cbar_.segment(b.first_row, b.dim).cwiseMax(0.0);
     if (!(nu.array() > 0.0).any()) continue;
     const double weight = b.kind == InequalityBlock::Kind::kIntegral ? game_.dt_s : 1.0;
     const ConstraintFunction& f = *game_.constraints[b.constraint].function;
@@ -264,8 +320,8 @@ void ConvexSubproblem::add_row_curvature() {
       // Only the own blocks of the players the row is linearised in enter
       // the model: the Hessian is taken in their variables alone.
       // Each player's block: its states and controls, its states alone at knot K.
-      std::vector<int> columns;
-      std::vector<std::tuple<int, Eigen::Index, Eigen::Index>> own_blocks;  // player, first, size
+      columns.clear();
+      own_blocks.clear();
       for (int i = 0; i < layout_.players(); ++i) {
         if (!linearised_in(bi, i)) continue;
         const std::vector<int>& own = evaluator_.own_stage_indices(i);
@@ -274,9 +330,14 @@ void ConvexSubproblem::add_row_curvature() {
         columns.insert(columns.end(), own.begin(), own.begin() + size);
       }
       reference_.stage_vector(layout_, k, w_stage);
-      const Eigen::MatrixXd H = weighted_row_hessian(f, game_.time(k), w_stage, nu, columns);
+      const auto all = static_cast<Eigen::Index>(columns.size());
+      auto H = view(scratch_.row_hessian, all, all);
+      weighted_row_hessian(f, game_.time(k), w_stage, nu, columns,
+                           view(scratch_.row_jacobian, b.dim, layout_.nw()), scratch_.differences,
+                           scratch_.principal, H);
       for (const auto& [i, first, size] : own_blocks) {
-        Eigen::MatrixXd own_block = weight * H.block(first, first, size, size);
+        auto own_block = view(scratch_.own_block, size, size);
+        own_block = weight * H.block(first, first, size, size);
         // The exact terms' curvature comes with their own rows' multipliers.
         for (int t : exact_terms_at_[i][k]) {
           const ExactTerm& e = exact_terms_[t];
@@ -286,7 +347,7 @@ void ConvexSubproblem::add_row_curvature() {
           exact_hessian(exact_reference_[t].a, e.scale, e.eps, scratch_.unit, scratch_.exact);
           own_block.block(u, u, e.size, e.size) -= nu(j) * e.weight * scratch_.exact;
         }
-        if (own_block.cwiseAbs().maxCoeff() > 0.0) H_[i][k] += psd_part(own_block);
+        if (own_block.cwiseAbs().maxCoeff() > 0.0) add_psd_part(own_block, H_[i][k]);
       }
     }
   }
@@ -299,10 +360,14 @@ void ConvexSubproblem::add_row_curvature() {
 // D(|u|) is bilinear and holds a smoothed norm). Its PSD part enters the
 // player's own block at knot k.
 void ConvexSubproblem::add_dynamics_curvature(int i, int k) {
-  const Eigen::VectorXd nu = penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
+  auto nu = view(scratch_.nu, layout_.n(i));
+  nu = penalty_->lambda[i].col(k) + penalty_->weight * defects_[i].col(k);
   if (!(nu.array() != 0.0).any()) return;
-  const Eigen::MatrixXd H = -evaluator_.weighted_dynamics_hessian(i, reference_, k, nu);
-  H_[i][k] += psd_part(H);
+  const Eigen::Index size = layout_.n(i) + layout_.m(i);
+  auto H = view(scratch_.own_block, size, size);
+  evaluator_.weighted_dynamics_hessian(i, reference_, k, nu, H);
+  H = -H;
+  add_psd_part(H, H_[i][k]);
 }
 
 template <class Emit>
@@ -567,10 +632,11 @@ void ConvexSubproblem::constraint_values(const Vec& z, VecOut g) const {
   for (int i = 0; i < layout_.players(); ++i) {
     const int n = layout_.n(i), m = layout_.m(i);
     for (int k = 0; k < K_; ++k) {
-      scratch_.Ax.noalias() = A_[i][k] * z.segment(x_var(i, k), n);
-      scratch_.Bu.noalias() = B_[i][k] * z.segment(u_var(i, k), m);
+      auto Ax = view(scratch_.Ax, n), Bu = view(scratch_.Bu, n);
+      Ax.noalias() = A_[i][k] * z.segment(x_var(i, k), n);
+      Bu.noalias() = B_[i][k] * z.segment(u_var(i, k), m);
       g.segment(dyn_row_offset_[i] + k * n, n) =
-          z.segment(x_var(i, k + 1), n) - scratch_.Ax - scratch_.Bu - z.segment(xi_var(i, k), n);
+          z.segment(x_var(i, k + 1), n) - Ax - Bu - z.segment(xi_var(i, k), n);
     }
   }
   const auto& blocks = evaluator_.blocks();

@@ -54,6 +54,9 @@ GameEvaluator::GameEvaluator(const Game& game) : game_(game), blocks_(inequality
     sub_next_.emplace_back(n);
     sub_dx_.emplace_back(n, n);
     sub_du_.emplace_back(n, m);
+    dynamics_hessian_.emplace_back(n + m, n + m);
+    sub_products_.push_back({Eigen::RowVectorXd(m), Eigen::RowVectorXd(m), Eigen::RowVectorXd(m),
+                             Eigen::MatrixXd(n, m), Eigen::MatrixXd(n, n)});
     std::vector<int>& own = own_stage_.emplace_back();
     for (int j = 0; j < n; ++j) own.push_back(L.x_offset(i) + j);
     for (int j = 0; j < m; ++j) own.push_back(L.w_u_offset(i) + j);
@@ -131,12 +134,11 @@ void GameEvaluator::defect_with_jacobians(int i, const GameTrajectory& z, int k,
   g = z.X[i].col(k + 1) - g;
 }
 
-Eigen::MatrixXd GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
-                                                         const Eigen::VectorXd& nu) {
-  const int n = game_.layout.n(i), m = game_.layout.m(i);
-  Eigen::MatrixXd H(n + m, n + m);
-  rk4_[i].weighted_hessian(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), nu, H);
-  return 0.5 * (H + H.transpose());
+void GameEvaluator::weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
+                                              const VecRef& nu, MatOut H) {
+  Eigen::MatrixXd& F = dynamics_hessian_[static_cast<std::size_t>(i)];
+  rk4_[i].weighted_hessian(game_.time(k), game_.dt_s, z.X[i].col(k), z.U[i].col(k), nu, F);
+  H = 0.5 * (F + F.transpose());
 }
 
 const std::vector<int>& GameEvaluator::block_knots(const InequalityBlock& b) const {
@@ -206,9 +208,8 @@ void GameEvaluator::accumulator(const InequalityBlock& b, const GameTrajectory& 
   J->setZero();
   // A row met at every stage of the interval has a zero increment and a zero
   // Jacobian: the values alone (no sensitivities) tell whether any is not.
-  const Eigen::VectorXd start = out;
   if (!interval_integral(con, b.dim, z, b.knot, /*cubic_penalty=*/true, out, nullptr)) return;
-  out = start;
+  out.setConstant(-game_.continuous_time_eps);
   interval_integral(con, b.dim, z, b.knot, /*cubic_penalty=*/true, out, J);
 }
 
@@ -264,16 +265,22 @@ bool GameEvaluator::interval_integral(const Constraint& con, int d, const GameTr
           const auto Jx = Jc_.row(r).segment(xo, n);
           row_.head(n).noalias() = Jx * stage_dx_[p];
           J->row(r).segment(xo, n).noalias() += dq * row_.head(n) * sub_dx_[p];
-          J->row(r).segment(uo, m).noalias() +=
-              dq * (row_.head(n) * sub_du_[p] + Jx * stage_du_[p] + Jc_.row(r).segment(uo, m));
+          SubStepProducts& q = sub_products_[static_cast<std::size_t>(p)];
+          q.row_du.noalias() = row_.head(n) * sub_du_[p];
+          q.stage_du.noalias() = Jx * stage_du_[p];
+          q.u_row = q.row_du + q.stage_du + Jc_.row(r).segment(uo, m);
+          J->row(r).segment(uo, m).noalias() += dq * q.u_row;
         }
       }
     }
     for (int p = 0; p < np; ++p) {
       sub_x_[p] = sub_next_[p];
       if (!J) continue;
-      sub_du_[p] = A_[p] * sub_du_[p] + B_[p];
-      sub_dx_[p] = A_[p] * sub_dx_[p];
+      SubStepProducts& q = sub_products_[static_cast<std::size_t>(p)];
+      q.A_du.noalias() = A_[p] * sub_du_[p];
+      sub_du_[p] = q.A_du + B_[p];
+      q.A_dx.noalias() = A_[p] * sub_dx_[p];
+      sub_dx_[p] = q.A_dx;
     }
   }
   return violated;

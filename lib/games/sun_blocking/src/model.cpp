@@ -42,17 +42,16 @@ SunBlockingModel::SunBlockingModel(const JointLayout& layout, ChiefOrbit chief,
           -0.5 * params.wing_width_m + (iz + 0.5) * params.wing_width_m / params.wing_points_z);
 }
 
-std::vector<Eigen::Vector3d> SunBlockingModel::rays_H(double t) const {
+void SunBlockingModel::rays_H(double t, std::vector<Eigen::Vector3d>& rays) const {
   const Eigen::Vector3d s = chief_.at(t).dcm_HN * p_.sun_N;
   // e1, e2 span the plane perpendicular to s.
   const Eigen::Vector3d helper =
       std::abs(s.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d e1 = s.cross(helper).normalized(), e2 = s.cross(e1);
   const double tr = std::tan(p_.sun_angular_radius_rad);
-  std::vector<Eigen::Vector3d> rays;
+  rays.clear();
   for (const auto& xi : quadrature_.points)
     rays.push_back((s + tr * (xi.x() * e1 + xi.y() * e2)).normalized());
-  return rays;
 }
 
 std::vector<int> SunBlockingModel::inputs() const {

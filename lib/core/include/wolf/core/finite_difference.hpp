@@ -14,33 +14,36 @@ namespace wolf {
 // from one call to the next, so that only the first call allocates.
 struct CentralDifferenceWorkspace {
   Eigen::VectorXd x, plus, minus;
-  Eigen::MatrixXd D;
+  Eigen::VectorXd D;              // the differences' storage, grown only (their shape varies)
   std::vector<int> every_column;  // central_difference_jacobian's 0, 1, ..., n - 1
 };
 
 // Columns `columns` of dg/dw at w (g: R^n -> R^r) by central differences
-// with steps 1e-6 max(1, |w_j|): r x columns.size(), in ws.D. `g(x, out)`
-// writes g(x) into `out`, an Eigen::VectorXd that keeps its storage from one
-// call to the next (g sizes it on the first), so no column allocates.
+// with steps 1e-6 max(1, |w_j|): r x columns.size(), a view of ws.D valid
+// until ws is used again. `g(x, out)` writes g(x) into `out`, an
+// Eigen::VectorXd that keeps its storage from one call to the next (g sizes
+// it on the first), so no column allocates.
 template <class G>
-const Eigen::MatrixXd& central_difference_columns(const G& g, const Eigen::VectorXd& w,
-                                                  const std::vector<int>& columns,
-                                                  CentralDifferenceWorkspace& ws) {
+Eigen::Map<const Eigen::MatrixXd> central_difference_columns(const G& g, const Eigen::VectorXd& w,
+                                                             const std::vector<int>& columns,
+                                                             CentralDifferenceWorkspace& ws) {
   Eigen::VectorXd &x = ws.x, &plus = ws.plus, &minus = ws.minus;
   x = w;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const int j = columns[c];
+  Eigen::Index rows = 0;
+  const auto cols = static_cast<Eigen::Index>(columns.size());
+  for (Eigen::Index c = 0; c < cols; ++c) {
+    const int j = columns[static_cast<std::size_t>(c)];
     const double h = 1e-6 * std::max(1.0, std::abs(w(j)));
     x(j) = w(j) + h;
     g(x, plus);
     x(j) = w(j) - h;
     g(x, minus);
     x(j) = w(j);
-    if (c == 0) ws.D.resize(plus.size(), static_cast<Eigen::Index>(columns.size()));
-    ws.D.col(static_cast<Eigen::Index>(c)) = (plus - minus) / (2.0 * h);
+    rows = plus.size();
+    if (ws.D.size() < rows * cols) ws.D.resize(rows * cols);
+    Eigen::Map<Eigen::MatrixXd>(ws.D.data(), rows, cols).col(c) = (plus - minus) / (2.0 * h);
   }
-  if (columns.empty()) ws.D.resize(0, 0);
-  return ws.D;
+  return {ws.D.data(), rows, cols};
 }
 
 // The same with a workspace of its own.
@@ -53,8 +56,8 @@ Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
 
 // Every column of dg/dw, as above.
 template <class G>
-const Eigen::MatrixXd& central_difference_jacobian(const G& g, const Eigen::VectorXd& w,
-                                                   CentralDifferenceWorkspace& ws) {
+Eigen::Map<const Eigen::MatrixXd> central_difference_jacobian(const G& g, const Eigen::VectorXd& w,
+                                                              CentralDifferenceWorkspace& ws) {
   if (ws.every_column.size() != static_cast<std::size_t>(w.size())) {
     ws.every_column.resize(static_cast<std::size_t>(w.size()));
     std::iota(ws.every_column.begin(), ws.every_column.end(), 0);

@@ -63,7 +63,7 @@ class DynamicsModel {
 // Adds a part's Hessian H_part, in the part's own (x, u) (n states, m
 // controls), into H, a model's Hessian in its (x, u) with N states, where the
 // part's states start at x_offset and its controls at u_offset.
-void add_part_hessian(const Eigen::MatrixXd& H_part, int n, int m, int N, int x_offset,
-                      int u_offset, MatOut H);
+void add_part_hessian(const Eigen::Ref<const Eigen::MatrixXd>& H_part, int n, int m, int N,
+                      int x_offset, int u_offset, MatOut H);
 
 }  // namespace wolf

@@ -26,9 +26,12 @@
 // Variables: per player i and knot k < K the block [x_ik, u_ik, xi_ik], then
 // x_iK; after all players, one slack zeta per inequality row.
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <optional>
+#include <tuple>
 #include <vector>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/game_evaluator.hpp"
 #include "wolf/nlp/ipopt_solver.hpp"
 #include "wolf/nlp/sparse_nlp.hpp"
@@ -120,6 +123,8 @@ class ConvexSubproblem final : public SparseNlp {
   // player for a shared constraint, the owner only for a private one).
   bool linearised_in(std::size_t b, int p) const { return block_players_[b][p]; }
   void add_row_curvature();
+  void make_psd(Eigen::MatrixXd& H) const;
+  void add_psd_part(const Eigen::Ref<const Eigen::MatrixXd>& H, MatOut sum) const;
   void add_dynamics_curvature(int player, int knot);
   // Emits every Jacobian entry (row, col, value) in the pattern's order.
   template <class Emit>
@@ -181,6 +186,21 @@ class ConvexSubproblem final : public SparseNlp {
     std::vector<Eigen::VectorXd> d, Hd;  // per player: a knot's step and H times it, K's
     Eigen::VectorXd Ax, Bu, a, du, unit;
     Eigen::MatrixXd M, exact;
+    // make_psd's and add_psd_part's for blocks of at most kSmallBlock rows
+    // (convex_subproblem.cpp).
+    static constexpr int kSmallBlock = 64;
+    using Small =
+        Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallBlock, kSmallBlock>;
+    Small small;
+    Eigen::SelfAdjointEigenSolver<Small> eigen{kSmallBlock};
+    // Buffers of views whose shapes change between calls (convex_subproblem.cpp's view).
+    Eigen::VectorXd eigenvectors, scaled, part, nu, Jw, row_jacobian, row_hessian, principal,
+        own_block;
+    // linearize's and add_row_curvature's.
+    Eigen::VectorXd w_stage;
+    std::vector<int> columns;
+    std::vector<std::tuple<int, Eigen::Index, Eigen::Index>> own_blocks;  // player, first, size
+    CentralDifferenceWorkspace differences;
   };
   mutable Scratch scratch_;
   // Player i's buffer in `buffers` for a block at knot k, sized as the block

@@ -51,8 +51,7 @@ class GameEvaluator {
   // dynamics weighted by the multipliers nu of its defects, from the model's
   // weighted Hessians at the RK4 stages (Rk4Discretization::weighted_hessian),
   // symmetrised.
-  Eigen::MatrixXd weighted_dynamics_hessian(int i, const GameTrajectory& z, int k,
-                                            const Eigen::VectorXd& nu);
+  void weighted_dynamics_hessian(int i, const GameTrajectory& z, int k, const VecRef& nu, MatOut H);
 
   // Knots whose stage vectors block b reads; its Jacobian has nw columns per
   // knot, in this order.
@@ -108,6 +107,14 @@ class GameEvaluator {
   std::vector<Eigen::MatrixXd> stage_dx_, stage_du_, A_, B_;
   std::vector<Eigen::VectorXd> sub_x_, sub_next_;  // sub-step start and end states
   std::vector<Eigen::MatrixXd> sub_dx_, sub_du_;   // their sensitivities to (x_k, u_k)
+  std::vector<Eigen::MatrixXd> dynamics_hessian_;  // per player: weighted_dynamics_hessian's
+  // Per player: interval_integral's products, evaluated as the expressions
+  // they replace would evaluate them (each product on its own, then summed).
+  struct SubStepProducts {
+    Eigen::RowVectorXd row_du, stage_du, u_row;  // a row's terms in the controls
+    Eigen::MatrixXd A_du, A_dx;                  // the sub-step's chained sensitivities
+  };
+  std::vector<SubStepProducts> sub_products_;
 };
 
 }  // namespace wolf

@@ -112,7 +112,7 @@ class AutoDiffStageCost final : public CostTerm {
     H.setZero();
     if (columns.empty()) return;
     ws_.w = w;
-    const Eigen::MatrixXd& D = central_difference_columns(
+    const auto D = central_difference_columns(
         [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) { seeded_gradient(t, x, columns, g); },
         ws_.w, columns, ws_.differences);
     for (std::size_t a = 0; a < indices.size(); ++a)

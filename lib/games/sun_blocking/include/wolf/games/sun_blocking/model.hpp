@@ -82,8 +82,8 @@ class SunBlockingModel {
     return kappa;
   }
 
-  // Solar rays s_m in H at time t.
-  std::vector<Eigen::Vector3d> rays_H(double t) const;
+  // Solar rays s_m in H at time t, into `rays` (its storage kept between calls).
+  void rays_H(double t, std::vector<Eigen::Vector3d>& rays) const;
 
   // The planner's thrust power uses a smoothed |F| (differentiable at zero
   // thrust); the truth's battery and metrics use |F| itself.
@@ -93,7 +93,8 @@ class SunBlockingModel {
   Quantities<T> evaluate(double t, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
                          ThrustNorm thrust_norm = ThrustNorm::kSmoothed) const {
     const ChiefState c = chief_.at(t);
-    const std::vector<Eigen::Vector3d> rays = rays_H(t);
+    std::vector<Eigen::Vector3d>& rays = rays_;
+    rays_H(t, rays);
     const Eigen::Vector3d s_H = c.dcm_HN * p_.sun_N;
     const Vec3<T> r_B = w.template segment<3>(B_.r), r_T = w.template segment<3>(T_.r);
     const Vec3<T> n_B =
@@ -135,6 +136,9 @@ class SunBlockingModel {
   SunQuadrature quadrature_;
   std::vector<Eigen::Vector2d> wing_points_;  // (y, z) of the plus wing's midpoints
   SpacecraftStage B_, T_;                     // the blocker and the target in w
+  // evaluate's rays, kept so that it allocates nothing after its first call
+  // (a game is evaluated by one thread at a time).
+  mutable std::vector<Eigen::Vector3d> rays_;
 };
 
 // Net power of the target as a stage function (target pays -weight P_net,
