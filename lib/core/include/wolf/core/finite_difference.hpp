@@ -46,14 +46,6 @@ Eigen::Map<const Eigen::MatrixXd> central_difference_columns(const G& g, const E
   return {ws.D.data(), rows, cols};
 }
 
-// The same with a workspace of its own.
-template <class G>
-Eigen::MatrixXd central_difference_columns(const G& g, const Eigen::VectorXd& w,
-                                           const std::vector<int>& columns) {
-  CentralDifferenceWorkspace ws;
-  return central_difference_columns(g, w, columns, ws);
-}
-
 // Every column of dg/dw, as above.
 template <class G>
 Eigen::Map<const Eigen::MatrixXd> central_difference_jacobian(const G& g, const Eigen::VectorXd& w,
@@ -63,11 +55,6 @@ Eigen::Map<const Eigen::MatrixXd> central_difference_jacobian(const G& g, const 
     std::iota(ws.every_column.begin(), ws.every_column.end(), 0);
   }
   return central_difference_columns(g, w, ws.every_column, ws);
-}
-template <class G>
-Eigen::MatrixXd central_difference_jacobian(const G& g, const Eigen::VectorXd& w) {
-  CentralDifferenceWorkspace ws;
-  return central_difference_jacobian(g, w, ws);
 }
 
 }  // namespace wolf

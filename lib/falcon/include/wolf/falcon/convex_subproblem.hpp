@@ -179,13 +179,13 @@ class ConvexSubproblem final : public SparseNlp {
   double proximal_weight_ = 0.0;
   bool row_curvature_ = true;
   bool dynamics_curvature_ = false;
-  // The callbacks' vectors and matrices, sized at their first use: Ipopt
-  // calls them at every iteration of every subproblem, and they allocate
-  // nothing after that.
+  // The vectors and matrices of linearize and of the callbacks Ipopt makes at
+  // every iteration of every subproblem, sized at their first use (or grown
+  // to the largest shape asked of them): they allocate nothing after that.
   struct Scratch {
     std::vector<Eigen::VectorXd> d, Hd;  // per player: a knot's step and H times it, K's
-    Eigen::VectorXd Ax, Bu, a, du, unit;
-    Eigen::MatrixXd M, exact;
+    Eigen::VectorXd a, du, unit;         // an exact term's s u, a row's du, a / S
+    Eigen::MatrixXd M, exact;            // a Hessian block (grown), an exact term's Hessian
     // make_psd's and add_psd_part's for blocks of at most kSmallBlock rows
     // (convex_subproblem.cpp).
     static constexpr int kSmallBlock = 64;
@@ -194,8 +194,8 @@ class ConvexSubproblem final : public SparseNlp {
     Small small;
     Eigen::SelfAdjointEigenSolver<Small> eigen{kSmallBlock};
     // Buffers of views whose shapes change between calls (convex_subproblem.cpp's view).
-    Eigen::VectorXd eigenvectors, scaled, part, nu, Jw, row_jacobian, row_hessian, principal,
-        own_block;
+    Eigen::VectorXd Ax, Bu, eigenvectors, scaled, part, nu, Jw, row_jacobian, row_hessian,
+        principal, own_block;
     // linearize's and add_row_curvature's.
     Eigen::VectorXd w_stage;
     std::vector<int> columns;

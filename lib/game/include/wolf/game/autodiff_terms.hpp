@@ -59,8 +59,8 @@ std::vector<int> checked_inputs(const F& f) {
   return inputs;
 }
 
-// Derivatives of a value over its `inputs` first inputs (none stored when it
-// does not depend on them: zero).
+// Derivative j of a value: zero when it stores none (a value that does not
+// depend on the seeded inputs).
 inline double input_derivative(const AdScalar& v, Eigen::Index j) {
   return v.derivatives().size() == 0 ? 0.0 : v.derivatives()(j);
 }
