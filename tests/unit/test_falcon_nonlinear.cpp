@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "../support/finite_difference.hpp"
+#include "../support/lq_games.hpp"
 #include "wolf/dynamics/augmented_model.hpp"
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/relative_orbit_model.hpp"
@@ -727,6 +728,52 @@ TEST(Scvx, MultiplierScheduleFollowsScvxStar) {
   const double P =
       penalty_value(lambda, mu, 2.0, {(Eigen::MatrixXd(2, 1) << 1.0, 0.5).finished()}, h);
   EXPECT_DOUBLE_EQ(P, 10.0 - 10.0 + 1.0 * 1.25 + 1.0 * 0.01 + 1.0 * 1e-4);
+}
+
+// An indefinite own-block Hessian is shifted to PSD by -lambda_min I, for a
+// block the subproblem decomposes in its fixed-size workspace (at most 64
+// rows) and for a larger one: one player of n states with one negative cost
+// weight and n / 2 controls, knot 0's block [x_0, u_0] read back through
+// Ipopt's Hessian callback.
+TEST(ConvexSubproblem, AnIndefiniteOwnBlockIsShiftedToPsdAtEverySize) {
+  for (const int n : {4, 80}) {  // blocks of 6 and 120 rows
+    const int m = n / 2;
+    const double dt = 0.5;
+    Eigen::MatrixXd Q = Eigen::MatrixXd::Identity(n, n);
+    Q(0, 0) = -1.0;
+    const test::LqPlayer player{Eigen::MatrixXd::Zero(n, n),
+                                Eigen::MatrixXd::Identity(n, m),
+                                Q,
+                                2.0 * Eigen::MatrixXd::Identity(m, m),
+                                Eigen::MatrixXd::Identity(n, n),
+                                Eigen::VectorXd::Ones(n),
+                                Eigen::VectorXd::Zero(n)};
+    const Game game = test::make_lq_game({player}, 2, dt);
+    GameEvaluator evaluator(game);
+    ConvexSubproblem sub(evaluator);
+    PenaltyState penalty;
+    penalty.lambda.push_back(Eigen::MatrixXd::Zero(n, 2));
+    sub.set_penalty(penalty);
+    ASSERT_TRUE(sub.linearize(zero_control_rollout(game)));
+    Eigen::VectorXd z(sub.variable_count());
+    sub.initial_point(z);
+    std::vector<double> values(static_cast<std::size_t>(sub.hessian_pattern().size()));
+    sub.hessian_values(z, 1.0, Eigen::VectorXd::Zero(sub.constraint_count()), values.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n + m, n + m);
+    const SparsityPattern& pattern = sub.hessian_pattern();
+    for (int e = 0; e < pattern.size(); ++e) {
+      const int r = pattern.rows[e], c = pattern.cols[e];
+      if (r >= n + m || c >= n + m) continue;  // knot 0's block: the first n + m variables
+      H(r, c) += values[e];
+      if (r != c) H(c, r) += values[e];
+    }
+    // dt diag(Q, R) has the smallest eigenvalue -dt: shifted by dt.
+    Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(n + m, n + m);
+    expected.topLeftCorner(n, n) = dt * Q;
+    expected.bottomRightCorner(m, m) = dt * 2.0 * Eigen::MatrixXd::Identity(m, m);
+    expected.diagonal().array() += dt;
+    EXPECT_LT((H - expected).cwiseAbs().maxCoeff(), 1e-12) << "n = " << n;
+  }
 }
 
 }  // namespace
