@@ -91,23 +91,20 @@ void TightenedConstraint::evaluate(double t, const VecRef& w, VecOut* c, MatOut*
   J_inner.resize(d, nw);
   inner_->jacobian(t, w, J_inner);
   deviation(w, gamma, J ? &ws_.dgamma : nullptr);
-  if (c) {
-    inner_->value(t, w, *c);
-    for (int r = 0; r < d; ++r) {
-      smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_, S);
-      (*c)(r) += S.dot(gamma) + 0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2()) + margin_;
-    }
+  if (c) inner_->value(t, w, *c);
+  const double half_h_gamma_sq = 0.5 * hessian_diagonal_.dot(gamma.cwiseAbs2());
+  if (J) {
+    ws_.J_plus.resize(d, nw);
+    ws_.J_minus.resize(d, nw);
+    ws_.h_gamma_sq = (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
+    ws_.h_gamma = hessian_diagonal_.cwiseProduct(gamma).transpose();
   }
-  if (!J) return;
-  Eigen::MatrixXd &J_plus = ws_.J_plus, &J_minus = ws_.J_minus;
-  J_plus.resize(d, nw);
-  J_minus.resize(d, nw);
-  ws_.h_gamma_sq = (smoothing_ * hessian_diagonal_).cwiseProduct(gamma).cwiseAbs2();
-  ws_.h_gamma = hessian_diagonal_.cwiseProduct(gamma).transpose();
   for (int r = 0; r < d; ++r) {
+    smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_, S);
+    if (c) (*c)(r) += S.dot(gamma) + half_h_gamma_sq + margin_;
+    if (!J) continue;
     // d S_j / d g_j = g_j / S_j and d (S_j gamma_j) / d gamma_j = S_j + (h_j
     // gamma_j)^2 / S_j; both vanish with S_j.
-    smoothed_magnitude(J_inner.row(r), hessian_diagonal_, gamma, smoothing_, S);
     ws_.inv_S = (S.array() > 0.0).select(S.cwiseInverse(), 0.0);
     ws_.direction = J_inner.row(r).cwiseProduct(ws_.inv_S).transpose().cwiseProduct(gamma);
     auto row = J->row(r);
@@ -118,10 +115,10 @@ void TightenedConstraint::evaluate(double t, const VecRef& w, VecOut* c, MatOut*
       // by ~1e-6 of its scale.
       const double h = 1e-6 * std::max(1.0, w.lpNorm<Eigen::Infinity>()) / size;
       ws_.shifted = w + h * ws_.direction;
-      inner_->jacobian(t, ws_.shifted, J_plus);
+      inner_->jacobian(t, ws_.shifted, ws_.J_plus);
       ws_.shifted = w - h * ws_.direction;
-      inner_->jacobian(t, ws_.shifted, J_minus);
-      row += (J_plus.row(r) - J_minus.row(r)) / (2.0 * h);
+      inner_->jacobian(t, ws_.shifted, ws_.J_minus);
+      row += (ws_.J_plus.row(r) - ws_.J_minus.row(r)) / (2.0 * h);
     }
     ws_.through = S + ws_.h_gamma_sq.cwiseProduct(ws_.inv_S) + ws_.h_gamma;
     ws_.added.setZero(nw);
