@@ -71,6 +71,14 @@ falcon:
   # updated at once; a game whose chi stays within 1 % over three multiplier
   # updates in a row at w_max (and above 10 eps_feas) is reported infeasible.
   feasibility_progress: 0.0
+  # How a multiplier update moves the multipliers: residual (SCvx*: lambda
+  # += w g, mu = max(0, mu + w h) with the nonlinear residuals at the
+  # reference) or subproblem (the last convex subproblem's own multipliers,
+  # as SQP takes them: its dynamics rows' lambda + w xi* and its rows' nu*).
+  # They differ by w times the residuals' linearisation error, which at a
+  # large weight is noise of the multipliers' own size; at a fixed point
+  # they agree (docs/method.md, "The multiplier update").
+  multiplier_update: residual
   # Proximal term (proximal_weight / 2) |z - zbar|^2 added to each player's
   # convexified cost (states in trust-region scale units, controls raw). It
   # damps the simultaneous best responses of strongly coupled (zero-sum-like)

@@ -9,10 +9,21 @@ falcon:
   # feasible from the start.
   w_init: 1.0e4
   max_iterations: 300
-  # FALCON's weight schedule: w grows on a multiplier update only while the
-  # infeasibility did not fall below 0.75 of its previous value (0 grows it
-  # on every update, as SCvx* does).
-  feasibility_progress: 0.75
+  # The multipliers an update adopts are the last convex subproblem's own
+  # (falcon.multiplier_update in configs/default.yaml) instead of SCvx*'s
+  # residual update, whose w times the residuals' linearisation error is,
+  # at the weights these games reach (1e7-1e8), noise of the multipliers'
+  # own size that flips the jammer's step from one iteration to the next.
+  # With it the weight may grow sooner: w grows on a multiplier update
+  # while the infeasibility did not fall below 0.25 of its value at the
+  # previous update (0 grows it on every update, as SCvx* does), and the
+  # first trust radius is 0.3. Jamming WOLF, full pass, seeds 1-10: SCP
+  # iterations per step median 22.5-27 -> 12-13, p90 59-63 -> 30; the
+  # open-loop jamming pass converges in 2106 iterations instead of 1635
+  # (docs/results.md, "Receding-horizon convergence").
+  multiplier_update: subproblem
+  feasibility_progress: 0.25
+  r_init: 0.3
   # Each subproblem after an accepted step starts from the previous one's
   # primal-dual solution (falcon.warm_start in configs/default.yaml).
   warm_start: true

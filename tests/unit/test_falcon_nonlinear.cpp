@@ -412,6 +412,40 @@ TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLin
     EXPECT_LT(g.relative_gap, 1e-6) << g.player;
 }
 
+// The subproblem's own multipliers as the augmented Lagrangian's
+// (MultiplierUpdate::kSubproblem) reach the same equilibrium as SCvx*'s
+// residual update, certified to 1e-6 with the budget active: at a fixed
+// point the two updates coincide.
+TEST(FalconNonlinear, TheSubproblemsMultipliersReachTheSameCertifiedEquilibrium) {
+  const Game game = crossing_game_with_exact_budget(2.5);
+  GameEvaluator ev(game);
+  const auto solve = [&](MultiplierUpdate update) {
+    FalconSettings settings;
+    settings.scvx.max_iterations = 150;
+    settings.scvx.multiplier_update = update;
+    return FalconSolver(game, settings).solve(zero_control_rollout(game));
+  };
+  const FalconResult residual = solve(MultiplierUpdate::kResidual);
+  const FalconResult subproblem = solve(MultiplierUpdate::kSubproblem);
+  ASSERT_EQ(subproblem.status, FalconStatus::kConverged) << subproblem.message;
+  EXPECT_LT(subproblem.final_infeasibility, 1e-6);
+  std::vector<Eigen::MatrixXd> defects;
+  Eigen::VectorXd h;
+  ev.residuals(subproblem.trajectory, defects, h);
+  EXPECT_NEAR(h(ev.blocks().back().first_row), 0.0, 1e-5);  // the budget is active
+  EXPECT_GT(subproblem.inequality_multipliers(ev.blocks().back().first_row), 0.0);
+  IpoptOptions cert;
+  cert.tol = 1e-10;
+  for (const NashGap& g : nash_certificate(ev, subproblem.trajectory, cert))
+    EXPECT_LT(g.relative_gap, 1e-6) << g.player;
+  for (int i = 0; i < 2; ++i) {
+    const double scale = residual.trajectory.U[i].cwiseAbs().maxCoeff();
+    EXPECT_LT((subproblem.trajectory.U[i] - residual.trajectory.U[i]).cwiseAbs().maxCoeff(),
+              1e-4 * scale)
+        << "player " << i;
+  }
+}
+
 TEST(FalconNonlinear, AConvexTermOutsideOnePlayersControlsOrWithoutSmoothingIsRefused) {
   Game game = crossing_game_with_exact_budget(2.5);
   game.constraints.back().convex_terms[0].offset = 0;  // player a's position
@@ -594,27 +628,36 @@ TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDy
 // the penalised model becomes stationary while the budget stays violated,
 // the multipliers and weight rise to w_max, and FALCON reports the game
 // locally infeasible, naming the row, instead of iterating to the limit.
+// With either multiplier update.
 TEST(FalconNonlinear, AnImpossibleBudgetIsReportedInfeasible) {
   const Game game = crossing_game_with_budget(-0.5);
-  FalconSettings settings;
-  settings.scvx.max_iterations = 300;
-  const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
-  EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
-  EXPECT_LT(r.iterations, settings.scvx.max_iterations);
-  EXPECT_GT(r.final_infeasibility, 0.4);  // the budget cannot be met by 0.5
-  EXPECT_NE(r.message.find("delta_v_budget over the horizon"), std::string::npos) << r.message;
+  for (const MultiplierUpdate update :
+       {MultiplierUpdate::kResidual, MultiplierUpdate::kSubproblem}) {
+    FalconSettings settings;
+    settings.scvx.max_iterations = 300;
+    settings.scvx.multiplier_update = update;
+    const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+    EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
+    EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+    EXPECT_GT(r.final_infeasibility, 0.4);  // the budget cannot be met by 0.5
+    EXPECT_NE(r.message.find("delta_v_budget over the horizon"), std::string::npos) << r.message;
+  }
 }
 
 TEST(FalconNonlinear, ABudgetMissedByTensOfEpsFeasIsReportedInfeasible) {
   // Infeasible by 5e-4 = 50 eps_feas: once the weight is at w_max the
   // multiplier updates leave chi where it is.
   const Game game = crossing_game_with_budget(-5e-4);
-  FalconSettings settings;
-  settings.scvx.max_iterations = 300;
-  const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
-  EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
-  EXPECT_LT(r.iterations, settings.scvx.max_iterations);
-  EXPECT_NEAR(r.final_infeasibility, 5e-4, 5e-5);
+  for (const MultiplierUpdate update :
+       {MultiplierUpdate::kResidual, MultiplierUpdate::kSubproblem}) {
+    FalconSettings settings;
+    settings.scvx.max_iterations = 300;
+    settings.scvx.multiplier_update = update;
+    const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+    EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
+    EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+    EXPECT_NEAR(r.final_infeasibility, 5e-4, 5e-5);
+  }
 }
 
 TEST(FalconNonlinear, StartsFromAGivenPenaltyStateOfTheRightShapeOnly) {
@@ -728,6 +771,16 @@ TEST(Scvx, MultiplierScheduleFollowsScvxStar) {
   const double P =
       penalty_value(lambda, mu, 2.0, {(Eigen::MatrixXd(2, 1) << 1.0, 0.5).finished()}, h);
   EXPECT_DOUBLE_EQ(P, 10.0 - 10.0 + 1.0 * 1.25 + 1.0 * 0.01 + 1.0 * 1e-4);
+
+  // The subproblem's multipliers: lambda + w xi and max(0, nu).
+  adopt_subproblem_multipliers(lambda, mu, w, {(Eigen::MatrixXd(2, 1) << 0.01, 0.02).finished()},
+                               (Eigen::VectorXd(3) << 3.0, -1e-12, 0.5).finished(), s);
+  EXPECT_DOUBLE_EQ(lambda[0](0), 12.0);
+  EXPECT_DOUBLE_EQ(lambda[0](1), -16.0);
+  EXPECT_DOUBLE_EQ(mu(0), 3.0);
+  EXPECT_DOUBLE_EQ(mu(1), 0.0);
+  EXPECT_DOUBLE_EQ(mu(2), 0.5);
+  EXPECT_DOUBLE_EQ(w, 400.0);
 }
 
 // An indefinite own-block Hessian is shifted to PSD by -lambda_min I, for a

@@ -700,6 +700,15 @@ Eigen::VectorXd ConvexSubproblem::slacks(const Eigen::VectorXd& z) const {
   return z.tail(evaluator_.inequality_rows());
 }
 
+void ConvexSubproblem::virtual_controls(const Eigen::VectorXd& z,
+                                        std::vector<Eigen::MatrixXd>& xi) const {
+  xi.resize(static_cast<std::size_t>(layout_.players()));
+  for (int i = 0; i < layout_.players(); ++i) {
+    xi[i].resize(layout_.n(i), K_);
+    for (int k = 0; k < K_; ++k) xi[i].col(k) = z.segment(xi_var(i, k), layout_.n(i));
+  }
+}
+
 Eigen::VectorXd ConvexSubproblem::inequality_multipliers(const Eigen::VectorXd& lambda) const {
   return lambda.segment(ineq_row_offset_, evaluator_.inequality_rows());
 }

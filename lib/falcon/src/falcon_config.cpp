@@ -20,6 +20,10 @@ FalconConfig read_falcon_config(MapReader r) {
   s.w_max = r.number("w_max", s.w_max, positive());
   s.feasibility_progress =
       r.number("feasibility_progress", s.feasibility_progress, in_range(0.0, 1.0));
+  s.multiplier_update =
+      r.choice("multiplier_update", {"residual", "subproblem"}, "residual") == "residual"
+          ? MultiplierUpdate::kResidual
+          : MultiplierUpdate::kSubproblem;
   s.r_init = r.number("r_init", s.r_init, positive());
   s.r_min = r.number("r_min", s.r_min, positive());
   s.r_max = r.number("r_max", s.r_max, positive());

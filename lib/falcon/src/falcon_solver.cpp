@@ -139,6 +139,7 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
   int stalls_at_w_max = 0;
   double chi_mark = std::numeric_limits<double>::infinity();
   int accepted_since_update = 0;
+  std::vector<Eigen::MatrixXd> virtual_controls;  // a subproblem solution's xi
   result.status = FalconStatus::kMaxIterations;
   NlpResult warm_point;  // the last accepted subproblem solution, when it may seed the next
   bool warm = false;
@@ -249,9 +250,17 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
         ++stalls_at_w_max;
       }
       accepted_since_update = 0;
-      update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
-                         subproblem_.reference_defects(), subproblem_.reference_inequalities(), s,
-                         !progress);
+      if (s.multiplier_update == MultiplierUpdate::kSubproblem && succeeded(sol.status)) {
+        // This iteration's subproblem: solved at the reference (a rejected or
+        // stationary step) or at the one just left (an accepted step).
+        subproblem_.virtual_controls(sol.x, virtual_controls);
+        adopt_subproblem_multipliers(penalty.lambda, penalty.mu, penalty.weight, virtual_controls,
+                                     subproblem_.inequality_multipliers(sol.lambda), s, !progress);
+      } else {
+        update_multipliers(penalty.lambda, penalty.mu, penalty.weight,
+                           subproblem_.reference_defects(), subproblem_.reference_inequalities(), s,
+                           !progress);
+      }
       chi_at_update = chi;
       if (accept) duals.advance(rec.actual_reduction, s);
     }

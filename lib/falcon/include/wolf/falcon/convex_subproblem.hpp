@@ -72,6 +72,8 @@ class ConvexSubproblem final : public SparseNlp {
   // Reading a solution vector.
   GameTrajectory trajectory(const Eigen::VectorXd& z) const;
   Eigen::VectorXd slacks(const Eigen::VectorXd& z) const;  // zeta
+  // The virtual controls xi of z, per player n_i x K (resized when needed).
+  void virtual_controls(const Eigen::VectorXd& z, std::vector<Eigen::MatrixXd>& xi) const;
   // Model value L(z) = sum_i Jhat_i + P(xi, zeta).
   double model_value(const Eigen::VectorXd& z) const;
   // Largest |z_j - zbar_j| / (r scale_j) over the states and controls whose

@@ -7,6 +7,17 @@
 
 namespace wolf {
 
+// How the augmented Lagrangian's multipliers are updated.
+//  kResidual: SCvx*'s first-order update with the nonlinear residuals at the
+//    reference, lambda += w g(zbar), mu = max(0, mu + w h(zbar)).
+//  kSubproblem: the convex subproblem's own multiplier estimates (SQP's):
+//    lambda + w xi* (the multipliers of the linearised dynamics rows, by the
+//    subproblem's stationarity in xi) and the linearised rows' multipliers
+//    nu* >= 0. The two differ by w times the linearisation error of the
+//    residuals, O(w |step|^2); at a fixed point (zero step) they coincide, so
+//    the equilibrium does not move (docs/method.md, "The multiplier update").
+enum class MultiplierUpdate { kResidual, kSubproblem };
+
 struct ScvxSettings {
   double rho0 = 0.0;    // accept when rho >= rho0
   double rho1 = 0.25;   // shrink when rho < rho1
@@ -39,6 +50,7 @@ struct ScvxSettings {
   // multipliers converge makes (w/2)|g|^2 of second-order defects dominate
   // the merit and the trust region collapse (configs/space_games.yaml).
   double feasibility_progress = 0.0;
+  MultiplierUpdate multiplier_update = MultiplierUpdate::kResidual;
   int max_iterations = 100;
 };
 
@@ -73,6 +85,14 @@ void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& m
                         const std::vector<Eigen::MatrixXd>& defects,
                         const Eigen::VectorXd& inequalities, const ScvxSettings& s,
                         bool grow_weight = true);
+
+// The kSubproblem update: lambda += w xi (xi the subproblem solution's
+// virtual controls), mu = max(0, nu) (nu its rows' multipliers); then the
+// weight as update_multipliers.
+void adopt_subproblem_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu,
+                                  double& w, const std::vector<Eigen::MatrixXd>& xi,
+                                  const Eigen::VectorXd& nu, const ScvxSettings& s,
+                                  bool grow_weight = true);
 
 // chi = |[g; h+]|_2 over all dynamics defects and inequality rows.
 double residual_norm(const std::vector<Eigen::MatrixXd>& defects,
