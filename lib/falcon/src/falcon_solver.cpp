@@ -252,7 +252,8 @@ FalconResult FalconSolver::solve(const GameTrajectory& initial_guess,
       accepted_since_update = 0;
       if (s.multiplier_update == MultiplierUpdate::kSubproblem && succeeded(sol.status)) {
         // This iteration's subproblem: solved at the reference (a rejected or
-        // stationary step) or at the one just left (an accepted step).
+        // stationary step) or at the one just left (an accepted step). After
+        // a failed subproblem the residual update stands in.
         subproblem_.virtual_controls(sol.x, virtual_controls);
         adopt_subproblem_multipliers(penalty.lambda, penalty.mu, penalty.weight, virtual_controls,
                                      subproblem_.inequality_multipliers(sol.lambda), s, !progress);
