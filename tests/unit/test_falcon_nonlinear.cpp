@@ -354,6 +354,16 @@ FalconResult solve_with(const Game& game, bool FalconSettings::*option, bool on,
   return FalconSolver(game, settings).solve(zero_control_rollout(game));
 }
 
+// FALCON from the zero-control rollout with one multiplier update.
+FalconResult solve_with_update(const Game& game, MultiplierUpdate update, int max_iterations) {
+  FalconSettings settings;
+  settings.scvx.max_iterations = max_iterations;
+  settings.scvx.multiplier_update = update;
+  return FalconSolver(game, settings).solve(zero_control_rollout(game));
+}
+constexpr MultiplierUpdate kBothUpdates[] = {MultiplierUpdate::kResidual,
+                                             MultiplierUpdate::kSubproblem};
+
 // Both players' costs of a two-player plan.
 double cost_sum(GameEvaluator& ev, const GameTrajectory& z) {
   return ev.player_cost(0, z) + ev.player_cost(1, z);
@@ -396,20 +406,26 @@ Game crossing_game_with_exact_budget(double delta_v_m_s) {
 // flips it), so the linearised budget above creeps within 1 % of an
 // equilibrium in 150 iterations; kept exact, the same game converges to an
 // equilibrium certified to 1e-6 with the budget active.
-TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLinearisedOneCreeps) {
-  const Game game = crossing_game_with_exact_budget(2.5);
-  GameEvaluator ev(game);
-  const FalconResult r = solve_with(game, &FalconSettings::row_curvature, true, 150);
+// r converged to an equilibrium certified to 1e-6 with the game's last
+// inequality block (its budget) active.
+void expect_certified_with_active_budget(GameEvaluator& ev, const FalconResult& r) {
   EXPECT_EQ(r.status, FalconStatus::kConverged) << r.message;
   EXPECT_LT(r.final_infeasibility, 1e-6);
   std::vector<Eigen::MatrixXd> defects;
   Eigen::VectorXd h;
   ev.residuals(r.trajectory, defects, h);
-  EXPECT_NEAR(h(ev.blocks().back().first_row), 0.0, 1e-5);  // the budget is active
+  EXPECT_NEAR(h(ev.blocks().back().first_row), 0.0, 1e-5);
   IpoptOptions cert;
   cert.tol = 1e-10;
   for (const NashGap& g : nash_certificate(ev, r.trajectory, cert))
     EXPECT_LT(g.relative_gap, 1e-6) << g.player;
+}
+
+TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLinearisedOneCreeps) {
+  const Game game = crossing_game_with_exact_budget(2.5);
+  GameEvaluator ev(game);
+  expect_certified_with_active_budget(ev,
+                                      solve_with(game, &FalconSettings::row_curvature, true, 150));
 }
 
 // The subproblem's own multipliers as the augmented Lagrangian's
@@ -419,25 +435,10 @@ TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLin
 TEST(FalconNonlinear, TheSubproblemsMultipliersReachTheSameCertifiedEquilibrium) {
   const Game game = crossing_game_with_exact_budget(2.5);
   GameEvaluator ev(game);
-  const auto solve = [&](MultiplierUpdate update) {
-    FalconSettings settings;
-    settings.scvx.max_iterations = 150;
-    settings.scvx.multiplier_update = update;
-    return FalconSolver(game, settings).solve(zero_control_rollout(game));
-  };
-  const FalconResult residual = solve(MultiplierUpdate::kResidual);
-  const FalconResult subproblem = solve(MultiplierUpdate::kSubproblem);
-  ASSERT_EQ(subproblem.status, FalconStatus::kConverged) << subproblem.message;
-  EXPECT_LT(subproblem.final_infeasibility, 1e-6);
-  std::vector<Eigen::MatrixXd> defects;
-  Eigen::VectorXd h;
-  ev.residuals(subproblem.trajectory, defects, h);
-  EXPECT_NEAR(h(ev.blocks().back().first_row), 0.0, 1e-5);  // the budget is active
+  const FalconResult residual = solve_with_update(game, MultiplierUpdate::kResidual, 150);
+  const FalconResult subproblem = solve_with_update(game, MultiplierUpdate::kSubproblem, 150);
+  expect_certified_with_active_budget(ev, subproblem);
   EXPECT_GT(subproblem.inequality_multipliers(ev.blocks().back().first_row), 0.0);
-  IpoptOptions cert;
-  cert.tol = 1e-10;
-  for (const NashGap& g : nash_certificate(ev, subproblem.trajectory, cert))
-    EXPECT_LT(g.relative_gap, 1e-6) << g.player;
   for (int i = 0; i < 2; ++i) {
     const double scale = residual.trajectory.U[i].cwiseAbs().maxCoeff();
     EXPECT_LT((subproblem.trajectory.U[i] - residual.trajectory.U[i]).cwiseAbs().maxCoeff(),
@@ -631,14 +632,10 @@ TEST(FalconNonlinear, DynamicsCurvatureReachesTheEquilibriumWhereTheLinearisedDy
 // With either multiplier update.
 TEST(FalconNonlinear, AnImpossibleBudgetIsReportedInfeasible) {
   const Game game = crossing_game_with_budget(-0.5);
-  for (const MultiplierUpdate update :
-       {MultiplierUpdate::kResidual, MultiplierUpdate::kSubproblem}) {
-    FalconSettings settings;
-    settings.scvx.max_iterations = 300;
-    settings.scvx.multiplier_update = update;
-    const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+  for (const MultiplierUpdate update : kBothUpdates) {
+    const FalconResult r = solve_with_update(game, update, 300);
     EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
-    EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+    EXPECT_LT(r.iterations, 300);
     EXPECT_GT(r.final_infeasibility, 0.4);  // the budget cannot be met by 0.5
     EXPECT_NE(r.message.find("delta_v_budget over the horizon"), std::string::npos) << r.message;
   }
@@ -648,14 +645,10 @@ TEST(FalconNonlinear, ABudgetMissedByTensOfEpsFeasIsReportedInfeasible) {
   // Infeasible by 5e-4 = 50 eps_feas: once the weight is at w_max the
   // multiplier updates leave chi where it is.
   const Game game = crossing_game_with_budget(-5e-4);
-  for (const MultiplierUpdate update :
-       {MultiplierUpdate::kResidual, MultiplierUpdate::kSubproblem}) {
-    FalconSettings settings;
-    settings.scvx.max_iterations = 300;
-    settings.scvx.multiplier_update = update;
-    const FalconResult r = FalconSolver(game, settings).solve(zero_control_rollout(game));
+  for (const MultiplierUpdate update : kBothUpdates) {
+    const FalconResult r = solve_with_update(game, update, 300);
     EXPECT_EQ(r.status, FalconStatus::kInfeasible) << r.message;
-    EXPECT_LT(r.iterations, settings.scvx.max_iterations);
+    EXPECT_LT(r.iterations, 300);
     EXPECT_NEAR(r.final_infeasibility, 5e-4, 5e-5);
   }
 }
