@@ -18,7 +18,8 @@ falcon:
   # while the infeasibility did not fall below 0.25 of its value at the
   # previous update (0 grows it on every update, as SCvx* does), and the
   # first trust radius is 0.3. Jamming WOLF, full pass, seeds 1-10: SCP
-  # iterations per step median 22.5-27 -> 12-13, p90 59-63 -> 30; the
+  # iterations per step median 22.5-26.5 -> 12-13, p90 59-63 -> 25-32 per
+  # run (docs/results.md has the sweeps that chose these values); the
   # open-loop jamming pass converges in 2106 iterations instead of 1635
   # (docs/results.md, "Receding-horizon convergence").
   multiplier_update: subproblem
