@@ -401,11 +401,6 @@ Game crossing_game_with_exact_budget(double delta_v_m_s) {
   return game;
 }
 
-// The linearised smoothed norm misses a change of the row of the first order
-// in the step (its gradient vanishes at zero thrust, and a step through zero
-// flips it), so the linearised budget above creeps within 1 % of an
-// equilibrium in 150 iterations; kept exact, the same game converges to an
-// equilibrium certified to 1e-6 with the budget active.
 // r converged to an equilibrium certified to 1e-6 with the game's last
 // inequality block (its budget) active.
 void expect_certified_with_active_budget(GameEvaluator& ev, const FalconResult& r) {
@@ -421,6 +416,11 @@ void expect_certified_with_active_budget(GameEvaluator& ev, const FalconResult& 
     EXPECT_LT(g.relative_gap, 1e-6) << g.player;
 }
 
+// The linearised smoothed norm misses a change of the row of the first order
+// in the step (its gradient vanishes at zero thrust, and a step through zero
+// flips it), so the linearised budget above creeps within 1 % of an
+// equilibrium in 150 iterations; kept exact, the same game converges to an
+// equilibrium certified to 1e-6 with the budget active.
 TEST(FalconNonlinear, AnExactConvexTermReachesTheCertifiedEquilibriumWhereTheLinearisedOneCreeps) {
   const Game game = crossing_game_with_exact_budget(2.5);
   GameEvaluator ev(game);
@@ -437,6 +437,7 @@ TEST(FalconNonlinear, TheSubproblemsMultipliersReachTheSameCertifiedEquilibrium)
   GameEvaluator ev(game);
   const FalconResult residual = solve_with_update(game, MultiplierUpdate::kResidual, 150);
   const FalconResult subproblem = solve_with_update(game, MultiplierUpdate::kSubproblem, 150);
+  ASSERT_EQ(residual.status, FalconStatus::kConverged) << residual.message;
   expect_certified_with_active_budget(ev, subproblem);
   EXPECT_GT(subproblem.inequality_multipliers(ev.blocks().back().first_row), 0.0);
   for (int i = 0; i < 2; ++i) {
