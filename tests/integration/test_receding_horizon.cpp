@@ -66,6 +66,26 @@ TEST_F(RecedingHorizon, ShortLookAheadOnTheCrossingGame) {
   EXPECT_EQ(h5.read_matrix("/solver/steps").rows(), 10);
   EXPECT_EQ(h5.read_matrix("/agents/a/truth/t_s").rows(), 11);
   EXPECT_EQ(h5.int_attribute("/", "complete"), 1);
+  EXPECT_EQ(h5.int_attribute("/solver/summary", "steps_beyond_flyable_plans"), 0);
+  EXPECT_EQ(report.summary.find("past the look-ahead"), std::string::npos) << report.summary;
+}
+
+// One SCP iteration per step leaves every step short of the dynamics: every
+// step flies a fallback, none covered by a solved plan, and the run says so.
+TEST_F(RecedingHorizon, ReportsFallbacksThatNoSolvedPlanCovered) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/crossing_game.yaml", {});
+  const ConfigSpec config =
+      load_config(std::nullopt, {parse_override("receding_horizon.horizon_s=3", 1),
+                                 parse_override("receding_horizon.replan_interval_s=1", 2),
+                                 parse_override("falcon.max_iterations=1", 3)});
+  const RunReport report = run_receding_horizon(scenario, config, {path("stale.h5"), 0});
+  EXPECT_NE(report.summary.find("10 fallbacks"), std::string::npos) << report.summary;
+  EXPECT_NE(report.summary.find("warning: 10 steps (the first at t = 0 s) flew a fallback past "
+                                "the look-ahead of the last flyable plan"),
+            std::string::npos)
+      << report.summary;
+  const Hdf5Reader h5(path("stale.h5"));
+  EXPECT_EQ(h5.int_attribute("/solver/summary", "steps_beyond_flyable_plans"), 10);
 }
 
 TEST_F(RecedingHorizon, IntervalsMustBeWholeKnots) {

@@ -140,6 +140,24 @@ TEST(FallbackPolicy, FliesConvergedPlansAndFeasibleIteratesAtTheLimitOnly) {
   }
 }
 
+// Look-ahead 30 s, replans every 10 s, the game ends at 75 s: the flyable plan
+// at 10 s covers up to 40 s, so of the fallbacks at 20, 30 and 40 s the first
+// two fly inside it and the third beyond it; after the flyable plan at 50 s
+// (covering up to the end, 75 s) the fallbacks at 60 and 70 s stay inside.
+// Before any flyable plan (0 s) nothing covers a fallback.
+TEST(FallbackPolicy, FallbacksPastTheLastFlyablePlansLookAheadAreFlaggedAsUncovered) {
+  const std::vector<double> t_s = {0, 10, 20, 30, 40, 50, 60, 70};
+  const std::vector<bool> fallback = {true, false, true, true, true, false, true, true};
+  const std::vector<bool> expected = {true, false, false, false, true, false, false, false};
+  EXPECT_EQ(beyond_flyable_plans(t_s, fallback, 30.0, 10.0, 75.0), expected);
+  // The same steps with a game ending at 85 s: the plan at 50 s covers up to
+  // 80 s, and the step at 70 s flies to 80 s, still inside it.
+  EXPECT_EQ(beyond_flyable_plans(t_s, fallback, 30.0, 10.0, 85.0), expected);
+  // A look-ahead of one replan interval covers no fallback at all.
+  EXPECT_EQ(beyond_flyable_plans(t_s, fallback, 10.0, 10.0, 75.0), fallback);
+  EXPECT_THROW(beyond_flyable_plans(t_s, {true}, 30.0, 10.0, 75.0), std::invalid_argument);
+}
+
 TEST(RecedingHorizonPlanner, StepGamesStartAtTheMeasurementWithPacedBudgets) {
   const Game base = budget_game(10, 2.0);
   const RecedingHorizonPlanner planner(base, {3, 4, FalconSettings{}});

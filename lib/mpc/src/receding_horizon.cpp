@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -81,6 +83,24 @@ PenaltyState shifted_penalty(const PenaltyState& previous,
 bool plan_is_flyable(const FalconResult& result, double eps_feas) {
   return result.status == FalconStatus::kConverged ||
          (result.status == FalconStatus::kMaxIterations && result.final_infeasibility <= eps_feas);
+}
+
+std::vector<bool> beyond_flyable_plans(const std::vector<double>& t_s,
+                                       const std::vector<bool>& fallback, double horizon_s,
+                                       double replan_s, double end_s) {
+  if (t_s.size() != fallback.size()) throw std::invalid_argument("one fallback flag per step");
+  const double tolerance = 1e-9 * std::max(1.0, std::abs(end_s));
+  std::vector<bool> beyond(t_s.size(), false);
+  std::optional<double> covered_until;  // the end of the last flyable plan
+  for (std::size_t j = 0; j < t_s.size(); ++j) {
+    if (!fallback[j]) {
+      covered_until = std::min(t_s[j] + horizon_s, end_s);
+      continue;
+    }
+    const double flown_until = std::min(t_s[j] + replan_s, end_s);
+    beyond[j] = !covered_until || flown_until > *covered_until + tolerance;
+  }
+  return beyond;
 }
 
 RecedingHorizonPlanner::RecedingHorizonPlanner(Game base, RecedingHorizonSettings settings)

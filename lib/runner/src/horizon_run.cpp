@@ -72,7 +72,26 @@ struct StepStatistics {
   }
 };
 
-void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
+// The start times of the steps that flew a fallback past every flyable
+// plan's look-ahead (beyond_flyable_plans).
+std::vector<double> uncovered_step_times(const std::vector<StepRecord>& steps,
+                                         const RecedingHorizonConfig& rh, double end_s) {
+  std::vector<double> t_s;
+  std::vector<bool> fallback;
+  for (const StepRecord& s : steps) {
+    t_s.push_back(s.t_s);
+    fallback.push_back(s.fallback);
+  }
+  const std::vector<bool> beyond =
+      beyond_flyable_plans(t_s, fallback, rh.horizon_s, rh.replan_interval_s, end_s);
+  std::vector<double> uncovered;
+  for (std::size_t j = 0; j < steps.size(); ++j)
+    if (beyond[j]) uncovered.push_back(t_s[j]);
+  return uncovered;
+}
+
+void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps,
+                 std::size_t uncovered_steps) {
   const std::vector<std::string> columns = {
       "t_s",           "scp_iterations", "ipopt_iterations",  "wall_time_s", "status",
       "infeasibility", "fallback",       "nash_gap_relative", "borrowed"};
@@ -97,6 +116,8 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps) {
   h5.set_attribute(output_path::kSolverSummary, "median_scp_iterations",
                    percentile(iterations, 0.5));
   h5.set_attribute(output_path::kSolverSummary, "p90_scp_iterations", percentile(iterations, 0.9));
+  h5.set_attribute(output_path::kSolverSummary, "steps_beyond_flyable_plans",
+                   static_cast<std::int64_t>(uncovered_steps));
 }
 
 // What the steps flew as their nominal, per agent: the knots of each step's
@@ -288,9 +309,10 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RunRecord record{&scenario, &config,     &built,  &truth, options.seed,
                    mode,      wall_time_s, nullptr, {}};
+  const std::vector<double> uncovered = uncovered_step_times(steps, rh, base.time(base.intervals));
   std::string metrics_summary;
   record.write_metrics = [&](Hdf5Writer& h5) {
-    write_steps(h5, steps);
+    write_steps(h5, steps, uncovered.size());
     for (std::size_t i = 0; i < flown.size(); ++i)
       flown[i].write(h5, built.agents[i], tubes ? tubes->models[i].get() : nullptr);
     if (rh.iteration_log)
@@ -311,6 +333,14 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
                 percentile(stats.times, 0.5), percentile(stats.times, 0.9), stats.fallbacks,
                 borrowed);
   std::string unconverged;
+  if (!uncovered.empty()) {
+    char warning[256];
+    std::snprintf(warning, sizeof warning,
+                  "  warning: %zu steps (the first at t = %.0f s) flew a fallback past the "
+                  "look-ahead of the last flyable plan: no solved plan%s covered them\n",
+                  uncovered.size(), uncovered.front(), robust ? " or tube" : "");
+    unconverged += warning;
+  }
   for (const StepRecord& s : steps) {
     char head[80];
     std::snprintf(head, sizeof head, "  step at t = %.0f s: %s", s.t_s, to_string(s.status));

@@ -130,7 +130,9 @@ std::string output_format_document() {
          "`raan_rad`, `arg_periapsis_rad`, `true_anomaly_rad`, `period_s`);\n"
          "`/solver/summary@` (`--mode falcon`: `status`, `message`, `iterations`,\n"
          "`ipopt_iterations`, `total_time_s`, `final_infeasibility`; the receding-horizon\n"
-         "modes: `steps`, `median_step_time_s`, `p90_step_time_s`, `median_scp_iterations`);\n"
+         "modes: `steps`, `median_step_time_s`, `p90_step_time_s`, `median_scp_iterations`,\n"
+         "`p90_scp_iterations`, `steps_beyond_flyable_plans`: the steps that flew a fallback\n"
+         "past the look-ahead of the last flyable plan, which no solved plan covered);\n"
          "`/run@integrator_steps`, `/run@state_events` (shadow-set switches),\n"
          "`/run@wall_time_s` (machine-dependent; exclude it from comparisons).\n";
 }

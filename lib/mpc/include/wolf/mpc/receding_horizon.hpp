@@ -88,6 +88,16 @@ std::vector<int> carried_rows(const std::vector<InequalityBlock>& previous_block
 // zero-control rollout.
 bool plan_is_flyable(const FalconResult& result, double eps_feas);
 
+// Per step, whether it flew a fallback past every flyable plan's look-ahead:
+// a fallback repeats the last flyable plan, shifted, which that plan covers
+// only up to its own end (its start plus the look-ahead, capped at end_s);
+// flown beyond it, or before any step was flyable, it follows no plan FALCON
+// solved (in WOLF mode no tube either). Steps start at t_s and fly
+// replan_s (the last one up to end_s).
+std::vector<bool> beyond_flyable_plans(const std::vector<double>& t_s,
+                                       const std::vector<bool>& fallback, double horizon_s,
+                                       double replan_s, double end_s);
+
 struct PlannedStep {
   FalconResult result;
   GameTrajectory flown;  // the plan, or the fallback
