@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <optional>
 
 #include "../support/scratch_directory.hpp"
 #include "wolf/core/error.hpp"
@@ -89,10 +90,19 @@ TEST_F(Summarize, DamagedFilesAreFailedRunsNotCrashes) {
              run(h5);
              h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 1));
            }),
-      file("unnamed_constraints.h5", [&](Hdf5Writer& h5) {
+      file("unnamed_constraints.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 4));
+             h5.set_attribute("/metrics/constraints", "constraints",
+                              std::vector<std::string>{"one"});
+           }),
+      file("more_uncovered_than_steps.h5", [&](Hdf5Writer& h5) {
         run(h5);
-        h5.write_matrix("/metrics/constraints", Eigen::MatrixXd::Ones(2, 4));
-        h5.set_attribute("/metrics/constraints", "constraints", std::vector<std::string>{"one"});
+        h5.write_matrix("/solver/steps", Eigen::MatrixXd::Ones(2, 9));
+        h5.create_group("/solver/summary");
+        h5.set_attribute("/solver/summary", "steps_beyond_flyable_plans",
+                         static_cast<std::int64_t>(3));
       })};
   for (const std::string& path : damaged) {
     const std::vector<ModeSummary> s = summarize_runs({path});
@@ -160,7 +170,55 @@ TEST_F(Summarize, StatisticsMatchHandComputedValues) {
       << json;
   EXPECT_NE(format_summary_text(s).find("budget: 1 runs, worst margin -0.2"), std::string::npos);
   EXPECT_NE(json.find("\"failures\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"fallbacks\": null"), std::string::npos) << json;
+  EXPECT_EQ(format_summary_text(s).find("fallbacks:"), std::string::npos);
   EXPECT_NE(format_summary_text(s).find("1 of 3 (33.3 %"), std::string::npos);
+}
+
+// Fallbacks per receding-horizon run from /solver/steps' flag, and the steps
+// flown past the last flyable plan from /solver/summary (a file written
+// before that count existed adds none).
+TEST_F(Summarize, CountsFallbacksAndTheStepsNoSolvedPlanCovered) {
+  auto wolf_file = [&](int index, const std::vector<double>& fallback,
+                       std::optional<std::int64_t> uncovered) {
+    const std::string path = (dir_ / ("wolf_" + std::to_string(index) + ".h5")).string();
+    Hdf5Writer h5(path);
+    h5.set_attribute("/", "mode", std::string("wolf"));
+    h5.set_attribute("/", "complete", static_cast<std::int64_t>(1));
+    h5.create_group("/run");
+    h5.create_group("/agents");
+    Eigen::MatrixXd steps = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(fallback.size()), 9);
+    for (std::size_t k = 0; k < fallback.size(); ++k) {
+      steps(static_cast<Eigen::Index>(k), 0) = 10.0 * static_cast<double>(k);
+      steps(static_cast<Eigen::Index>(k), 1) = 5.0;
+      steps(static_cast<Eigen::Index>(k), 6) = fallback[k];
+    }
+    h5.write_matrix("/solver/steps", steps);
+    h5.create_group("/solver/summary");
+    if (uncovered) h5.set_attribute("/solver/summary", "steps_beyond_flyable_plans", *uncovered);
+    h5.close();
+    return path;
+  };
+  const std::vector<ModeSummary> s =
+      summarize_runs({wolf_file(0, {0, 1, 1, 1, 0}, 1), wolf_file(1, {0, 0, 0, 0, 0}, 0),
+                      wolf_file(2, {1, 0, 0, 0, 0}, std::nullopt)});
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].failures, 0);
+  EXPECT_EQ(s[0].receding_horizon_runs, 3);
+  EXPECT_EQ(s[0].fallback_steps, 4);
+  EXPECT_EQ(s[0].runs_with_fallbacks, 2);
+  EXPECT_EQ(s[0].uncovered_steps, 1);
+  EXPECT_EQ(s[0].runs_with_uncovered_steps, 1);
+  EXPECT_NE(format_summary_text(s).find("fallbacks: 4 steps in 2 of 3 runs; flown past the last "
+                                        "flyable plan: 1 steps in 1 runs"),
+            std::string::npos)
+      << format_summary_text(s);
+  const std::string json = format_summary_json(s);
+  EXPECT_NE(json.find("\"fallbacks\": {\"steps\": 4, \"runs\": 2, "
+                      "\"steps_beyond_flyable_plans\": 1, "
+                      "\"runs_with_steps_beyond_flyable_plans\": 1}"),
+            std::string::npos)
+      << json;
 }
 
 TEST_F(Summarize, MissingInputIsAnInputError) {

@@ -218,6 +218,10 @@ bool Hdf5Reader::exists(const std::string& path) const {
   return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0;
 }
 
+bool Hdf5Reader::has_attribute(const std::string& object, const std::string& name) const {
+  return H5Aexists_by_name(file_, object.c_str(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 Eigen::MatrixXd Hdf5Reader::read_matrix(const std::string& path) const {
   Handle set(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose);
   if (!set.valid()) throw RunError("HDF5: no dataset " + path + " in " + path_);

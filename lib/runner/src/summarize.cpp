@@ -59,6 +59,11 @@ Eigen::MatrixXd read_table(const Hdf5Reader& h5, const std::string& path, Eigen:
   return m;
 }
 
+// /solver/steps' fallback flag and /solver/summary's count of the steps
+// flown past the last flyable plan (horizon_run.cpp writes both).
+constexpr Eigen::Index kFallbackColumn = 6;
+constexpr const char* kUncovered = "steps_beyond_flyable_plans";
+
 // What one result file adds to its mode's summary; read whole before it
 // counts, so a damaged file counts once, as a failure.
 ModeSummary read_run(const std::string& path) {
@@ -91,6 +96,17 @@ ModeSummary read_run(const std::string& path) {
     for (Eigen::Index k = 0; k < steps.rows(); ++k) {
       s.scp_iterations.push_back(steps(k, 1));
       s.step_times_s.push_back(steps(k, 3));
+      if (steps.cols() > kFallbackColumn && steps(k, kFallbackColumn) > 0.0) ++s.fallback_steps;
+    }
+    s.receding_horizon_runs = 1;
+    s.runs_with_fallbacks = s.fallback_steps > 0 ? 1 : 0;
+    if (h5.has_attribute(output_path::kSolverSummary, kUncovered)) {
+      const std::int64_t uncovered = h5.int_attribute(output_path::kSolverSummary, kUncovered);
+      if (uncovered < 0 || uncovered > steps.rows())
+        throw RunError(std::string(output_path::kSolverSummary) + "@" + kUncovered +
+                       " is damaged: " + std::to_string(uncovered));
+      s.uncovered_steps = static_cast<int>(uncovered);
+      s.runs_with_uncovered_steps = uncovered > 0 ? 1 : 0;
     }
   } else if (h5.exists(output_path::kSolverSummary)) {
     s.scp_iterations.push_back(
@@ -121,6 +137,11 @@ void add_run(std::map<std::string, ModeSummary>& by_mode, const RunEntry& entry)
     for (const auto& [name, margins] : r.violated_margins)
       append(s.violated_margins[name], margins);
     append(s.worst_tube_utilisation, r.worst_tube_utilisation);
+    s.receding_horizon_runs += r.receding_horizon_runs;
+    s.fallback_steps += r.fallback_steps;
+    s.runs_with_fallbacks += r.runs_with_fallbacks;
+    s.uncovered_steps += r.uncovered_steps;
+    s.runs_with_uncovered_steps += r.runs_with_uncovered_steps;
     append(s.scp_iterations, r.scp_iterations);
     append(s.step_times_s, r.step_times_s);
     for (const auto& [game, fields] : r.games)
@@ -219,6 +240,12 @@ std::string format_summary_text(const std::vector<ModeSummary>& summaries) {
     if (!s.scp_iterations.empty())
       text += "  SCP iterations: median " + number(percentile(s.scp_iterations, 0.5)) + ", p90 " +
               number(percentile(s.scp_iterations, 0.9)) + "\n";
+    if (s.receding_horizon_runs > 0)
+      text += "  fallbacks: " + std::to_string(s.fallback_steps) + " steps in " +
+              std::to_string(s.runs_with_fallbacks) + " of " +
+              std::to_string(s.receding_horizon_runs) +
+              " runs; flown past the last flyable plan: " + std::to_string(s.uncovered_steps) +
+              " steps in " + std::to_string(s.runs_with_uncovered_steps) + " runs\n";
     if (!s.step_times_s.empty())
       text += "  solve wall time: median " + number(percentile(s.step_times_s, 0.5)) + " s, p90 " +
               number(percentile(s.step_times_s, 0.9)) + " s\n";
@@ -255,7 +282,14 @@ std::string format_summary_json(const std::vector<ModeSummary>& summaries) {
                    ", \"median\": " + number(percentile(s.worst_tube_utilisation, 0.5), "%.17g") +
                    "}") +
         ", \"scp_iterations\": " + stat(s.scp_iterations) +
-        ", \"solve_time_s\": " + stat(s.step_times_s);
+        ", \"solve_time_s\": " + stat(s.step_times_s) + ", \"fallbacks\": " +
+        (s.receding_horizon_runs > 0
+             ? "{\"steps\": " + std::to_string(s.fallback_steps) +
+                   ", \"runs\": " + std::to_string(s.runs_with_fallbacks) +
+                   ", \"steps_beyond_flyable_plans\": " + std::to_string(s.uncovered_steps) +
+                   ", \"runs_with_steps_beyond_flyable_plans\": " +
+                   std::to_string(s.runs_with_uncovered_steps) + "}"
+             : std::string("null"));
     // Every registered game's fields, null (or 0 runs) where no run had them.
     for (const auto& plugin : game_plugins()) {
       const auto game = s.games.find(plugin->key());

@@ -46,6 +46,8 @@ class Hdf5Reader {
   Hdf5Reader& operator=(const Hdf5Reader&) = delete;
 
   bool exists(const std::string& path) const;
+  // Whether the existing object carries the attribute.
+  bool has_attribute(const std::string& object, const std::string& name) const;
   Eigen::MatrixXd read_matrix(const std::string& path) const;  // 1-D reads as a column
   std::string string_attribute(const std::string& object, const std::string& name) const;
   std::int64_t int_attribute(const std::string& object, const std::string& name) const;

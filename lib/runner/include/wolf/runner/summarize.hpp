@@ -24,6 +24,13 @@ struct ModeSummary {
   std::vector<double> scp_iterations;          // per solve (per step in falcon-rh)
   std::vector<double> step_times_s;            // per solve (per step in falcon-rh)
   std::vector<double> worst_tube_utilisation;  // per wolf run: worst over agents and time
+  // Receding-horizon runs (those with /solver/steps): the steps that flew a
+  // fallback, and of those the steps past the last flyable plan's look-ahead
+  // (/solver/summary@steps_beyond_flyable_plans; files without it add none),
+  // each with the number of runs that had any.
+  int receding_horizon_runs = 0;
+  int fallback_steps = 0, runs_with_fallbacks = 0;
+  int uncovered_steps = 0, runs_with_uncovered_steps = 0;
   // The games' summary fields (GamePlugin::summary_fields), by game key: one
   // value per completed run that has it.
   std::map<std::string, CampaignFields> games;
