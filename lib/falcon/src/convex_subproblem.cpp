@@ -709,7 +709,8 @@ void ConvexSubproblem::virtual_controls(const Eigen::VectorXd& z,
   }
 }
 
-Eigen::VectorXd ConvexSubproblem::inequality_multipliers(const Eigen::VectorXd& lambda) const {
+Eigen::VectorBlock<const Eigen::VectorXd> ConvexSubproblem::inequality_multipliers(
+    const Eigen::VectorXd& lambda) const {
   return lambda.segment(ineq_row_offset_, evaluator_.inequality_rows());
 }
 

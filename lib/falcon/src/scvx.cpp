@@ -32,8 +32,8 @@ void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& m
 
 void adopt_subproblem_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu,
                                   double& w, const std::vector<Eigen::MatrixXd>& xi,
-                                  const Eigen::VectorXd& nu, const ScvxSettings& s,
-                                  bool grow_weight) {
+                                  const Eigen::Ref<const Eigen::VectorXd>& nu,
+                                  const ScvxSettings& s, bool grow_weight) {
   for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] += w * xi[i];
   mu = nu.cwiseMax(0.0);
   if (grow_weight) w = std::min(s.beta * w, s.w_max);

@@ -79,8 +79,10 @@ class ConvexSubproblem final : public SparseNlp {
   // Largest |z_j - zbar_j| / (r scale_j) over the states and controls whose
   // trust bound is tighter than their box: 1 where the trust region binds.
   double trust_region_usage(const Eigen::VectorXd& z) const;
-  // Multipliers of the inequality rows in a solver's multiplier vector.
-  Eigen::VectorXd inequality_multipliers(const Eigen::VectorXd& lambda) const;
+  // Multipliers of the inequality rows in a solver's multiplier vector (a
+  // view into it).
+  Eigen::VectorBlock<const Eigen::VectorXd> inequality_multipliers(
+      const Eigen::VectorXd& lambda) const;
   // A starting point for this subproblem (after linearize) from `previous`,
   // a solution of the same game's subproblem posed `shift` knots earlier (a
   // receding-horizon step's last one): the multipliers of every per-knot

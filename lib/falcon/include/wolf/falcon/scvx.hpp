@@ -91,8 +91,8 @@ void update_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& m
 // weight as update_multipliers.
 void adopt_subproblem_multipliers(std::vector<Eigen::MatrixXd>& lambda, Eigen::VectorXd& mu,
                                   double& w, const std::vector<Eigen::MatrixXd>& xi,
-                                  const Eigen::VectorXd& nu, const ScvxSettings& s,
-                                  bool grow_weight = true);
+                                  const Eigen::Ref<const Eigen::VectorXd>& nu,
+                                  const ScvxSettings& s, bool grow_weight = true);
 
 // chi = |[g; h+]|_2 over all dynamics defects and inequality rows.
 double residual_norm(const std::vector<Eigen::MatrixXd>& defects,
