@@ -88,6 +88,30 @@ TEST_F(RecedingHorizon, ReportsFallbacksThatNoSolvedPlanCovered) {
   EXPECT_EQ(h5.int_attribute("/solver/summary", "steps_beyond_flyable_plans"), 10);
 }
 
+// A truth simulation that fails while a fallback flies says so, with the
+// steps flown past the last flyable plan (here every step: none converges).
+TEST_F(RecedingHorizon, ATruthFailureUnderAFallbackNamesTheUncoveredSteps) {
+  const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/crossing_game.yaml", {});
+  const ConfigSpec config =
+      load_config(std::nullopt, {parse_override("receding_horizon.horizon_s=3", 1),
+                                 parse_override("receding_horizon.replan_interval_s=1", 2),
+                                 parse_override("falcon.max_iterations=1", 3),
+                                 parse_override("integrator.max_steps=1", 4)});
+  try {
+    run_receding_horizon(scenario, config, {path("failed.h5"), 0});
+    FAIL() << "expected the truth simulation to fail";
+  } catch (const RunError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("truth propagation failed"), std::string::npos) << what;
+    EXPECT_NE(what.find("(in the step at t = 0 s, which flew a fallback; 1 steps so far (the "
+                        "first at t = 0 s) flew past the last flyable plan's look-ahead, covered "
+                        "by no solved plan)"),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_FALSE(std::filesystem::exists(path("failed.h5")));
+}
+
 TEST_F(RecedingHorizon, IntervalsMustBeWholeKnots) {
   const ScenarioSpec scenario = load_scenario(source_ + "/scenarios/lq_game.yaml", {});
   const ConfigSpec config =

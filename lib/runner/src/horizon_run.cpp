@@ -90,6 +90,22 @@ std::vector<double> uncovered_step_times(const std::vector<StepRecord>& steps,
   return uncovered;
 }
 
+// " (in the step at t = T s, which flew a fallback; N steps so far ...)" for
+// an error raised while flying the last of `steps`; empty when that step
+// flew its plan.
+std::string fallback_context(const std::vector<StepRecord>& steps, const RecedingHorizonConfig& rh,
+                             const Game& base) {
+  if (steps.empty() || !steps.back().fallback) return "";
+  const std::vector<double> uncovered = uncovered_step_times(steps, rh, base.time(base.intervals));
+  std::string context =
+      " (in the step at t = " + format_number(steps.back().t_s) + " s, which flew a fallback";
+  if (!uncovered.empty())
+    context += "; " + std::to_string(uncovered.size()) +
+               " steps so far (the first at t = " + format_number(uncovered.front()) +
+               " s) flew past the last flyable plan's look-ahead, covered by no solved plan";
+  return context + ")";
+}
+
 void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps,
                  std::size_t uncovered_steps) {
   const std::vector<std::string> columns = {
@@ -274,10 +290,17 @@ RunReport run_horizon(const ScenarioSpec& scenario, const ConfigSpec& config,
       flown[i].add(game, plan, static_cast<int>(i), fly_intervals);
     const StepLaws laws = step_laws(game, plan, built, tubes);
     std::vector<std::unique_ptr<ShutdownGate>> gates;
-    const TruthResult checked_segment =
-        fly_segment(scenario, config, built, gated_laws(laws.laws, truth_states, gates),
-                    options.seed, truth_states.states(), game.t0_s, game.time(fly_intervals),
-                    x_measured, coupled_values, check);
+    TruthResult checked_segment;
+    try {
+      checked_segment =
+          fly_segment(scenario, config, built, gated_laws(laws.laws, truth_states, gates),
+                      options.seed, truth_states.states(), game.t0_s, game.time(fly_intervals),
+                      x_measured, coupled_values, check);
+    } catch (const RunError& e) {
+      // What the planner had flown up to the failure, for a truth that ran
+      // away on a stale plan.
+      throw RunError(std::string(e.what()) + fallback_context(steps, rh, base));
+    }
     const TruthResult segment = every_nth(checked_segment, check);
     append_truth(truth, segment);
     append_truth(checked, checked_segment);
