@@ -436,10 +436,7 @@ void ConvexSubproblem::walk_hessian(const Vec* z, double obj_factor, const Vec* 
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
       const int size = block_size(i, k), first = x_var(i, k);
-      // A view of the largest block's buffer: the blocks' sizes alternate.
-      Eigen::MatrixXd& buffer = scratch_.M;
-      if (buffer.rows() < size) buffer.resize(block_size(i, 0), block_size(i, 0));
-      auto M = buffer.topLeftCorner(size, size);
+      auto M = view(scratch_.M, size, size);
       if (values) {
         M = obj_factor * H_[i][k];
         for (int r : convex_rows_at_[i][k]) {
@@ -573,16 +570,8 @@ double ConvexSubproblem::objective(const Vec& z) {
   return model_increment(z);
 }
 
-Eigen::VectorXd& ConvexSubproblem::block_buffer(std::vector<Eigen::VectorXd>& buffers, int i,
-                                                int k) const {
-  buffers.resize(static_cast<std::size_t>(2 * layout_.players()));
-  Eigen::VectorXd& v = buffers[static_cast<std::size_t>(2 * i + (k == K_ ? 1 : 0))];
-  v.resize(block_size(i, k));
-  return v;
-}
-
-const Eigen::VectorXd& ConvexSubproblem::step(const Vec& z, int i, int k) const {
-  Eigen::VectorXd& d = block_buffer(scratch_.d, i, k);
+Eigen::Map<Eigen::VectorXd> ConvexSubproblem::step(const Vec& z, int i, int k) const {
+  auto d = view(scratch_.d, block_size(i, k));
   d.head(layout_.n(i)) = z.segment(x_var(i, k), layout_.n(i)) - reference_.X[i].col(k);
   if (k < K_) d.tail(layout_.m(i)) = z.segment(u_var(i, k), layout_.m(i)) - reference_.U[i].col(k);
   return d;
@@ -593,8 +582,8 @@ double ConvexSubproblem::model_increment(const Vec& z) const {
   double f = 0.0;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      const Eigen::VectorXd& d = step(z, i, k);
-      Eigen::VectorXd& Hd = block_buffer(scratch_.Hd, i, k);
+      const auto d = step(z, i, k);
+      auto Hd = view(scratch_.Hd, block_size(i, k));
       Hd.noalias() = H_[i][k] * d;
       f += grad_[i][k].dot(d) + 0.5 * d.dot(Hd);
       if (k < K_) {
@@ -612,8 +601,8 @@ void ConvexSubproblem::gradient(const Vec& z, VecOut grad) {
   const double w = penalty_->weight;
   for (int i = 0; i < layout_.players(); ++i) {
     for (int k = 0; k <= K_; ++k) {
-      const Eigen::VectorXd& d = step(z, i, k);
-      Eigen::VectorXd& Hd = block_buffer(scratch_.Hd, i, k);
+      const auto d = step(z, i, k);
+      auto Hd = view(scratch_.Hd, block_size(i, k));
       Hd.noalias() = H_[i][k] * d;
       grad.segment(x_var(i, k), block_size(i, k)) = grad_[i][k] + Hd;
       if (k < K_)

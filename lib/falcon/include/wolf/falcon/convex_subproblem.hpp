@@ -120,8 +120,9 @@ class ConvexSubproblem final : public SparseNlp {
   void constraint_values(const Vec& z, VecOut g) const;
   void trust_box(const Vec& center, const Vec& scale, const Vec& lower, const Vec& upper, VecOut lo,
                  VecOut hi) const;
-  // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K), in scratch_.d.
-  const Eigen::VectorXd& step(const Vec& z, int i, int k) const;
+  // [x_ik; u_ik] of z minus the reference (x_iK alone at k = K), a view of
+  // scratch_.d.
+  Eigen::Map<Eigen::VectorXd> step(const Vec& z, int i, int k) const;
   int block_size(int i, int k) const { return k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i); }
   // Whether inequality block b is linearised in player p's variables (every
   // player for a shared constraint, the owner only for a private one).
@@ -187,9 +188,8 @@ class ConvexSubproblem final : public SparseNlp {
   // every iteration of every subproblem, sized at their first use (or grown
   // to the largest shape asked of them): they allocate nothing after that.
   struct Scratch {
-    std::vector<Eigen::VectorXd> d, Hd;  // per player: a knot's step and H times it, K's
-    Eigen::VectorXd a, du, unit;         // an exact term's s u, a row's du, a / S
-    Eigen::MatrixXd M, exact;            // a Hessian block (grown), an exact term's Hessian
+    Eigen::VectorXd a, du, unit;  // an exact term's s u, a row's du, a / S
+    Eigen::MatrixXd exact;        // an exact term's Hessian
     // make_psd's and add_psd_part's for blocks of at most kSmallBlock rows
     // (convex_subproblem.cpp).
     static constexpr int kSmallBlock = 64;
@@ -198,8 +198,9 @@ class ConvexSubproblem final : public SparseNlp {
     Small small;
     Eigen::SelfAdjointEigenSolver<Small> eigen{kSmallBlock};
     // Buffers of views whose shapes change between calls (convex_subproblem.cpp's view).
+    // d, Hd: a block's step and H times it; M: a Hessian block.
     Eigen::VectorXd Ax, Bu, eigenvectors, scaled, part, nu, Jw, row_jacobian, row_hessian,
-        principal, own_block;
+        principal, own_block, d, Hd, M;
     // linearize's and add_row_curvature's.
     Eigen::VectorXd w_stage;
     std::vector<int> columns;
@@ -207,9 +208,6 @@ class ConvexSubproblem final : public SparseNlp {
     CentralDifferenceWorkspace differences;
   };
   mutable Scratch scratch_;
-  // Player i's buffer in `buffers` for a block at knot k, sized as the block
-  // (one for the knots before K, one for K: their sizes differ).
-  Eigen::VectorXd& block_buffer(std::vector<Eigen::VectorXd>& buffers, int i, int k) const;
 };
 
 }  // namespace wolf
