@@ -275,6 +275,68 @@ TEST(TubeBounds, TheReferenceSetCoversFastSlewsTheInitialStateDoesNot) {
   EXPECT_GT(worst_at_rest, 1.0);
 }
 
+// The region the correction bound claims (docs/method.md; wolf.coupling_margin
+// 1.5 over spacecraft_reference_states): nominal attitudes |sigma*| <= 2 and
+// body rates |omega*| <= rate_bound, sampled uniformly in both balls, with
+// errors anywhere in the layer and within the position and attitude bounds.
+// With the shipped sliding slope (0.1 1/s) and a faster one. Each block is
+// checked on its own: the translation's ratios (about 0.7) would hide an
+// attitude bound too small (about 0.2 of it reached here; the reference set
+// of the initial state alone reaches more than 1).
+TEST(TubeBounds, TheCorrectionBoundHoldsOverTheWholePlannedAttitudeAndRateRegion) {
+  const ChiefOrbit chief = leo_chief();
+  const auto model = spacecraft(chief);
+  constexpr double kRateBound = 0.2, kSigmaBound = 2.0, kMargin = 1.5;
+  Eigen::VectorXd x0 = spacecraft_state();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto in_ball = [&](double radius) {
+    Eigen::Vector3d v;
+    do v = Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    while (v.norm() > 1.0);
+    return Eigen::Vector3d(radius * v);
+  };
+  for (const double lambda : {0.1, 0.5}) {
+    const SlidingPairs pairs = spacecraft_pairs(lambda, lambda);
+    const TubeBounds bounds(*model, pairs, spacecraft_reference_states(x0, kRateBound, kSigmaBound),
+                            kMargin, kBlocks, 0.0);
+    const Eigen::VectorXd phi = Eigen::VectorXd::Constant(6, 1e-3);
+    const double alpha = 0.1, attitude_bound = phi.tail(3).norm() / lambda;
+    const Eigen::VectorXd z = tube_state(phi, phi.head(3) / lambda, attitude_bound, alpha);
+    Eigen::VectorXd du_bound(6);
+    bounds.correction(z, du_bound);
+    Eigen::Vector2d worst = Eigen::Vector2d::Zero();  // translation, attitude
+    for (int nominal_draw = 0; nominal_draw < 400; ++nominal_draw) {
+      Eigen::VectorXd x_star = x0;
+      x_star.segment<3>(6) = in_ball(kSigmaBound);
+      x_star.segment<3>(9) = in_ball(kRateBound);
+      const FixedNominal nominal(x_star, Eigen::VectorXd::Zero(6), phi, alpha);
+      const SlidingModeController controller(*model, pairs, nominal);
+      for (int trial = 0; trial < 50; ++trial) {
+        Eigen::VectorXd x = x_star;
+        for (int j = 0; j < 3; ++j) {
+          const double p_err = phi(j) / lambda * unit(rng);
+          x(pairs.position[j]) += p_err;
+          x(pairs.velocity[j]) += phi(j) * unit(rng) - lambda * p_err;
+        }
+        const Eigen::Vector3d sigma_err = in_ball(attitude_bound);
+        for (int j = 3; j < 6; ++j) {
+          x(pairs.position[j]) += sigma_err(j - 3);
+          x(pairs.velocity[j]) += phi(j) * unit(rng) - lambda * sigma_err(j - 3);
+        }
+        Eigen::VectorXd u(6);
+        controller.control(0.0, x, u);
+        const Eigen::VectorXd ratio = u.cwiseAbs().cwiseQuotient(du_bound);
+        worst = worst.cwiseMax(Eigen::Vector2d(ratio.head(3).maxCoeff(), ratio.tail(3).maxCoeff()));
+      }
+    }
+    EXPECT_LE(worst.maxCoeff(), 1.0) << "lambda " << lambda << ": " << worst.transpose();
+    // Not vacuous in either block.
+    EXPECT_GT(worst(0), 0.25) << "lambda " << lambda;
+    EXPECT_GT(worst(1), 0.1) << "lambda " << lambda;
+  }
+}
+
 // The bounds' per-call storage holds TubeBounds::kMaxPairs sliding pairs: a
 // chain of double integrators with that many is bounded (its correction
 // grows with the layer), one more is refused by name.
