@@ -132,7 +132,7 @@ void write_steps(Hdf5Writer& h5, const std::vector<StepRecord>& steps,
   h5.set_attribute(output_path::kSolverSummary, "median_scp_iterations",
                    percentile(iterations, 0.5));
   h5.set_attribute(output_path::kSolverSummary, "p90_scp_iterations", percentile(iterations, 0.9));
-  h5.set_attribute(output_path::kSolverSummary, "steps_beyond_flyable_plans",
+  h5.set_attribute(output_path::kSolverSummary, output_path::kStepsBeyondFlyablePlans,
                    static_cast<std::int64_t>(uncovered_steps));
 }
 

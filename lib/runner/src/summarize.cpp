@@ -59,10 +59,8 @@ Eigen::MatrixXd read_table(const Hdf5Reader& h5, const std::string& path, Eigen:
   return m;
 }
 
-// /solver/steps' fallback flag and /solver/summary's count of the steps
-// flown past the last flyable plan (horizon_run.cpp writes both).
+// /solver/steps' fallback flag (horizon_run.cpp's column order).
 constexpr Eigen::Index kFallbackColumn = 6;
-constexpr const char* kUncovered = "steps_beyond_flyable_plans";
 
 // What one result file adds to its mode's summary; read whole before it
 // counts, so a damaged file counts once, as a failure.
@@ -100,10 +98,12 @@ ModeSummary read_run(const std::string& path) {
     }
     s.receding_horizon_runs = 1;
     s.runs_with_fallbacks = s.fallback_steps > 0 ? 1 : 0;
-    if (h5.has_attribute(output_path::kSolverSummary, kUncovered)) {
-      const std::int64_t uncovered = h5.int_attribute(output_path::kSolverSummary, kUncovered);
+    if (h5.has_attribute(output_path::kSolverSummary, output_path::kStepsBeyondFlyablePlans)) {
+      const std::int64_t uncovered =
+          h5.int_attribute(output_path::kSolverSummary, output_path::kStepsBeyondFlyablePlans);
       if (uncovered < 0 || uncovered > steps.rows())
-        throw RunError(std::string(output_path::kSolverSummary) + "@" + kUncovered +
+        throw RunError(std::string(output_path::kSolverSummary) + "@" +
+                       output_path::kStepsBeyondFlyablePlans +
                        " is damaged: " + std::to_string(uncovered));
       s.uncovered_steps = static_cast<int>(uncovered);
       s.runs_with_uncovered_steps = uncovered > 0 ? 1 : 0;

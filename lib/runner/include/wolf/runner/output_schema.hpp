@@ -19,7 +19,10 @@ inline constexpr char kSteps[] = "/solver/steps";
 inline constexpr char kStepIterations[] = "/solver/step_iterations";
 inline constexpr char kIterations[] = "/solver/iterations";
 inline constexpr char kSolverSummary[] = "/solver/summary";  // a group with attributes
-inline constexpr char kTube[] = "/metrics/tube";             // a group with attributes
+// kSolverSummary's count of the steps that flew a fallback past the last
+// flyable plan's look-ahead (receding-horizon modes).
+inline constexpr char kStepsBeyondFlyablePlans[] = "steps_beyond_flyable_plans";
+inline constexpr char kTube[] = "/metrics/tube";  // a group with attributes
 inline constexpr char kUtilisation[] = "/metrics/tube/utilisation";
 inline constexpr char kWorstUtilisation[] = "/metrics/tube/worst_utilisation";
 inline constexpr char kBoundRatios[] = "/metrics/tube/bound_ratios";
