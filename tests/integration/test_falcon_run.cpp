@@ -47,5 +47,34 @@ TEST(FalconRun, ShippedLqGameReproducesTheStackedKktEquilibrium) {
   std::filesystem::remove_all(dir);
 }
 
+// The best-response iteration from an unconverged plan (two SCP iterations)
+// on the same game: it certifies the equilibrium, and the file records each
+// move and the outcome.
+TEST(FalconRun, BestResponsesFromAnUnconvergedPlanAreRecorded) {
+  const std::string source = WOLF_SOURCE_DIR;
+  const ScenarioSpec scenario = load_scenario(source + "/scenarios/lq_game.yaml", {});
+  const ConfigSpec config = load_config(source + "/configs/ground_truth.yaml",
+                                        {parse_override("falcon.max_iterations=2", 1),
+                                         parse_override("falcon.best_response_rounds=20", 2)});
+  const auto dir = test::scratch_directory();
+  const std::string path = (dir / "lq.h5").string();
+  const std::string summary = run_falcon(scenario, config, {path, 0}).summary;
+  EXPECT_NE(summary.find("best responses from the plan: certified after"), std::string::npos)
+      << summary;
+
+  const Hdf5Reader h5(path);
+  EXPECT_EQ(h5.string_attribute("/solver/summary", "status"), "max_iterations");
+  EXPECT_GT(h5.read_matrix("/solver/nash_gap").col(3).maxCoeff(), 1e-6) << "unconverged plan";
+  const Eigen::MatrixXd moves = h5.read_matrix("/solver/best_responses");
+  EXPECT_EQ(h5.string_attribute("/solver/best_responses", "outcome"), "certified");
+  ASSERT_GE(moves.rows(), 1);
+  ASSERT_EQ(moves.cols(), 5);  // player, its gap, two costs, largest gap after
+  EXPECT_GT(moves(0, 1), 1e-6);
+  EXPECT_LE(moves(moves.rows() - 1, 4), 1e-6);
+  for (Eigen::Index j = 0; j < moves.rows(); ++j)
+    EXPECT_TRUE(moves(j, 0) == 0.0 || moves(j, 0) == 1.0) << moves;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace wolf

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/lq_games.hpp"
+#include "wolf/falcon/best_response_iteration.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 
@@ -93,7 +94,8 @@ TEST(FalconLq, TwoPlayerPursuit) {
   expect_nash(pursuit(), 20, 0.25);
 }
 
-TEST(FalconLq, ThreePlayerConsensus) {
+// Player i pulls towards the next player's position and its own start.
+std::vector<test::LqPlayer> consensus() {
   Eigen::MatrixXd A(2, 2), B(2, 1);
   A << -0.2, 1.0, -0.5, -0.3;
   B << 0.1, 1.0;
@@ -107,7 +109,6 @@ TEST(FalconLq, ThreePlayerConsensus) {
                      Eigen::MatrixXd::Zero(6, 6),
                      Eigen::Vector2d(starts[i], 0.0),
                      Eigen::VectorXd::Zero(6)};
-    // Player i pulls towards the next player's position and its own start.
     const int j = (i + 1) % 3;
     p.Q(2 * i, 2 * i) += 1.0 + 0.5;
     p.Q(2 * j, 2 * j) += 1.0;
@@ -118,7 +119,11 @@ TEST(FalconLq, ThreePlayerConsensus) {
     p.Qf = 2.0 * p.Q;
     players.push_back(p);
   }
-  expect_nash(players, 15, 0.4);
+  return players;
+}
+
+TEST(FalconLq, ThreePlayerConsensus) {
+  expect_nash(consensus(), 15, 0.4);
 }
 
 TEST(FalconLq, OpposingTermsWithStrictlyConvexOwnBlocks) {
@@ -162,30 +167,41 @@ TEST(FalconLq, OpposingTermsWithStrictlyConvexOwnBlocks) {
 // variational equilibrium). FALCON must find each, matched to the stacked
 // KKT system solved independently; the two differ, so the test tells them
 // apart, and the Nash certificate finds no unilateral improvement.
+struct StayBehindGame {
+  std::vector<test::LqPlayer> players = pursuit();
+  int K = 20;
+  double dt = 0.25;
+  Eigen::Vector4d a{1.0, 0.0, -1.0, 0.0};  // x_pursuer - x_evader <= -0.5
+  double b = -0.5;
+
+  StayBehindGame() {
+    // The evader is pulled back by the pursuer's distance too, so that a
+    // multiplier in its rows moves the equilibrium.
+    test::LqPlayer& p1 = players[1];
+    p1.Q(0, 0) += 0.5;
+    p1.Q(2, 2) += 0.5;
+    p1.Q(0, 2) = p1.Q(2, 0) = -0.5;
+  }
+  Game game(bool is_private) const {
+    Game g = test::make_lq_game(players, K, dt);
+    Constraint c;
+    c.name = "stay_behind";
+    c.function = std::make_shared<test::LinearStateConstraint>(a, b);
+    c.timing = Constraint::Timing::kTerminal;
+    if (is_private) c.owner = 0;
+    g.constraints.push_back(c);
+    g.finalize();
+    return g;
+  }
+};
+
 class FalconLqTerminalConstraint : public ::testing::TestWithParam<bool> {};
 
 TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
   const bool is_private = GetParam();
-  std::vector<test::LqPlayer> players = pursuit();
-  test::LqPlayer& p1 = players[1];
-  // The evader is pulled back by the pursuer's distance too, so that a
-  // multiplier in its rows moves the equilibrium.
-  p1.Q(0, 0) += 0.5;
-  p1.Q(2, 2) += 0.5;
-  p1.Q(0, 2) = p1.Q(2, 0) = -0.5;
-  const int K = 20;
-  const double dt = 0.25;
-  const Eigen::Vector4d a(1.0, 0.0, -1.0, 0.0);  // x_pursuer - x_evader <= -0.5
-  const double b = -0.5;
-
-  Game game = test::make_lq_game(players, K, dt);
-  Constraint c;
-  c.name = "stay_behind";
-  c.function = std::make_shared<test::LinearStateConstraint>(a, b);
-  c.timing = Constraint::Timing::kTerminal;
-  if (is_private) c.owner = 0;
-  game.constraints.push_back(c);
-  game.finalize();
+  const StayBehindGame setup;
+  const auto& [players, K, dt, a, b] = std::tie(setup.players, setup.K, setup.dt, setup.a, setup.b);
+  const Game game = setup.game(is_private);
 
   const test::LqConstrainedEquilibrium ref =
       test::lq_terminal_constrained_equilibrium(players, K, dt, a, b, is_private ? 0 : -1);
@@ -213,6 +229,111 @@ TEST_P(FalconLqTerminalConstraint, MatchesTheStackedKktEquilibrium) {
 
 INSTANTIATE_TEST_SUITE_P(PrivateAndShared, FalconLqTerminalConstraint, ::testing::Bool(),
                          [](const auto& info) { return info.param ? "Private" : "Shared"; });
+
+// Best-response iteration (Gauss-Seidel, each best response Ipopt's solve of
+// the player's own problem) is a second method: from the zero-control
+// rollout it must certify the equilibrium the stacked KKT system gives.
+BestResponseIteration best_responses_from_rest(const Game& game, int max_rounds, double tolerance) {
+  GameEvaluator ev(game);
+  IpoptOptions cert;
+  cert.tol = 1e-12;
+  BestResponseSettings s;
+  s.max_rounds = max_rounds;
+  s.tolerance = tolerance;
+  const GameTrajectory start = zero_control_rollout(game);
+  return iterate_best_responses(ev, start, nash_certificate(ev, start, cert), cert, s);
+}
+
+// The trajectory of the stacked KKT system's equilibrium (its states by the
+// condensed dynamics).
+GameTrajectory lq_trajectory(const std::vector<test::LqPlayer>& players, int K, double dt) {
+  const test::LqCondensed c = test::lq_condensed(players, K, dt);
+  const Eigen::MatrixXd U = test::lq_nash_controls(players, K, dt);
+  const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(U.data(), U.size());
+  GameTrajectory z;
+  int x_offset = 0;
+  for (std::size_t i = 0; i < players.size(); ++i) {
+    const auto n = players[i].A.rows(), m = players[i].B.cols();
+    z.U.push_back(U.middleRows(c.uo[i], m));
+    z.X.emplace_back(n, K + 1);
+    for (int k = 0; k <= K; ++k)
+      z.X.back().col(k) = (c.E[k] * c.x0 + c.F[k] * u).segment(x_offset, n);
+    x_offset += static_cast<int>(n);
+  }
+  return z;
+}
+
+void expect_movers_alternate(const BestResponseIteration& it) {
+  for (std::size_t j = 1; j < it.rounds.size(); ++j)
+    EXPECT_NE(it.rounds[j].player, it.rounds[j - 1].player)
+        << "a player at its best response moved again at move " << j;
+}
+
+TEST(BestResponses, CertifyTheConsensusGamesEquilibrium) {
+  const std::vector<test::LqPlayer> players = consensus();
+  const Game game = test::make_lq_game(players, 15, 0.4);
+  const BestResponseIteration it = best_responses_from_rest(game, 200, 1e-12);
+  ASSERT_EQ(it.outcome, BestResponseOutcome::kCertified) << it.rounds.size() << " moves";
+  EXPECT_GT(it.rounds.size(), 3u) << "a coupled game takes more than one move per player";
+  expect_movers_alternate(it);
+  const Eigen::MatrixXd U_ref = test::lq_nash_controls(players, 15, 0.4);
+  const Eigen::MatrixXd U = joint_controls(it.point);
+  EXPECT_LT((U - U_ref).norm(), 1e-5 * U_ref.norm()) << "best responses\n"
+                                                     << U << "\nKKT\n"
+                                                     << U_ref;
+}
+
+// With a binding private constraint that reads the other player, the
+// pursuer's best responses keep it; their fixed point is the generalized
+// Nash equilibrium (not the variational one of the shared constraint).
+TEST(BestResponses, CertifyTheGeneralizedEquilibriumOfAPrivateCoupledConstraint) {
+  const StayBehindGame setup;
+  const test::LqConstrainedEquilibrium ref = test::lq_terminal_constrained_equilibrium(
+      setup.players, setup.K, setup.dt, setup.a, setup.b, /*owner=*/0);
+  ASSERT_GT(ref.multiplier, 0.1) << "the constraint must bind";
+  const BestResponseIteration it = best_responses_from_rest(setup.game(true), 200, 1e-12);
+  ASSERT_EQ(it.outcome, BestResponseOutcome::kCertified) << it.rounds.size() << " moves";
+  expect_movers_alternate(it);
+  const Eigen::MatrixXd U = joint_controls(it.point);
+  EXPECT_LT((U - ref.U).norm(), 1e-5 * ref.U.norm()) << "best responses\n"
+                                                     << U << "\nKKT\n"
+                                                     << ref.U;
+}
+
+// Each player tracks twice the other's position with opposite signs
+// ((x0 - 2 x1)^2 and (x1 + 2 x0)^2): a unique equilibrium exists (the
+// stacked KKT system is regular and its point certifies), but each round of
+// best responses amplifies the deviation from it, so the iteration must end
+// at its round limit with large gaps, never claim an equilibrium.
+TEST(BestResponses, DivergingBestResponsesEndAtTheRoundLimit) {
+  const Eigen::MatrixXd A = Eigen::MatrixXd::Zero(1, 1), B = Eigen::MatrixXd::Ones(1, 1);
+  test::LqPlayer p0{A,
+                    B,
+                    Eigen::MatrixXd::Zero(2, 2),
+                    d({0.05}),
+                    Eigen::MatrixXd::Zero(2, 2),
+                    Eigen::VectorXd::Constant(1, 1.0),
+                    Eigen::VectorXd::Zero(2)};
+  test::LqPlayer p1 = p0;
+  p1.x0(0) = -0.5;
+  p0.Q << 1.0, -2.0, -2.0, 4.0;
+  p1.Q << 4.0, 2.0, 2.0, 1.0;
+  p0.Qf = p0.Q;
+  p1.Qf = p1.Q;
+  const std::vector<test::LqPlayer> players = {p0, p1};
+  const int K = 10;
+  const double dt = 0.2;
+  const Game game = test::make_lq_game(players, K, dt);
+  expect_no_unilateral_improvement(game, lq_trajectory(players, K, dt));
+
+  const BestResponseIteration it = best_responses_from_rest(game, 8, 1e-6);
+  EXPECT_EQ(it.outcome, BestResponseOutcome::kRoundLimit);
+  ASSERT_EQ(it.rounds.size(), 8u);
+  expect_movers_alternate(it);
+  for (const BestResponseRound& r : it.rounds) EXPECT_GT(r.relative_gap, 0.1);
+  EXPECT_GT(std::abs(it.rounds.back().costs[0]), 10.0 * std::abs(it.rounds.front().costs[0]))
+      << "the deviation must grow";
+}
 
 }  // namespace
 }  // namespace wolf

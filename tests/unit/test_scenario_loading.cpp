@@ -328,6 +328,25 @@ TEST(ConfigLoading, DefaultsAndErrors) {
   }
 }
 
+// The best-response iteration: off by default, and refused without the
+// certificate it starts from.
+TEST(ConfigLoading, BestResponseIterationNeedsTheCertificate) {
+  EXPECT_EQ(load_config(std::nullopt, {}).falcon.best_responses.max_rounds, 0);
+  EXPECT_EQ(load_config(std::nullopt, {parse_override("falcon.best_response_rounds=4", 1)})
+                .falcon.best_responses.max_rounds,
+            4);
+  try {
+    load_config(std::nullopt, {parse_override("falcon.best_response_rounds=4", 1),
+                               parse_override("falcon.nash_certificate=off", 2)});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("falcon.best_response_rounds: the best-response "
+                                         "iteration needs nash_certificate: final"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 // The receding-horizon steps' own initial penalty weight: unset by default
 // (the steps use falcon.w_init), positive when set.
 TEST(ConfigLoading, RecedingHorizonPenaltyWeight) {

@@ -44,6 +44,11 @@ FalconConfig read_falcon_config(MapReader r) {
   c.warm_start = r.boolean("warm_start", c.warm_start);
   c.nash_certificate = r.choice("nash_certificate", {"final", "off"}, "final") == "final";
   c.certificate_tol = r.number("certificate_tol", c.certificate_tol, positive());
+  BestResponseSettings& b = c.best_responses;
+  b.max_rounds = static_cast<int>(r.integer("best_response_rounds", b.max_rounds, 0, 10000));
+  b.tolerance = r.number("best_response_tol", b.tolerance, positive());
+  if (b.max_rounds > 0 && !c.nash_certificate)
+    r.error("best_response_rounds", "the best-response iteration needs nash_certificate: final");
   r.finish();
   return c;
 }

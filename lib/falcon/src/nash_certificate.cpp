@@ -215,11 +215,12 @@ std::vector<NashGap> nash_certificate(GameEvaluator& evaluator, const GameTrajec
     PlayerProblem problem(evaluator, i, equilibrium);
     const NlpResult r = solver.solve(problem);
     gap.status = r.status;
+    gap.message = r.message;
     gap.iterations = r.iterations;
     if (r.x.size() == problem.variable_count()) {
-      const GameTrajectory br = problem.trajectory(r.x);
-      gap.best_response_cost = evaluator.player_cost(i, br);
-      gap.best_response_infeasibility = evaluator.infeasibility(br);
+      gap.best_response = problem.trajectory(r.x);
+      gap.best_response_cost = evaluator.player_cost(i, gap.best_response);
+      gap.best_response_infeasibility = evaluator.infeasibility(gap.best_response);
     } else {
       gap.best_response_cost = NAN;
       gap.best_response_infeasibility = NAN;

@@ -5,6 +5,7 @@
 
 #include "wolf/core/error.hpp"
 #include "wolf/core/statistics.hpp"
+#include "wolf/falcon/best_response_iteration.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/games/truth_states.hpp"
@@ -35,6 +36,39 @@ std::string solver_summary(const FalconResult& r, const std::vector<NashGap>& ga
   return s;
 }
 
+// "best responses from the plan: <outcome> after N moves (<player> <moves>, ...),
+// largest relative gap G", then every player's cost after each move.
+std::string best_response_summary(const BestResponseIteration& it, const Game& game) {
+  std::vector<int> moves(game.players.size(), 0);
+  for (const BestResponseRound& r : it.rounds) ++moves[static_cast<std::size_t>(r.player)];
+  std::string s = std::string("  best responses from the plan: ") + to_string(it.outcome) +
+                  " after " + std::to_string(it.rounds.size()) + " moves (";
+  char part[160];
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    std::snprintf(part, sizeof part, "%s%s %d", i ? ", " : "", game.players[i].name.c_str(),
+                  moves[i]);
+    s += part;
+  }
+  std::snprintf(part, sizeof part, "), largest relative gap %.3e", largest_relative_gap(it.gaps));
+  s += part;
+  for (const NashGap& g : it.gaps)  // why no best response could be taken
+    if (it.outcome == BestResponseOutcome::kStuck && !succeeded(g.status))
+      s += "; " + g.player + "'s best response: " + to_string(g.status) +
+           (g.message.empty() ? "" : " (" + g.message + ")");
+  s += "\n";
+  if (it.rounds.empty()) return s;
+  s += "    costs after each move:";
+  for (const BestResponseRound& r : it.rounds) {
+    s += " [";
+    for (std::size_t i = 0; i < r.costs.size(); ++i) {
+      std::snprintf(part, sizeof part, "%s%.6g", i ? " " : "", r.costs[i]);
+      s += part;
+    }
+    s += "]";
+  }
+  return s + "\n";
+}
+
 }  // namespace
 
 RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
@@ -48,9 +82,15 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   if (result.status == FalconStatus::kFailed) throw RunError("FALCON failed: " + result.message);
 
   std::vector<NashGap> gaps;
+  BestResponseIteration best_responses;
+  const bool iterate = config.falcon.best_responses.max_rounds > 0;
   if (config.falcon.nash_certificate) {
     GameEvaluator evaluator(game);
     gaps = nash_certificate(evaluator, result.trajectory, certificate_options(config.falcon));
+    if (iterate)
+      best_responses =
+          iterate_best_responses(evaluator, result.trajectory, gaps,
+                                 certificate_options(config.falcon), config.falcon.best_responses);
   }
 
   std::vector<PiecewiseConstantControl> plans;
@@ -67,7 +107,8 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
 
   const double wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  FalconRecord falcon{&game, &result, &gaps, inequality_blocks(game)};
+  FalconRecord falcon{&game, &result, &gaps, inequality_blocks(game),
+                      iterate ? &best_responses : nullptr};
   RunRecord record{&scenario, &config,     &built,  &truth, options.seed,
                    "falcon",  wall_time_s, &falcon, {}};
   std::string metrics_summary;
@@ -80,6 +121,7 @@ RunReport run_falcon(const ScenarioSpec& scenario, const ConfigSpec& config,
   const std::string summary =
       "scenario " + scenario.name + " (mode falcon): " + std::to_string(game.intervals) +
       " intervals of " + std::to_string(game.dt_s) + " s\n" + solver_summary(result, gaps) +
+      (iterate ? best_response_summary(best_responses, game) : std::string()) +
       truth_summary(built, truth) + metrics_summary + "wrote " + options.output_path + tail;
   return {summary, wall_time_s};
 }

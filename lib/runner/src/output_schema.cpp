@@ -35,6 +35,12 @@ std::vector<OutputSection> output_schema() {
          "equilibrium cost, best-response cost, gap, relative gap, best-response infeasibility, "
          "Ipopt status code, Ipopt iterations; attribute `players` (absent when the certificate "
          "is off)"},
+        {"/solver/best_responses", "moves x (P+3)", "",
+         "the best-response iteration from the plan (`falcon.best_response_rounds` > 0), one row "
+         "per move: the player who moved (index into attribute `players`), its relative gap "
+         "before the move, every player's cost after it, the largest relative gap of the "
+         "certificate after it; attributes `columns`, `players`, `outcome` (certified, stuck or "
+         "round_limit)"},
         {"/solver/shared_multipliers", "R", "",
          "multipliers (>= 0) of the shared constraints' rows, the same for all players"},
         {"/solver/shared_multiplier_rows", "R x 3", "",

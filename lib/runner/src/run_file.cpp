@@ -76,6 +76,30 @@ void write_multipliers(Hdf5Writer& h5, const FalconRecord& f, bool shared,
   h5.set_attribute(rows_path, "constraints", names);
 }
 
+// One row per move: who moved, its gap before, every cost and the largest gap after.
+void write_best_responses(Hdf5Writer& h5, const BestResponseIteration& it, const Game& game) {
+  std::vector<std::string> columns = {"player", "mover_relative_gap"}, players;
+  for (const Player& p : game.players) {
+    columns.push_back("cost_" + p.name);
+    players.push_back(p.name);
+  }
+  columns.push_back("largest_relative_gap");
+  const auto P = static_cast<Eigen::Index>(players.size());
+  Eigen::MatrixXd rows(static_cast<Eigen::Index>(it.rounds.size()), columns.size());
+  for (std::size_t j = 0; j < it.rounds.size(); ++j) {
+    const BestResponseRound& r = it.rounds[j];
+    const auto row = static_cast<Eigen::Index>(j);
+    rows(row, 0) = r.player;
+    rows(row, 1) = r.relative_gap;
+    for (Eigen::Index i = 0; i < P; ++i) rows(row, 2 + i) = r.costs[static_cast<std::size_t>(i)];
+    rows(row, 2 + P) = r.largest_relative_gap;
+  }
+  h5.write_matrix("/solver/best_responses", rows);
+  h5.set_attribute("/solver/best_responses", "columns", columns);
+  h5.set_attribute("/solver/best_responses", "players", players);
+  h5.set_attribute("/solver/best_responses", "outcome", std::string(to_string(it.outcome)));
+}
+
 void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
   const FalconResult& r = *f.result;
   write_iteration_log(h5, output_path::kIterations, r.log);
@@ -108,6 +132,7 @@ void write_solver(Hdf5Writer& h5, const FalconRecord& f) {
     h5.set_attribute("/solver/nash_gap", "columns", gap_columns);
     h5.set_attribute("/solver/nash_gap", "players", players);
   }
+  if (f.best_responses) write_best_responses(h5, *f.best_responses, *f.game);
 
   write_multipliers(h5, f, /*shared=*/true, "/solver/shared_multipliers");
   write_multipliers(h5, f, /*shared=*/false, "/solver/private_multipliers");

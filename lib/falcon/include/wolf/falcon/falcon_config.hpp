@@ -2,6 +2,7 @@
 // The config section `falcon`: FALCON's SCvx* constants, the subproblems'
 // Ipopt options and the Nash certificate. Keys and their meaning:
 // configs/default.yaml.
+#include "wolf/falcon/best_response_iteration.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/io/yaml_reader.hpp"
 #include "wolf/nlp/ipopt_solver.hpp"
@@ -22,6 +23,8 @@ struct FalconConfig {
   double proximal_weight = 0.0;
   bool nash_certificate = true;
   double certificate_tol = 1e-8;
+  // Best-response iteration after the certificate (0 rounds: none).
+  BestResponseSettings best_responses;
 };
 
 FalconConfig read_falcon_config(MapReader r);

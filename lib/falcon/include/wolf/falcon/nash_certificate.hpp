@@ -68,7 +68,11 @@ struct NashGap {
   double relative_gap = 0.0;  // gap / max(|equilibrium_cost|, 1e-12)
   double best_response_infeasibility = 0.0;
   NlpStatus status = NlpStatus::kInternalError;
+  std::string message;  // Ipopt's, when the best response failed
   int iterations = 0;
+  // The equilibrium with this player at its best response; empty when Ipopt
+  // returned no point.
+  GameTrajectory best_response;
 };
 
 std::vector<NashGap> nash_certificate(GameEvaluator& evaluator, const GameTrajectory& equilibrium,

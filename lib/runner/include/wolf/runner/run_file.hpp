@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "wolf/falcon/best_response_iteration.hpp"
 #include "wolf/falcon/falcon_solver.hpp"
 #include "wolf/falcon/nash_certificate.hpp"
 #include "wolf/io/hdf5_file.hpp"
@@ -21,6 +22,8 @@ struct FalconRecord {
   const FalconResult* result = nullptr;
   const std::vector<NashGap>* nash_gaps = nullptr;  // empty when the certificate is off
   std::vector<InequalityBlock> blocks;              // rows of the multipliers
+  // falcon.best_response_rounds > 0 only.
+  const BestResponseIteration* best_responses = nullptr;
 };
 
 struct RunRecord {
