@@ -8,9 +8,9 @@
 // (Ipopt did not solve its problem), or after `max_rounds` moves. A best
 // response keeps the mover's own constraints (its private rows, the shared
 // ones, its dynamics and bounds) and may break another player's private row
-// that reads it: that player's next best response must restore it. Best responses need not
-// converge: on a game without a pure equilibrium near the candidate they cycle, and the rounds show
-// it.
+// that reads it: that player's next best response must restore it. Best
+// responses need not converge: on a game without a pure equilibrium near the
+// candidate they cycle, and the rounds show it.
 #include <string>
 #include <vector>
 
