@@ -131,10 +131,10 @@ falcon:
   # certificate): up to best_response_rounds times, the player with the
   # largest relative Nash gap above best_response_tol moves to its best
   # response (Ipopt's solve of its own problem in the certificate), the
-  # others held, and the new point is certified again. It ends certified (every gap within
-  # the tolerance), stuck (no best response to take) or at the round limit;
-  # /solver/best_responses records each move. A diagnostic of FALCON's fixed
-  # point: the plan flown stays FALCON's. 0: none.
+  # others held, and the new point is certified again. It ends certified
+  # (every gap within the tolerance), stuck (no best response to take) or at
+  # the round limit; /solver/best_responses records each move. A diagnostic
+  # of FALCON's fixed point: the plan flown stays FALCON's. 0: none.
   best_response_rounds: 0
   best_response_tol: 1.0e-6
 

@@ -15,6 +15,15 @@
 namespace wolf {
 namespace {
 
+// /solver/steps with the column names a receding-horizon run writes.
+void write_named_steps(Hdf5Writer& h5, const Eigen::MatrixXd& steps) {
+  h5.write_matrix("/solver/steps", steps);
+  h5.set_attribute(
+      "/solver/steps", "columns",
+      std::vector<std::string>{"t_s", "scp_iterations", "ipopt_iterations", "wall_time_s", "status",
+                               "infeasibility", "fallback", "nash_gap_relative", "borrowed"});
+}
+
 class Summarize : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -97,9 +106,19 @@ TEST_F(Summarize, DamagedFilesAreFailedRunsNotCrashes) {
              h5.set_attribute("/metrics/constraints", "constraints",
                               std::vector<std::string>{"one"});
            }),
+      file("unnamed_steps.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             h5.write_matrix("/solver/steps", Eigen::MatrixXd::Ones(2, 9));
+           }),
+      file("names_beyond_the_steps.h5",
+           [&](Hdf5Writer& h5) {
+             run(h5);
+             write_named_steps(h5, Eigen::MatrixXd::Ones(2, 3));
+           }),
       file("more_uncovered_than_steps.h5", [&](Hdf5Writer& h5) {
         run(h5);
-        h5.write_matrix("/solver/steps", Eigen::MatrixXd::Ones(2, 9));
+        write_named_steps(h5, Eigen::MatrixXd::Ones(2, 9));
         h5.create_group("/solver/summary");
         h5.set_attribute("/solver/summary", "steps_beyond_flyable_plans",
                          static_cast<std::int64_t>(3));
@@ -193,7 +212,7 @@ TEST_F(Summarize, CountsFallbacksAndTheStepsNoSolvedPlanCovered) {
       steps(static_cast<Eigen::Index>(k), 1) = 5.0;
       steps(static_cast<Eigen::Index>(k), 6) = fallback[k];
     }
-    h5.write_matrix("/solver/steps", steps);
+    write_named_steps(h5, steps);
     h5.create_group("/solver/summary");
     if (uncovered) h5.set_attribute("/solver/summary", "steps_beyond_flyable_plans", *uncovered);
     h5.close();

@@ -59,8 +59,22 @@ Eigen::MatrixXd read_table(const Hdf5Reader& h5, const std::string& path, Eigen:
   return m;
 }
 
-// /solver/steps' fallback flag (horizon_run.cpp's column order).
-constexpr Eigen::Index kFallbackColumn = 6;
+// The index of the column `name` in `path`'s attribute `columns`; -1 when
+// the file has none of that name and it is `optional`, else it is damaged.
+Eigen::Index column_index(const Hdf5Reader& h5, const std::string& path, const std::string& name,
+                          Eigen::Index width, bool optional = false) {
+  if (!h5.has_attribute(path, "columns")) throw RunError(path + " is damaged: no column names");
+  const std::vector<std::string> columns = h5.string_list_attribute(path, "columns");
+  for (std::size_t j = 0; j < columns.size(); ++j)
+    if (columns[j] == name) {
+      if (static_cast<Eigen::Index>(j) >= width)
+        throw RunError(path + " is damaged: column '" + name + "' beyond its " +
+                       std::to_string(width) + " columns");
+      return static_cast<Eigen::Index>(j);
+    }
+  if (optional) return -1;
+  throw RunError(path + " is damaged: no column '" + name + "'");
+}
 
 // What one result file adds to its mode's summary; read whole before it
 // counts, so a damaged file counts once, as a failure.
@@ -90,11 +104,17 @@ ModeSummary read_run(const std::string& path) {
     s.worst_tube_utilisation.push_back(
         read_table(h5, output_path::kWorstUtilisation, 1, 1).maxCoeff());
   if (h5.exists(output_path::kSteps)) {
-    const Eigen::MatrixXd steps = read_table(h5, output_path::kSteps, 1, 4);
+    const Eigen::MatrixXd steps = read_table(h5, output_path::kSteps, 1, 1);
+    const Eigen::Index iterations =
+        column_index(h5, output_path::kSteps, "scp_iterations", steps.cols());
+    const Eigen::Index time = column_index(h5, output_path::kSteps, "wall_time_s", steps.cols());
+    // Absent from files written before the fallback existed.
+    const Eigen::Index fallback =
+        column_index(h5, output_path::kSteps, "fallback", steps.cols(), /*optional=*/true);
     for (Eigen::Index k = 0; k < steps.rows(); ++k) {
-      s.scp_iterations.push_back(steps(k, 1));
-      s.step_times_s.push_back(steps(k, 3));
-      if (steps.cols() > kFallbackColumn && steps(k, kFallbackColumn) > 0.0) ++s.fallback_steps;
+      s.scp_iterations.push_back(steps(k, iterations));
+      s.step_times_s.push_back(steps(k, time));
+      if (fallback >= 0 && steps(k, fallback) > 0.0) ++s.fallback_steps;
     }
     s.receding_horizon_runs = 1;
     s.runs_with_fallbacks = s.fallback_steps > 0 ? 1 : 0;
