@@ -233,10 +233,12 @@ INSTANTIATE_TEST_SUITE_P(PrivateAndShared, FalconLqTerminalConstraint, ::testing
 // Best-response iteration (Gauss-Seidel, each best response Ipopt's solve of
 // the player's own problem) is a second method: from the zero-control
 // rollout it must certify the equilibrium the stacked KKT system gives.
-BestResponseIteration best_responses_from_rest(const Game& game, int max_rounds, double tolerance) {
+BestResponseIteration best_responses_from_rest(const Game& game, int max_rounds, double tolerance,
+                                               int ipopt_max_iter = 500) {
   GameEvaluator ev(game);
   IpoptOptions cert;
   cert.tol = 1e-12;
+  cert.max_iter = ipopt_max_iter;
   BestResponseSettings s;
   s.max_rounds = max_rounds;
   s.tolerance = tolerance;
@@ -281,6 +283,17 @@ TEST(BestResponses, CertifyTheConsensusGamesEquilibrium) {
   EXPECT_LT((U - U_ref).norm(), 1e-5 * U_ref.norm()) << "best responses\n"
                                                      << U << "\nKKT\n"
                                                      << U_ref;
+}
+
+// Best responses Ipopt cannot solve (one iteration allowed) are never taken:
+// the iteration stops where it started, stuck, its gaps unsolved.
+TEST(BestResponses, UnsolvedBestResponsesAreNotTaken) {
+  const BestResponseIteration it =
+      best_responses_from_rest(test::make_lq_game(consensus(), 15, 0.4), 200, 1e-12, 1);
+  EXPECT_EQ(it.outcome, BestResponseOutcome::kStuck);
+  EXPECT_TRUE(it.rounds.empty());
+  ASSERT_EQ(it.gaps.size(), 3u);
+  for (const NashGap& g : it.gaps) EXPECT_EQ(g.status, NlpStatus::kMaxIterations) << g.player;
 }
 
 // With a binding private constraint that reads the other player, the

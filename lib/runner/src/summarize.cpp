@@ -59,12 +59,11 @@ Eigen::MatrixXd read_table(const Hdf5Reader& h5, const std::string& path, Eigen:
   return m;
 }
 
-// The index of the column `name` in `path`'s attribute `columns`; -1 when
-// the file has none of that name and it is `optional`, else it is damaged.
-Eigen::Index column_index(const Hdf5Reader& h5, const std::string& path, const std::string& name,
-                          Eigen::Index width, bool optional = false) {
-  if (!h5.has_attribute(path, "columns")) throw RunError(path + " is damaged: no column names");
-  const std::vector<std::string> columns = h5.string_list_attribute(path, "columns");
+// The index of the column `name` among `columns` (a table's attribute of
+// that name, `width` columns wide); -1 when there is none of that name and
+// it is `optional`, else the file is damaged.
+Eigen::Index column_index(const std::vector<std::string>& columns, const std::string& path,
+                          const std::string& name, Eigen::Index width, bool optional = false) {
   for (std::size_t j = 0; j < columns.size(); ++j)
     if (columns[j] == name) {
       if (static_cast<Eigen::Index>(j) >= width)
@@ -105,12 +104,16 @@ ModeSummary read_run(const std::string& path) {
         read_table(h5, output_path::kWorstUtilisation, 1, 1).maxCoeff());
   if (h5.exists(output_path::kSteps)) {
     const Eigen::MatrixXd steps = read_table(h5, output_path::kSteps, 1, 1);
-    const Eigen::Index iterations =
-        column_index(h5, output_path::kSteps, "scp_iterations", steps.cols());
-    const Eigen::Index time = column_index(h5, output_path::kSteps, "wall_time_s", steps.cols());
+    if (!h5.has_attribute(output_path::kSteps, "columns"))
+      throw RunError(std::string(output_path::kSteps) + " is damaged: no column names");
+    const std::vector<std::string> columns =
+        h5.string_list_attribute(output_path::kSteps, "columns");
+    const auto column = [&](const std::string& name, bool optional = false) {
+      return column_index(columns, output_path::kSteps, name, steps.cols(), optional);
+    };
+    const Eigen::Index iterations = column("scp_iterations"), time = column("wall_time_s");
     // Absent from files written before the fallback existed.
-    const Eigen::Index fallback =
-        column_index(h5, output_path::kSteps, "fallback", steps.cols(), /*optional=*/true);
+    const Eigen::Index fallback = column("fallback", /*optional=*/true);
     for (Eigen::Index k = 0; k < steps.rows(); ++k) {
       s.scp_iterations.push_back(steps(k, iterations));
       s.step_times_s.push_back(steps(k, time));
