@@ -8,6 +8,7 @@
 
 #include "../support/finite_difference.hpp"
 #include "../support/lq_games.hpp"
+#include "wolf/dynamics/attitude_model.hpp"
 #include "wolf/dynamics/augmented_model.hpp"
 #include "wolf/dynamics/linear_model.hpp"
 #include "wolf/dynamics/relative_orbit_model.hpp"
@@ -128,6 +129,115 @@ TEST(GameEvaluator, InfeasibilityIsTheNormOfDefectsAndPositiveRows) {
   }
   EXPECT_GT(sum, 1.0);
   EXPECT_DOUBLE_EQ(ev.infeasibility(z), std::sqrt(sum));
+}
+
+// A rate reading both spacecraft's attitudes and the first one's rates:
+// curved in them, and through the attitude kinematics in the knot's rates
+// and torques.
+struct AttitudeRate {
+  static constexpr int kDim = 1;
+  int x0, x1;  // the players' state offsets in w
+  template <class T>
+  void operator()(double, const Eigen::Matrix<T, Eigen::Dynamic, 1>& w,
+                  Eigen::Matrix<T, Eigen::Dynamic, 1>& c) const {
+    const Vec3<T> s0(w(x0), w(x0 + 1), w(x0 + 2)), s1(w(x1), w(x1 + 1), w(x1 + 2));
+    const Vec3<T> w0(w(x0 + 3), w(x0 + 4), w(x0 + 5));
+    c(0) = (s0 - s1).squaredNorm() + s0(2) * w0.squaredNorm() + T(0.5) * s0(0) * s0(1) * s1(2);
+  }
+  std::vector<int> inputs() const {
+    return {x0, x0 + 1, x0 + 2, x0 + 3, x0 + 4, x0 + 5, x1, x1 + 1, x1 + 2};
+  }
+};
+
+// The integral row's curvature in one interval's variables (x_k, u_k) is the
+// quadrature's between the knots, the attitude flow's included: it matches
+// second differences of the row's value (nothing but values), for the owner
+// alone (the other player held) and for both players. The rate's Hessian at
+// the knot alone (a rectangle rule) misses the entries the flow makes: in
+// the rates and the torques it is zero.
+TEST(GameEvaluator, AnIntegralRowsCurvatureIsItsQuadraturesBetweenTheKnots) {
+  Game game;
+  game.intervals = 3;
+  game.dt_s = 10.0;  // a slew of ~1 rad per interval
+  game.continuous_time_substeps = 2;
+  const auto model = std::make_shared<AttitudeModel>(Eigen::Vector3d(10.0, 12.0, 8.0).asDiagonal());
+  Player a, b;
+  a.name = "a";
+  b.name = "b";
+  a.model = b.model = model;
+  a.x0 = (Eigen::VectorXd(6) << 0.1, -0.2, 0.3, 0.05, 0.08, -0.04).finished();
+  b.x0 = (Eigen::VectorXd(6) << -0.3, 0.1, 0.2, -0.02, 0.06, 0.1).finished();
+  game.players = {a, b};
+  const JointLayout layout(game.players);
+  for (std::size_t i = 0; i < 2; ++i)
+    game.players[i].costs.push_back(std::make_shared<QuadraticCost>(
+        layout, static_cast<int>(i), Eigen::MatrixXd::Zero(12, 12), Eigen::Matrix3d::Identity(),
+        Eigen::MatrixXd::Zero(12, 12), Eigen::VectorXd::Zero(12)));
+  Constraint rate;
+  rate.name = "attitude_budget";
+  rate.function = std::make_shared<AutoDiffConstraint<AttitudeRate>>(
+      AttitudeRate{layout.x_offset(0), layout.x_offset(1)});
+  rate.owner = 0;
+  rate.timing = Constraint::Timing::kIntegral;
+  rate.integral_bound = 1.0;
+  game.constraints.push_back(rate);
+  game.finalize();
+  GameEvaluator ev(game);
+  GameTrajectory z = zero_control_rollout(game);
+  const int k = 1;
+  z.U[0].col(k) << 0.04, -0.03, 0.05;
+  z.U[1].col(k) << -0.02, 0.05, 0.01;
+  const InequalityBlock& block = ev.blocks().front();
+  ASSERT_EQ(block.kind, InequalityBlock::Kind::kIntegral);
+  const Eigen::VectorXd nu = Eigen::VectorXd::Constant(1, 3.0);
+  const JointLayout& L = game.layout;
+
+  for (const std::vector<int>& players : {std::vector<int>{0}, std::vector<int>{0, 1}}) {
+    int size = 0;
+    for (int i : players) size += L.n(i) + L.m(i);
+    Eigen::MatrixXd H(size, size);
+    ev.weighted_block_hessian(block, z, k, nu, players, H);
+    // nu times the row, as a function of the listed players' (x_k, u_k).
+    auto with = [&](const Eigen::VectorXd& v) {
+      GameTrajectory zz = z;
+      for (int first = 0; int i : players) {
+        zz.X[i].col(k) = v.segment(first, L.n(i));
+        zz.U[i].col(k) = v.segment(first + L.n(i), L.m(i));
+        first += L.n(i) + L.m(i);
+      }
+      return zz;
+    };
+    Eigen::VectorXd v0(size);
+    for (int first = 0; int i : players) {
+      v0.segment(first, L.n(i)) = z.X[i].col(k);
+      v0.segment(first + L.n(i), L.m(i)) = z.U[i].col(k);
+      first += L.n(i) + L.m(i);
+    }
+    auto value = [&](const Eigen::VectorXd& v) {
+      Eigen::VectorXd c(1);
+      ev.block_value(block, with(v), c);
+      return nu(0) * c(0);
+    };
+    const double h = 1e-4;
+    Eigen::MatrixXd H_fd(size, size);
+    for (int r = 0; r < size; ++r)
+      for (int c = 0; c < size; ++c) {
+        auto at = [&](double sr, double sc) {
+          Eigen::VectorXd v = v0;
+          v(r) += sr * h;
+          v(c) += sc * h;
+          return value(v);
+        };
+        H_fd(r, c) = (at(1, 1) - at(1, -1) - at(-1, 1) + at(-1, -1)) / (4.0 * h * h);
+      }
+    const double scale = H_fd.cwiseAbs().maxCoeff();
+    EXPECT_LE(test::worst_excess(H, H_fd, 1e-5 * scale, 1e-4), 0.0)
+        << players.size() << " player(s)\nH\n"
+        << H << "\nsecond differences\n"
+        << H_fd;
+    // The flow's entries: the first player's rates and torques (rows 3..8).
+    EXPECT_GT(H_fd.block(3, 3, 6, 6).cwiseAbs().maxCoeff(), 0.1 * scale);
+  }
 }
 
 TEST(PlayerProblem, DerivativesMatchFiniteDifferences) {

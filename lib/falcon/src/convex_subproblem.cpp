@@ -7,7 +7,7 @@
 #include <optional>
 #include <tuple>
 
-#include "wolf/core/finite_difference.hpp"
+#include "wolf/core/scratch_view.hpp"
 #include "wolf/falcon/scvx.hpp"
 #include "wolf/game/smooth.hpp"
 
@@ -15,18 +15,6 @@ namespace wolf {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// A rows x cols (or size) view of `buffer`, grown when too small: scratch
-// whose shape changes from call to call (players and rows of different
-// sizes), allocating nothing once it has held the largest.
-Eigen::Map<Eigen::MatrixXd> view(Eigen::VectorXd& buffer, Eigen::Index rows, Eigen::Index cols) {
-  if (buffer.size() < rows * cols) buffer.resize(rows * cols);
-  return {buffer.data(), rows, cols};
-}
-Eigen::Map<Eigen::VectorXd> view(Eigen::VectorXd& buffer, Eigen::Index size) {
-  if (buffer.size() < size) buffer.resize(size);
-  return {buffer.data(), size};
-}
 
 }  // namespace
 
@@ -73,27 +61,6 @@ void ConvexSubproblem::add_psd_part(const Eigen::Ref<const Eigen::MatrixXd>& H, 
 }
 
 namespace {
-
-// Hessian of nu' c(t, w) in the stage variables `columns` (a principal
-// block: columns x columns) by central differences of the exact Jacobian,
-// into H (the row's Jacobian J and the differences' workspace kept by the
-// caller).
-void weighted_row_hessian(const ConstraintFunction& f, double t, const Eigen::VectorXd& w,
-                          const VecRef& nu, const std::vector<int>& columns, MatOut J,
-                          CentralDifferenceWorkspace& differences, Eigen::VectorXd& principal,
-                          MatOut H) {
-  const auto D = central_difference_columns(
-      [&](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
-        f.jacobian(t, x, J);
-        g.noalias() = J.transpose() * nu;
-      },
-      w, columns, differences);
-  const auto size = static_cast<Eigen::Index>(columns.size());
-  auto P = view(principal, size, size);  // D's rows `columns` (an IndexedView would copy them)
-  for (Eigen::Index c = 0; c < size; ++c)
-    for (Eigen::Index r = 0; r < size; ++r) P(r, c) = D(columns[static_cast<std::size_t>(r)], c);
-  H = 0.5 * (P + P.transpose());
-}
 
 // The exact terms' phi(a) = sqrt(|a|^2 + eps^2) - eps at a = s u, its
 // gradient a / S in a and Hessian (s^2 / S) (I - a a' / S^2) in u, S =
@@ -295,17 +262,20 @@ bool ConvexSubproblem::linearize(const GameTrajectory& reference) {
 // over-predicts every step's reduction and the trust region stalls. Each row
 // r gets the weight nu_r = mu_r + w max(0, c_r), the derivative of the
 // penalty mu zeta + (w/2) zeta^2 at the reference; nu' Hess c at each knot the
-// block reads (an integral's integrand times dt, at the knots' stage vectors)
-// enters the own block of each player the row is linearised in (every
-// player for a shared row, the owner for a private one) by its PSD part
-// only, so concave rows (a minimum distance) keep the inner linearisation of the
-// convex-concave procedure.
+// block reads enters the own block of each player the row is linearised in
+// (every player for a shared row, the owner for a private one) by its PSD
+// part only, so concave rows (a minimum distance) keep the inner
+// linearisation of the convex-concave procedure. An integral row's is each
+// interval's quadrature in its knot's variables, the flow between the knots
+// included: a rate read through an attitude that slews between the knots is
+// curved in the knot's rates and torques, which the rate's Hessian at the
+// knot does not see (a budget on such a rate, active, then costs ~10 SCP
+// iterations per receding-horizon step in accepted steps of ratio ~0.4
+// alternating with rejected ones: docs/results.md).
 // The added terms vanish at a fixed point: the equilibrium does not move.
 void ConvexSubproblem::add_row_curvature() {
   const auto& blocks = evaluator_.blocks();
-  Eigen::VectorXd& w_stage = scratch_.w_stage;
-  w_stage.resize(layout_.nw());
-  std::vector<int>& columns = scratch_.columns;
+  std::vector<int>& players = scratch_.players;
   auto& own_blocks = scratch_.own_blocks;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const InequalityBlock& b = blocks[bi];
@@ -314,30 +284,25 @@ void ConvexSubproblem::add_row_curvature() {
     nu = penalty_->mu.segment(b.first_row, b.dim) +
          penalty_->weight * cbar_.segment(b.first_row, b.dim).cwiseMax(0.0);
     if (!(nu.array() > 0.0).any()) continue;
-    const double weight = b.kind == InequalityBlock::Kind::kIntegral ? game_.dt_s : 1.0;
-    const ConstraintFunction& f = *game_.constraints[b.constraint].function;
     for (int k : evaluator_.block_knots(b)) {
       // Only the own blocks of the players the row is linearised in enter
       // the model: the Hessian is taken in their variables alone.
       // Each player's block: its states and controls, its states alone at knot K.
-      columns.clear();
+      players.clear();
       own_blocks.clear();
+      Eigen::Index all = 0;
       for (int i = 0; i < layout_.players(); ++i) {
         if (!linearised_in(bi, i)) continue;
-        const std::vector<int>& own = evaluator_.own_stage_indices(i);
         const int size = k < K_ ? layout_.n(i) + layout_.m(i) : layout_.n(i);
-        own_blocks.emplace_back(i, static_cast<Eigen::Index>(columns.size()), size);
-        columns.insert(columns.end(), own.begin(), own.begin() + size);
+        players.push_back(i);
+        own_blocks.emplace_back(i, all, size);
+        all += size;
       }
-      reference_.stage_vector(layout_, k, w_stage);
-      const auto all = static_cast<Eigen::Index>(columns.size());
       auto H = view(scratch_.row_hessian, all, all);
-      weighted_row_hessian(f, game_.time(k), w_stage, nu, columns,
-                           view(scratch_.row_jacobian, b.dim, layout_.nw()), scratch_.differences,
-                           scratch_.principal, H);
+      evaluator_.weighted_block_hessian(b, reference_, k, nu, players, H);
       for (const auto& [i, first, size] : own_blocks) {
         auto own_block = view(scratch_.own_block, size, size);
-        own_block = weight * H.block(first, first, size, size);
+        own_block = H.block(first, first, size, size);
         // The exact terms' curvature comes with their own rows' multipliers.
         for (int t : exact_terms_at_[i][k]) {
           const ExactTerm& e = exact_terms_[t];

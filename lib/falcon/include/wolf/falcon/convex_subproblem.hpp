@@ -31,7 +31,6 @@
 #include <tuple>
 #include <vector>
 
-#include "wolf/core/finite_difference.hpp"
 #include "wolf/falcon/game_evaluator.hpp"
 #include "wolf/nlp/ipopt_solver.hpp"
 #include "wolf/nlp/sparse_nlp.hpp"
@@ -199,13 +198,11 @@ class ConvexSubproblem final : public SparseNlp {
     Eigen::SelfAdjointEigenSolver<Small> eigen{kSmallBlock};
     // Buffers of views whose shapes change between calls (convex_subproblem.cpp's view).
     // d, Hd: a block's step and H times it; M: a Hessian block.
-    Eigen::VectorXd Ax, Bu, eigenvectors, scaled, part, nu, Jw, row_jacobian, row_hessian,
-        principal, own_block, d, Hd, M;
+    Eigen::VectorXd Ax, Bu, eigenvectors, scaled, part, nu, Jw, row_hessian, own_block, d, Hd, M;
     // linearize's and add_row_curvature's.
     Eigen::VectorXd w_stage;
-    std::vector<int> columns;
+    std::vector<int> players;  // the players a row is linearised in
     std::vector<std::tuple<int, Eigen::Index, Eigen::Index>> own_blocks;  // player, first, size
-    CentralDifferenceWorkspace differences;
   };
   mutable Scratch scratch_;
 };

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "wolf/core/finite_difference.hpp"
 #include "wolf/dynamics/rk4.hpp"
 #include "wolf/game/game.hpp"
 
@@ -60,6 +61,16 @@ class GameEvaluator {
   const std::vector<int>& own_stage_indices(int i) const {
     return own_stage_[static_cast<std::size_t>(i)];
   }
+  // Hessian of nu' c_b in the own variables of `players` (in that order,
+  // each player's states, then its controls; its states alone at knot K):
+  // a node block's at knot k's stage vector, by central differences of the
+  // row's exact Jacobian; an integral block's of its interval [t_k, t_k+1]
+  // (the RK4-stage quadrature block_value takes) in (x_k, u_k), by finite
+  // differences of the quadrature's exact Jacobian, so with the curvature
+  // of the flow between the knots (the other players' stages held: they do
+  // not move with these variables).
+  void weighted_block_hessian(const InequalityBlock& b, const GameTrajectory& z, int k,
+                              const VecRef& nu, const std::vector<int>& players, MatOut H);
   // Value (and Jacobian with respect to the stage vectors of block_knots) of block b.
   void block_value(const InequalityBlock& b, const GameTrajectory& z, VecOut c);
   void block_jacobian(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut J);
@@ -85,11 +96,23 @@ class GameEvaluator {
   void integral(const InequalityBlock& b, const GameTrajectory& z, VecOut c, MatOut* J);
   // Adds the integral over [t_k, t_k+1] of q(c(t, w(t))) (q(c) = max(0, c)^3
   // with cubic_penalty, else c) to `out`, and its Jacobian in w_k to *J:
-  // RK4 stages of game.continuous_time_substeps sub-steps of every player
-  // under the held controls, sensitivities chained through the sub-steps.
-  // Returns whether c > 0 in some row at some stage.
-  bool interval_integral(const Constraint& con, int dim, const GameTrajectory& z, int k,
-                         bool cubic_penalty, VecOut out, MatOut* J);
+  // RK4 stages of game.continuous_time_substeps sub-steps of every moving
+  // player from load_knot's knot under the held controls, sensitivities
+  // chained through the sub-steps (a held player's columns of *J stay as
+  // they are). Returns whether c > 0 in some row at some stage.
+  bool interval_integral(const Constraint& con, int dim, int k, bool cubic_penalty, VecOut out,
+                         MatOut* J);
+  void load_knot(const GameTrajectory& z, int k);  // knot k's states and controls, for the above
+  // Walks interval k's RK4 stages from knot_x_ under the held knot_u_:
+  // visit(s, t_s, weight) with w_ the stage vector (see the .cpp). Players
+  // not moving_ are not propagated: their stage states are held_stages_.
+  template <class Visit>
+  void walk_interval_stages(int k, bool sensitivities, Visit&& visit);
+  void hold_stages(int k);  // every player's stage states over interval k, into held_stages_
+  // Hessian of nu' c(t, w_) in the stage-vector columns `columns` (a
+  // principal block), by central differences of c's exact Jacobian.
+  void stage_row_hessian(const ConstraintFunction& f, double t, const VecRef& nu,
+                         const std::vector<int>& columns, MatOut H);
 
   const Game& game_;
   std::vector<InequalityBlock> blocks_;
@@ -105,6 +128,7 @@ class GameEvaluator {
   Eigen::MatrixXd H_, Jc_;
   std::vector<Eigen::VectorXd> stage_x_;
   std::vector<Eigen::MatrixXd> stage_dx_, stage_du_, A_, B_;
+  std::vector<Eigen::VectorXd> knot_x_, knot_u_;   // the interval's start state and held control
   std::vector<Eigen::VectorXd> sub_x_, sub_next_;  // sub-step start and end states
   std::vector<Eigen::MatrixXd> sub_dx_, sub_du_;   // their sensitivities to (x_k, u_k)
   std::vector<Eigen::MatrixXd> dynamics_hessian_;  // per player: weighted_dynamics_hessian's
@@ -115,6 +139,15 @@ class GameEvaluator {
     Eigen::MatrixXd A_du, A_dx;                  // the sub-step's chained sensitivities
   };
   std::vector<SubStepProducts> sub_products_;
+  std::vector<char> moving_;  // per player: propagated by walk_interval_stages (else held)
+  std::vector<std::vector<Eigen::VectorXd>> held_stages_;  // per player, per sub-step stage
+  // weighted_block_hessian's buffers (wolf/core/scratch_view.hpp's views)
+  struct HessianScratch {
+    std::vector<int> columns;
+    Eigen::VectorXd row_jacobian, principal, interval_jacobian, interval_value, base_gradient,
+        lower_gradient;
+    CentralDifferenceWorkspace differences;
+  } scratch_;
 };
 
 }  // namespace wolf
