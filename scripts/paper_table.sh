@@ -7,8 +7,8 @@
 #   scripts/paper_table.sh [-n RUNS] [-o OUTDIR] [-j JOBS] [-b local|slurm] [-- WOLF_ARGS...]
 #
 # Defaults: 50 runs per mode (the paper's), OUTDIR out/paper_table, 2 jobs,
-# local backend, master seed 1. About 50 x (10 + 3 + 6.5) s of CPU for the
-# full 600 s pass (falcon, falcon-rh, wolf): 8.5 min on 2 cores.
+# local backend, master seed 1. About 50 x (22 + 5 + 13.5) s of CPU for the
+# full 600 s pass (falcon, falcon-rh, wolf): 19 min on 2 cores.
 set -euo pipefail
 if [[ ${1:-} == -h || ${1:-} == --help ]]; then
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"

@@ -196,12 +196,12 @@ class ConvexSubproblem final : public SparseNlp {
         Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kSmallBlock, kSmallBlock>;
     Small small;
     Eigen::SelfAdjointEigenSolver<Small> eigen{kSmallBlock};
-    // Buffers of views whose shapes change between calls (convex_subproblem.cpp's view).
+    // Buffers of views whose shapes change between calls (wolf/core/scratch_view.hpp).
     // d, Hd: a block's step and H times it; M: a Hessian block.
     Eigen::VectorXd Ax, Bu, eigenvectors, scaled, part, nu, Jw, row_hessian, own_block, d, Hd, M;
-    // linearize's and add_row_curvature's.
-    Eigen::VectorXd w_stage;
-    std::vector<int> players;  // the players a row is linearised in
+    Eigen::VectorXd w_stage;  // linearize's
+    // add_row_curvature's: the players a row is linearised in, their blocks
+    std::vector<int> players;
     std::vector<std::tuple<int, Eigen::Index, Eigen::Index>> own_blocks;  // player, first, size
   };
   mutable Scratch scratch_;
