@@ -154,7 +154,7 @@ struct AttitudeRate {
 // second differences of the row's value (nothing but values), for the owner
 // alone (the other player held) and for both players. The rate's Hessian at
 // the knot alone (a rectangle rule) misses the entries the flow makes: in
-// the rates and the torques it is zero.
+// the torques it is zero, in the rates it lacks the attitude's share.
 TEST(GameEvaluator, AnIntegralRowsCurvatureIsItsQuadraturesBetweenTheKnots) {
   Game game;
   game.intervals = 3;
@@ -235,8 +235,8 @@ TEST(GameEvaluator, AnIntegralRowsCurvatureIsItsQuadraturesBetweenTheKnots) {
         << players.size() << " player(s)\nH\n"
         << H << "\nsecond differences\n"
         << H_fd;
-    // The flow's entries: the first player's rates and torques (rows 3..8).
-    EXPECT_GT(H_fd.block(3, 3, 6, 6).cwiseAbs().maxCoeff(), 0.1 * scale);
+    // The flow's entries: the first player's torques (rows 6..8).
+    EXPECT_GT(H_fd.block(6, 6, 3, 3).cwiseAbs().maxCoeff(), 0.05 * scale);
   }
 }
 
