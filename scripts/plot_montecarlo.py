@@ -11,7 +11,9 @@ Writes into DIR:
                           (/metrics/tube/worst_utilisation), when there are
                           WOLF runs.
 Runs whose status is not "ok" or whose file is incomplete are left out (and
-counted in the titles). Exits with status 2 and a message naming the file
+counted in the titles). A run is its mode and seed: one that several
+manifests list (a campaign's runs copied into a larger one) is counted once.
+Prints each mode's count of violating runs. Exits with status 2 and a message naming the file
 and dataset when a completed run lacks one it needs.
 """
 import argparse
@@ -45,7 +47,7 @@ def wilson(k, n, z=1.959963984540054):
 
 
 def read_runs(manifests):
-    runs, skipped = [], 0
+    runs, skipped, repeated, seen = [], 0, 0, set()
     for manifest in manifests:
         try:
             with open(manifest, newline="") as handle:
@@ -55,6 +57,11 @@ def read_runs(manifests):
         if rows and "path" not in rows[0]:
             fail(f"{manifest}: not a WOLF manifest (no path column)")
         for row in rows:
+            key = (row["mode"], row["seed"])
+            if key in seen:
+                repeated += 1
+                continue
+            seen.add(key)
             path = row["path"]
             if row["status"] != "ok" or not os.path.exists(path):
                 skipped += 1
@@ -75,6 +82,8 @@ def read_runs(manifests):
                         fail(f"{path}: missing dataset metrics/tube/worst_utilisation")
                     worst = float(np.max(f["metrics/tube/worst_utilisation"][()]))
                 runs.append({"mode": mode, "violated": violated, "worst": worst})
+    if repeated:
+        print(f"plot_montecarlo.py: {repeated} runs listed again (same mode and seed) counted once")
     return runs, skipped
 
 
@@ -89,6 +98,7 @@ def plot_violations(runs, skipped, out):
         lows.append(k / n - lo)
         highs.append(hi - k / n)
         labels.append(f"{m}\n{k}/{n}")
+        print(f"plot_montecarlo.py: {m}: {k} of {n} runs violating a constraint")
     fig, ax = plt.subplots(figsize=(6, 4))
     ax.bar(labels, [100 * r for r in rates], yerr=[[100 * v for v in lows], [100 * v for v in highs]],
            capsize=6, color="tab:red", alpha=0.8)

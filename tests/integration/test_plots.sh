@@ -70,6 +70,14 @@ else
   echo "FAIL: plot_montecarlo.py on 50 runs without a violation"
   failures=$((failures + 1))
 fi
+# The same runs listed by two manifests (a campaign's runs copied into a
+# larger one) are one run each.
+/usr/bin/python3 "$project/scripts/plot_montecarlo.py" "$work/fifty.csv" "$work/fifty.csv" -o "$work/mc_twice" >"$work/out"
+if ! grep -q "wolf: 0 of 50 runs violating" "$work/out"; then
+  echo "FAIL: plot_montecarlo.py counted runs listed twice more than once"
+  cat "$work/out"
+  failures=$((failures + 1))
+fi
 /usr/bin/python3 - "$project/tests/regression/crossing_game_wolf.h5" "$work/no_tube.h5" <<'PY'
 import shutil, sys, h5py
 shutil.copy(sys.argv[1], sys.argv[2])
