@@ -42,8 +42,8 @@ add_test(NAME paper_figures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paper_figures.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
 
-# The jamming metrics against their recomputation from the truth states.
-add_test(NAME jamming_metrics_check
+# The games' metrics against their recomputation from the truth states.
+add_test(NAME games_metrics_check
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_metrics_check.sh ${PROJECT_SOURCE_DIR})
 
 add_test(NAME montecarlo_campaigns
@@ -55,7 +55,7 @@ add_test(NAME montecarlo_slurm
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh $<TARGET_FILE:wolf>
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(montecarlo_slurm PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
-set_tests_properties(cli_exit_codes plots paper_figures jamming_metrics_check montecarlo_campaigns
+set_tests_properties(cli_exit_codes plots paper_figures games_metrics_check montecarlo_campaigns
                      PROPERTIES LABELS integration)
 set_tests_properties(regression_golden_files montecarlo_slurm PROPERTIES LABELS slow)
 
