@@ -57,7 +57,8 @@ def solar_rays(s, angular_radius_rad, rings):
         count = 6 * j
         for i in range(count):
             phi = 2.0 * np.pi * (i + 0.5 * (j % 2)) / count
-            points.append((0.5 * (inner + outer) * np.cos(phi), 0.5 * (inner + outer) * np.sin(phi)))
+            mid = 0.5 * (inner + outer)
+            points.append((mid * np.cos(phi), mid * np.sin(phi)))
             weights.append((outer * outer - inner * inner) / count)
     tr = np.tan(angular_radius_rad)
     rays = [s + tr * (a * e1 + b * e2) for a, b in points]
@@ -117,16 +118,21 @@ def recompute(f, scenario):
     for k in range(len(t)):
         H = hill_dcm(rC[k], vC[k])
         s = H @ s_N
-        rays, weights = solar_rays(s, np.radians(sun['angular_radius_deg']), sun['quadrature_rings'])
+        rays, weights = solar_rays(s, np.radians(sun['angular_radius_deg']),
+                                   sun['quadrature_rings'])
         r_B, r_T = xB[k, 0:3], xT[k, 0:3]
         n_B = H @ dcm_bn(xB[k, 6:9]).T @ n_disk_B
         HB = H @ dcm_bn(xT[k, 6:9]).T
-        plus = np.mean([occlusion(r_T + HB @ [0.0, y, z], r_B, n_B, rays, weights, sb) for y, z in points])
-        minus = np.mean([occlusion(r_T + HB @ [0.0, -y, z], r_B, n_B, rays, weights, sb) for y, z in points])
+        def wing(side):
+            return np.mean([occlusion(r_T + HB @ [0.0, side * y, z], r_B, n_B, rays, weights, sb)
+                            for y, z in points])
+
+        plus, minus = wing(1.0), wing(-1.0)
         c = (HB @ [1.0, 0.0, 0.0]) @ s
         gain = 0.5 * (c + np.sqrt(c * c + sb['eps_cos'] ** 2))
         p_gen = sb['efficiency'] * sun['irradiance_W_m2'] * gain * wing_area * (2.0 - plus - minus)
-        p_thr = sb['thrust_power_max_W'] * np.linalg.norm(thrust_T[k]) / agents[T]['thrust_max_N']
+        p_thr = (sb['thrust_power_max_W'] * np.linalg.norm(thrust_T[k]) /
+                 agents[T]['thrust_max_N'])
         out['kappa_plus'][k], out['kappa_minus'][k], out['panel_gain'][k] = plus, minus, gain
         out['p_gen_W'][k], out['p_net_W'][k] = p_gen, p_gen - sb['bus_power_W'] - p_thr
     out['shadowed'] = (0.5 * (out['kappa_plus'] + out['kappa_minus']) > SHADOWED_ABOVE).astype(float)
@@ -156,7 +162,8 @@ def main():
         mine, capacity = recompute(f, scenario)
         g = f['metrics/sun_blocking']
         failures = 0
-        checks = [(name, 1e-9, None) for name in ['kappa_plus', 'kappa_minus', 'panel_gain', 'p_gen_W', 'p_net_W']]
+        pointwise = ['kappa_plus', 'kappa_minus', 'panel_gain', 'p_gen_W', 'p_net_W']
+        checks = [(name, 1e-9, None) for name in pointwise]
         checks += [('shadowed', 0.0, 1.0), ('battery_energy_J', 1e-3, capacity)]
         for name, tol, scale in checks:
             written = g[name][()].ravel()
