@@ -103,6 +103,22 @@ def recompute(f, scenario):
     return out
 
 
+def compare(written, mine, checks):
+    """Prints each metric's largest difference from its recomputation, relative
+    to `scale` (the recomputation's largest magnitude when None), and returns
+    how many exceed their tolerance. checks: (name, tolerance, scale)."""
+    failures = 0
+    for name, tol, scale in checks:
+        values = written[name][()].ravel()
+        scale = scale or max(np.abs(mine[name]).max(), 1e-300)
+        err = np.abs(values - mine[name]).max() / scale
+        ok = err <= tol
+        failures += not ok
+        print('%-32s max relative difference %.2e (tolerance %.0e) %s' %
+              (name, err, tol, 'ok' if ok else 'MISMATCH'))
+    return failures
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('run')
@@ -111,19 +127,9 @@ def main():
     with open(args.scenario) as s:
         scenario = yaml.safe_load(s)
     with h5py.File(args.run, 'r') as f:
-        mine = recompute(f, scenario)
-        g = f['metrics/jamming']
-        failures = 0
-        for name, tol in [('range_m', 1e-9), ('c_Tg', 1e-9), ('c_TJ', 1e-9), ('c_JT', 1e-9),
-                          ('sinr', 1e-9), ('ground_pointing_departure_deg', 1e-6),
-                          ("lambda_detection", 1e-3)]:
-            written = g[name][()].ravel()
-            scale = max(np.abs(mine[name]).max(), 1e-300)
-            err = np.abs(written - mine[name]).max() / scale
-            ok = err <= tol
-            failures += not ok
-            print('%-32s max relative difference %.2e (tolerance %.0e) %s' %
-                  (name, err, tol, 'ok' if ok else 'MISMATCH'))
+        checks = [(name, 1e-9, None) for name in ['range_m', 'c_Tg', 'c_TJ', 'c_JT', 'sinr']]
+        checks += [('ground_pointing_departure_deg', 1e-6, None), ('lambda_detection', 1e-3, None)]
+        failures = compare(f['metrics/jamming'], recompute(f, scenario), checks)
     sys.exit(1 if failures else 0)
 
 

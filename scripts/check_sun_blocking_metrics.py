@@ -34,7 +34,8 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_jamming_metrics import hill_dcm  # noqa: E402  (rows of the Hill frame in N)
+# The report of the differences; the rows of the Hill frame in N.
+from check_jamming_metrics import compare, hill_dcm  # noqa: E402
 from plot_run import dcm_bn  # noqa: E402  (the MRP direction cosine matrix [BN])
 
 SHADOWED_ABOVE = 0.5  # mean occultation of the two wings
@@ -160,19 +161,10 @@ def main():
         if 'metrics/sun_blocking' not in f:
             sys.exit('check_sun_blocking_metrics: %s has no /metrics/sun_blocking' % args.run)
         mine, capacity = recompute(f, scenario)
-        g = f['metrics/sun_blocking']
-        failures = 0
         pointwise = ['kappa_plus', 'kappa_minus', 'panel_gain', 'p_gen_W', 'p_net_W']
         checks = [(name, 1e-9, None) for name in pointwise]
         checks += [('shadowed', 0.0, 1.0), ('battery_energy_J', 1e-3, capacity)]
-        for name, tol, scale in checks:
-            written = g[name][()].ravel()
-            scale = scale or max(np.abs(mine[name]).max(), 1e-300)
-            err = np.abs(written - mine[name]).max() / scale
-            ok = err <= tol
-            failures += not ok
-            print('%-20s max relative difference %.2e (tolerance %.0e) %s' %
-                  (name, err, tol, 'ok' if ok else 'MISMATCH'))
+        failures = compare(f['metrics/sun_blocking'], mine, checks)
     sys.exit(1 if failures else 0)
 
 
