@@ -11,8 +11,9 @@
 # battery and panel-gain shading, normalised thrust, the truth inside its
 # tube), each next to the run's file (run.h5), and OUTDIR/campaign/
 # (scripts/plot_montecarlo.py) when manifests are given (-m, repeated), e.g.
-# the paper's table and the 500 WOLF runs. Defaults: OUTDIR out/figures, the project's
-# build of wolf (set up first), png. WOLF_ARGS go to both runs.
+# the paper's table and the 500 WOLF runs. Defaults: OUTDIR out/figures,
+# the project's build of wolf (set up first), png. WOLF_ARGS go to both
+# runs.
 set -euo pipefail
 if [[ ${1:-} == -h || ${1:-} == --help ]]; then
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"

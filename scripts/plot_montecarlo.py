@@ -11,10 +11,12 @@ Writes into DIR:
                           (/metrics/tube/worst_utilisation), when there are
                           WOLF runs.
 Runs whose status is not "ok" or whose file is incomplete are left out (and
-counted in the titles). A run is its mode and seed: one that several
-manifests list (a campaign's runs copied into a larger one) is counted once.
-Prints each mode's count of violating runs. Exits with status 2 and a message naming the file
-and dataset when a completed run lacks one it needs.
+counted in the titles). A run is its mode and seed (the manifest's) and
+its scenario and config (the file's attributes): one that several
+manifests list (a campaign's runs copied into a larger one) is counted
+once. Prints each mode's count of violating runs. Exits with status 2 and
+a message naming the file and dataset when a completed run lacks one it
+needs.
 """
 import argparse
 import csv
@@ -57,11 +59,6 @@ def read_runs(manifests):
         if rows and "path" not in rows[0]:
             fail(f"{manifest}: not a WOLF manifest (no path column)")
         for row in rows:
-            key = (row["mode"], row["seed"])
-            if key in seen:
-                repeated += 1
-                continue
-            seen.add(key)
             path = row["path"]
             if row["status"] != "ok" or not os.path.exists(path):
                 skipped += 1
@@ -72,6 +69,12 @@ def read_runs(manifests):
                     continue
                 mode = f.attrs["mode"]
                 mode = mode.decode() if isinstance(mode, bytes) else str(mode)
+                key = (row["mode"], row["seed"], str(f.attrs.get("scenario_yaml")),
+                       str(f.attrs.get("config_yaml")))
+                if key in seen:
+                    repeated += 1
+                    continue
+                seen.add(key)
                 if "metrics/constraints" not in f:
                     fail(f"{path}: missing dataset metrics/constraints")
                 table = f["metrics/constraints"][()]
@@ -83,7 +86,8 @@ def read_runs(manifests):
                     worst = float(np.max(f["metrics/tube/worst_utilisation"][()]))
                 runs.append({"mode": mode, "violated": violated, "worst": worst})
     if repeated:
-        print(f"plot_montecarlo.py: {repeated} runs listed again (same mode and seed) counted once")
+        print(f"plot_montecarlo.py: {repeated} runs listed again (same mode, seed, scenario and config)"
+              " counted once")
     return runs, skipped
 
 

@@ -78,6 +78,21 @@ if ! grep -q "wolf: 0 of 50 runs violating" "$work/out"; then
   cat "$work/out"
   failures=$((failures + 1))
 fi
+# Runs of the same mode and seed from different scenarios are different runs.
+{
+  echo "index,seed,mode,status,path,wall_time_s"
+  echo "0,0,wolf,ok,$project/tests/regression/crossing_game_wolf.h5,1"
+} >"$work/other.csv"
+{
+  echo "index,seed,mode,status,path,wall_time_s"
+  echo "0,0,wolf,ok,$project/tests/regression/jamming_wolf.h5,1"
+} >"$work/jamming.csv"
+/usr/bin/python3 "$project/scripts/plot_montecarlo.py" "$work/other.csv" "$work/jamming.csv" -o "$work/mc_two" >"$work/out"
+if ! grep -q "wolf: [0-9]* of 2 runs violating" "$work/out"; then
+  echo "FAIL: plot_montecarlo.py merged runs of two scenarios with the same mode and seed"
+  cat "$work/out"
+  failures=$((failures + 1))
+fi
 /usr/bin/python3 - "$project/tests/regression/crossing_game_wolf.h5" "$work/no_tube.h5" <<'PY'
 import shutil, sys, h5py
 shutil.copy(sys.argv[1], sys.argv[2])
