@@ -42,7 +42,8 @@ SHADOWED_ABOVE = 0.5  # mean occultation of the two wings
 
 
 def sigmoid(z):
-    return 1.0 / (1.0 + np.exp(-z))
+    """1 / (1 + e^-z), in a form that does not overflow far from the disk."""
+    return 0.5 * (1.0 + np.tanh(0.5 * z))
 
 
 def solar_rays(s, angular_radius_rad, rings):
