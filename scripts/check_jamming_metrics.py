@@ -119,19 +119,25 @@ def compare(written, mine, checks):
     return failures
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
+def run_check(doc, check):
+    """The command line shared by the games' checks: RUN.h5 SCENARIO.yaml;
+    exits 1 when check(file, scenario) counts a failure."""
+    ap = argparse.ArgumentParser(description=doc.split('\n\n')[0])
     ap.add_argument('run')
     ap.add_argument('scenario')
     args = ap.parse_args()
     with open(args.scenario) as s:
         scenario = yaml.safe_load(s)
     with h5py.File(args.run, 'r') as f:
-        checks = [(name, 1e-9, None) for name in ['range_m', 'c_Tg', 'c_TJ', 'c_JT', 'sinr']]
-        checks += [('ground_pointing_departure_deg', 1e-6, None), ('lambda_detection', 1e-3, None)]
-        failures = compare(f['metrics/jamming'], recompute(f, scenario), checks)
+        failures = check(f, scenario)
     sys.exit(1 if failures else 0)
 
 
+def check(f, scenario):
+    checks = [(name, 1e-9, None) for name in ['range_m', 'c_Tg', 'c_TJ', 'c_JT', 'sinr']]
+    checks += [('ground_pointing_departure_deg', 1e-6, None), ('lambda_detection', 1e-3, None)]
+    return compare(f['metrics/jamming'], recompute(f, scenario), checks)
+
+
 if __name__ == '__main__':
-    main()
+    run_check(__doc__, check)

@@ -25,17 +25,14 @@ equations in another order), 1e-3 of the capacity for the battery energy
 (sums over the 1 s samples against the truth's CVODE integral). Exit
 status 1 on a mismatch.
 """
-import argparse
 import os
 import sys
 
-import h5py
 import numpy as np
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-# The report of the differences; the rows of the Hill frame in N.
-from check_jamming_metrics import compare, hill_dcm  # noqa: E402
+# The report of the differences, the command line, the rows of the Hill frame in N.
+from check_jamming_metrics import compare, hill_dcm, run_check  # noqa: E402
 from plot_run import dcm_bn  # noqa: E402  (the MRP direction cosine matrix [BN])
 
 SHADOWED_ABOVE = 0.5  # mean occultation of the two wings
@@ -151,23 +148,15 @@ def recompute(f, scenario):
     return out, capacity
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
-    ap.add_argument('run')
-    ap.add_argument('scenario')
-    args = ap.parse_args()
-    with open(args.scenario) as s:
-        scenario = yaml.safe_load(s)
-    with h5py.File(args.run, 'r') as f:
-        if 'metrics/sun_blocking' not in f:
-            sys.exit('check_sun_blocking_metrics: %s has no /metrics/sun_blocking' % args.run)
-        mine, capacity = recompute(f, scenario)
-        pointwise = ['kappa_plus', 'kappa_minus', 'panel_gain', 'p_gen_W', 'p_net_W']
-        checks = [(name, 1e-9, None) for name in pointwise]
-        checks += [('shadowed', 0.0, 1.0), ('battery_energy_J', 1e-3, capacity)]
-        failures = compare(f['metrics/sun_blocking'], mine, checks)
-    sys.exit(1 if failures else 0)
+def check(f, scenario):
+    if 'metrics/sun_blocking' not in f:
+        sys.exit('check_sun_blocking_metrics: %s has no /metrics/sun_blocking' % f.filename)
+    mine, capacity = recompute(f, scenario)
+    pointwise = ['kappa_plus', 'kappa_minus', 'panel_gain', 'p_gen_W', 'p_net_W']
+    checks = [(name, 1e-9, None) for name in pointwise]
+    checks += [('shadowed', 0.0, 1.0), ('battery_energy_J', 1e-3, capacity)]
+    return compare(f['metrics/sun_blocking'], mine, checks)
 
 
 if __name__ == '__main__':
-    main()
+    run_check(__doc__, check)
