@@ -17,27 +17,17 @@ relative for the pointwise metrics (the same equations in another order),
 truth's CVODE integral: the thruster term held over each sample interval,
 the RF term by the trapezoid rule; 3e-5 to 4e-4 on the shipped runs). Exit status 1 on a mismatch.
 """
-import argparse
 import os
 import sys
 
-import h5py
 import numpy as np
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from metrics_check import compare, hill_dcm, run_check  # noqa: E402
 from plot_run import dcm_bn  # noqa: E402  (the MRP direction cosine matrix [BN])
 
 EARTH_RATE_RAD_S = 7.2921150e-5
 WGS84_A_M, WGS84_F = 6378137.0, 1.0 / 298.257223563
-
-
-def hill_dcm(r, v):
-    """Rows o_r, o_t, o_h of the chief's Hill frame in N."""
-    o_r = r / np.linalg.norm(r)
-    h = np.cross(r, v)
-    o_h = h / np.linalg.norm(h)
-    return np.vstack([o_r, np.cross(o_h, o_r), o_h])
 
 
 def station_n(t, st):
@@ -101,36 +91,6 @@ def recompute(f, scenario):
     out['lambda_detection'] = lam
     out['ground_pointing_departure_deg'] = np.degrees(np.arccos(np.clip(out['c_Tg'], -1.0, 1.0)))
     return out
-
-
-def compare(written, mine, checks):
-    """Prints each metric's largest difference from its recomputation, relative
-    to `scale` (the recomputation's largest magnitude when None), and returns
-    how many exceed their tolerance. checks: (name, tolerance, scale)."""
-    failures = 0
-    for name, tol, scale in checks:
-        values = written[name][()].ravel()
-        scale = scale or max(np.abs(mine[name]).max(), 1e-300)
-        err = np.abs(values - mine[name]).max() / scale
-        ok = err <= tol
-        failures += not ok
-        print('%-32s max relative difference %.2e (tolerance %.0e) %s' %
-              (name, err, tol, 'ok' if ok else 'MISMATCH'))
-    return failures
-
-
-def run_check(doc, check):
-    """The command line shared by the games' checks: RUN.h5 SCENARIO.yaml;
-    exits 1 when check(file, scenario) counts a failure."""
-    ap = argparse.ArgumentParser(description=doc.split('\n\n')[0])
-    ap.add_argument('run')
-    ap.add_argument('scenario')
-    args = ap.parse_args()
-    with open(args.scenario) as s:
-        scenario = yaml.safe_load(s)
-    with h5py.File(args.run, 'r') as f:
-        failures = check(f, scenario)
-    sys.exit(1 if failures else 0)
 
 
 def check(f, scenario):

@@ -31,8 +31,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-# The report of the differences, the command line, the rows of the Hill frame in N.
-from check_jamming_metrics import compare, hill_dcm, run_check  # noqa: E402
+from metrics_check import compare, hill_dcm, run_check  # noqa: E402
 from plot_run import dcm_bn  # noqa: E402  (the MRP direction cosine matrix [BN])
 
 SHADOWED_ABOVE = 0.5  # mean occultation of the two wings
@@ -83,6 +82,12 @@ def wing_points(sb):
             for iy in range(ny) for iz in range(nz)]
 
 
+def wing_occlusion(side, points, r_T, HB, r_B, n_B, rays, weights, sb):
+    """kappa_plus (side 1) or kappa_minus (side -1): the mean over the wing's points."""
+    return np.mean([occlusion(r_T + HB @ [0.0, side * y, z], r_B, n_B, rays, weights, sb)
+                    for y, z in points])
+
+
 def battery_rate(p_net, energy, capacity, width):
     """The battery's clamp law: charging fades near full, discharging near empty."""
     smooth = 1e-3  # W, the smoothing of the positive part
@@ -122,11 +127,8 @@ def recompute(f, scenario):
         r_B, r_T = xB[k, 0:3], xT[k, 0:3]
         n_B = H @ dcm_bn(xB[k, 6:9]).T @ n_disk_B
         HB = H @ dcm_bn(xT[k, 6:9]).T
-        def wing(side):
-            return np.mean([occlusion(r_T + HB @ [0.0, side * y, z], r_B, n_B, rays, weights, sb)
-                            for y, z in points])
-
-        plus, minus = wing(1.0), wing(-1.0)
+        plus, minus = (wing_occlusion(side, points, r_T, HB, r_B, n_B, rays, weights, sb)
+                       for side in (1.0, -1.0))
         c = (HB @ [1.0, 0.0, 0.0]) @ s
         gain = 0.5 * (c + np.sqrt(c * c + sb['eps_cos'] ** 2))
         p_gen = sb['efficiency'] * sun['irradiance_W_m2'] * gain * wing_area * (2.0 - plus - minus)
